@@ -1,0 +1,5 @@
+import sys
+
+from molstyle.cli.main import main
+
+sys.exit(main())

@@ -1,0 +1,1 @@
+"""Shaders: object shaders (atoms, connectors) and post effects, one module each."""

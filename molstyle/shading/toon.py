@@ -1,0 +1,18 @@
+"""`toon`: hard-banded comic shading with dot-product and hull outlines (DESIGN.md §3)."""
+from molstyle.shading.properties import Color, Float, Int
+from molstyle.shading.registry import ObjectShader, register_object
+
+
+@register_object("toon")
+class Toon(ObjectShader):
+    summary = "comic shading: `steps` hard bands of a modified Lambert term, optional outlines"
+    glsl = "shading/toon.glsl"
+
+    scale = Float(0.5, min=0.0, max=4.0, help="alpha in max(alpha*(n.l)+beta, 0)^gamma")
+    bias = Float(0.5, min=-2.0, max=2.0, help="beta in max(alpha*(n.l)+beta, 0)^gamma: shifts the band borders")
+    exponent = Float(1.0, min=0.05, max=16.0, help="gamma in max(alpha*(n.l)+beta, 0)^gamma: bends the band borders")
+    steps = Int(4, min=1, max=32, help="number of hard shading bands")
+    ambient = Float(0.25, min=0.0, max=1.0, help="ambient light, a fraction of the base colour")
+    outline_color = Color((0, 0, 0), help="colour of the dot-product and hull outlines")
+    outline_bias = Float(0.0, min=-1.0, max=1.0, help="dot-product outline where dot(view, normal) <= this (0 disables in practice, 0.3 is a bold rim)")
+    hull_size = Float(0.0, min=0.0, max=0.2, uniform=False, help="hull outline width, in clip-space units per unit depth (0 disables the hull pass)")
