@@ -33,6 +33,8 @@ class Molecule:
     hetero: Optional[np.ndarray] = None         # (N,) bool (HETATM)
     cell: Optional[np.ndarray] = None           # (3, 3) float, lattice vectors as rows
     warnings: list = field(default_factory=list)
+    bond_source: str = ""   # "file", "perceived" or "file+perceived"
+    records: int = 1        # molecules in the file (SDF records); only the first is read
 
     @property
     def n_atoms(self) -> int:
@@ -48,3 +50,18 @@ class Molecule:
 
     def positions(self, frame: int = 0) -> np.ndarray:
         return self.frames[frame]
+
+    def bounds(self, frame: Optional[int] = None) -> np.ndarray:
+        """(2, 3) [min corner, max corner] of one frame, or of all frames by default."""
+        points = self.frames.reshape(-1, 3) if frame is None else self.frames[frame]
+        if not len(points):
+            return np.zeros((2, 3), np.float32)
+        return np.stack([points.min(axis=0), points.max(axis=0)])
+
+    def element_counts(self) -> dict:
+        """Symbol -> atom count, in Hill order (C, H, then alphabetical; alphabetical without C)."""
+        symbols, counts = np.unique(self.elements.astype(str), return_counts=True)
+        found = dict(zip(symbols.tolist(), counts.tolist()))
+        first = ["C", "H"] if "C" in found else []
+        order = [s for s in first if s in found] + sorted(s for s in found if s not in first)
+        return {s: found[s] for s in order}

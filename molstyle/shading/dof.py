@@ -1,6 +1,29 @@
-"""`dofPost`: layered depth of field over the molecule's normalised depth (DESIGN.md §3)."""
-from molstyle.shading.properties import Float, FloatList
+"""`dofPost`: layered depth of field over the molecule's normalised depth (DESIGN.md §3).
+
+Depth t is linear depth normalised over the molecule's own extent (0 its front, 1
+its back; the background lies beyond 1), so a stylesheet means the same for
+every molecule and zoom. With `layers` = [TR0, TR1, TR2, TR3] a pixel is
+  near for t <= TR0, lerp(near, focus) to TR1, focus to TR2, lerp(focus, far) to
+  TR3, far beyond.
+Near and far are blurred with a separable Gaussian (post/dof_blur.frag, x then y
+for each layer) and composed with the sharp image (post/dof_compose.frag).
+
+The plain method blurs the whole image and picks per pixel by its own depth, so
+near atoms keep a sharp outline (the pixels around them are focus pixels) and
+in-focus atoms glow into the blurred far layer around them. With `soft_edges`
+(the default) each layer is blurred only from its own pixels, weighted by their
+layer membership and normalised (no focus colour leaks into the far layer: no
+glow), and the near layer's coverage is blurred with it and composited over the
+rest by that coverage, so a near atom's edge spreads softly over what lies behind.
+Under a near atom's edge the hidden pixels are unknown after the scene pass; the
+blur of the surrounding pixels that are not near stands in for them (a third
+blurred layer), so the edge fades on both sides of the silhouette.
+"""
+from molstyle.shading.properties import Bool, Float, FloatList
 from molstyle.shading.registry import PostEffect, register_post
+
+NEAR, FAR, BEHIND = 0, 1, 2   # u_layer in post/dof_blur.frag
+MAX_TAPS = 48  # per side, in post/dof_blur.frag; larger radii take every n-th pixel
 
 
 @register_post("dofPost")
@@ -8,7 +31,39 @@ class DOFPost(PostEffect):
     summary = "layered depth of field: near and far layers blurred, the focus layer sharp"
     glsl = ("post/dof_blur.frag", "post/dof_compose.frag")
     needs = frozenset({"depth"})
+    internal_uniforms = frozenset({"u_direction", "u_blur_radius", "u_layer", "u_from_depth"})
 
     layers = FloatList((0.1, 0.2, 0.37, 0.43), length=4, min=0.0, max=1.0, ascending=True,
                        help="[TR0, TR1, TR2, TR3]: focus starts at TR0, near ends at TR1, far starts at TR2, focus ends at TR3 (0 front, 1 back)")
     blur_size = Float(6.0, min=0.0, max=32.0, uniform=False, help="Gaussian blur radius of the near and far layers, in pixels")
+    soft_edges = Bool(True, help="blur each layer from its own pixels and the near layer's coverage with it: soft near edges, no glow (false: the plain method)")
+
+    def run(self, frame, properties) -> None:
+        radius = float(properties["blur_size"]) * frame.pixel_ratio
+        near = self._blurred(frame, properties, NEAR, radius)
+        if properties["soft_edges"]:
+            far = self._blurred(frame, properties, FAR, radius)
+            behind = self._blurred(frame, properties, BEHIND, radius)
+        else:  # the plain method blurs everything once: every layer is that one image
+            far = behind = near
+        compose = frame.program("post/dof_compose.frag")
+        frame.draw(compose, frame.output, {"color": frame.color, "depth": frame.depth,
+                                           "near": near, "far": far, "behind": behind},
+                   self._layer_uniforms(properties))
+
+    def _blurred(self, frame, properties, layer: int, radius: float):
+        """One layer, blurred: rgb its normalised colour, a its blurred coverage."""
+        program = frame.program("post/dof_blur.frag")
+        across, across_fbo = frame.scratch.get(("dof-across", layer), frame.size)
+        result, result_fbo = frame.scratch.get(("dof", layer), frame.size)
+        common = {**self._layer_uniforms(properties), "u_blur_radius": radius, "u_layer": layer}
+        frame.draw(program, across_fbo, {"color": frame.color, "depth": frame.depth},
+                   {**common, "u_direction": (1.0, 0.0), "u_from_depth": True})
+        frame.draw(program, result_fbo, {"color": across, "depth": frame.depth},
+                   {**common, "u_direction": (0.0, 1.0), "u_from_depth": False})
+        return result
+
+    @staticmethod
+    def _layer_uniforms(properties):
+        return {"u_layers": tuple(float(v) for v in properties["layers"]),
+                "u_soft_edges": bool(properties["soft_edges"])}

@@ -69,3 +69,6 @@ class Style:
     mapping: ShaderMapping = ShaderMapping()
     lights: Tuple[LightSettings, ...] = ()   # empty: the LightProvider's default rig
     representation: Representation = Representation()
+    # How the loader read near-misses ("true" for true, "#ff8800"), one line each;
+    # not part of the style's identity, so not compared.
+    warnings: Tuple[str, ...] = field(default=(), compare=False)

@@ -1,0 +1,131 @@
+"""The measuring loop: the styles of one molecule interleaved, frame after frame.
+
+One Renderer per style stays alive; each round renders the same view in every
+style (A B C D A B C D ...), so drift of the machine (other work, clocks, heat)
+hits all styles alike. A frame's time is render_frame() plus ctx.finish(), wall
+clock, so it is the GPU's (llvmpipe's) time as well as ours; the GL timer queries
+add the time per pass.
+"""
+import time
+from dataclasses import dataclass, field
+from typing import Callable, Dict, List, Optional
+
+import moderngl
+
+from molstyle.providers.camera import View, rotation_matrix
+from molstyle.render.renderer import Renderer
+
+
+@dataclass
+class StyleSamples:
+    """What one style of one molecule measured; `error` set if it could not render."""
+    style: str
+    frame_ms: List[float] = field(default_factory=list)
+    passes_ms: Dict[str, List[float]] = field(default_factory=dict)
+    pass_shaders: Dict[str, str] = field(default_factory=dict)
+    error: Optional[str] = None
+
+    def add_passes(self, results: Dict[str, Optional[float]], frame_ms: float) -> None:
+        # llvmpipe gives garbage for the first query of a context; a pass can't
+        # take longer than its whole frame on the wall clock
+        for name, ms in results.items():
+            if ms is not None and 0.0 <= ms <= frame_ms * 1.05 + 1.0:
+                self.passes_ms.setdefault(name, []).append(ms)
+
+
+@dataclass(frozen=True)
+class Schedule:
+    frames: int = 100
+    warmup: int = 3
+    step_degrees: float = 2.0
+    profile: bool = True
+    # seconds for the measured rounds of one molecule (all styles); None: no limit.
+    # A slow molecule then measures fewer rounds, never fewer than min_frames.
+    budget_s: Optional[float] = None
+    min_frames: int = 5
+
+    def rounds(self, round_s: float) -> int:
+        if self.budget_s is None or round_s <= 0:
+            return self.frames
+        return int(min(self.frames, max(self.min_frames, self.budget_s // round_s)))
+
+
+def view_for(index: int, step_degrees: float) -> View:
+    return View(rotation=rotation_matrix(0, index * step_degrees, 0))
+
+
+def measure_styles(ctx: moderngl.Context, molecule, styles: Dict[str, object], size,
+                   schedule: Schedule, tick: Callable[[str, int], None] = lambda style, left: None
+                   ) -> Dict[str, StyleSamples]:
+    """Frame times of `molecule` in each style (name -> Style), interleaved per round.
+
+    `tick(style, frames_left)` is called after every frame (for a progress bar).
+    A style that fails to build or render is kept with its error and dropped
+    from the rounds.
+    """
+    samples = {name: StyleSamples(name) for name in styles}
+    renderers = {}
+    try:
+        for name, style in styles.items():
+            renderer = _build(ctx, molecule, style, size, schedule.profile, samples[name])
+            if renderer is not None:
+                renderers[name] = renderer
+                samples[name].pass_shaders = _pass_shaders(style)
+        total = schedule.warmup + schedule.frames
+        index = 0
+        while index < total:
+            view = view_for(index, schedule.step_degrees)
+            round_ms = 0.0
+            for name in list(renderers):
+                try:
+                    ms, passes = _timed_frame(ctx, renderers[name], view, schedule.profile)
+                except Exception as error:  # noqa: BLE001 -- an unfinished effect, say
+                    samples[name].error = _describe(error)
+                    renderers.pop(name).release()
+                    continue
+                round_ms += ms
+                if index >= schedule.warmup:
+                    samples[name].frame_ms.append(ms)
+                    samples[name].add_passes(passes, ms)
+                tick(name, (total - index - 1) * len(renderers))
+            if index == max(0, schedule.warmup - 1):   # the last warm-up round sets the pace
+                total = schedule.warmup + schedule.rounds(round_ms / 1000.0)
+            index += 1
+    finally:
+        for renderer in renderers.values():
+            renderer.release()
+    return samples
+
+
+def _build(ctx, molecule, style, size, profile, sample) -> Optional[Renderer]:
+    try:
+        return Renderer(ctx, molecule, style, size=size, profile=profile)
+    except Exception as error:  # noqa: BLE001
+        sample.error = _describe(error)
+        return None
+
+
+def _timed_frame(ctx, renderer: Renderer, view: View, profile: bool):
+    renderer.set_view(view)
+    start = time.perf_counter()
+    renderer.render_frame()
+    ctx.finish()
+    ms = (time.perf_counter() - start) * 1000.0
+    # read after finish(): the queries are done, so reading them costs no stall
+    passes = renderer.timer.results_ms() if profile else {}
+    return ms, passes
+
+
+def _pass_shaders(style) -> Dict[str, str]:
+    """Post-effect pass (instance) name -> its shader, so a designer sees `edge (edgePost)`."""
+    return {name: instance.shader for name, instance in style.shaders.items()
+            if name in tuple(style.mapping.post_effects)}
+
+
+def _describe(error: Exception) -> str:
+    return f"{type(error).__name__}: {' '.join(str(error).split())}"
+
+
+def round_ratios(samples: StyleSamples, reference: StyleSamples) -> List[float]:
+    """Per-round frame-time ratios style/reference (same view, same moment)."""
+    return [a / b for a, b in zip(samples.frame_ms, reference.frame_ms) if b > 0]

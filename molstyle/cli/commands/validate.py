@@ -1,0 +1,39 @@
+"""`molview validate FILE...`: check stylesheets, every problem on its own line.
+
+Exit 0 when every file is valid (warnings do not fail it), 2 otherwise.
+Problems and warnings go to stderr as `file:line:col: message`, `ok` lines to stdout.
+"""
+import sys
+
+from molstyle.errors import MolstyleError
+from molstyle.style.loader import load_style
+from molstyle.style.problems import StylesheetError
+
+NAME = "validate"
+HELP = "check stylesheets: JSON, keys, values and references, with line and column"
+
+
+def add_arguments(parser):
+    parser.add_argument("files", nargs="+", metavar="FILE",
+                        help="stylesheet files (or built-in style names)")
+
+
+def _check(name) -> bool:
+    try:
+        style = load_style(name)
+    except StylesheetError as error:
+        for line in error.warnings + error.errors:
+            print(line, file=sys.stderr)
+        return False
+    except MolstyleError as error:
+        print(error, file=sys.stderr)
+        return False
+    for line in style.warnings:
+        print(line, file=sys.stderr)
+    print(f"{name}: ok" + (f", {len(style.warnings)} warning(s)" if style.warnings else ""))
+    return True
+
+
+def run(args) -> int:
+    results = [_check(name) for name in args.files]
+    return 0 if all(results) else 2

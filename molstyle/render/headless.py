@@ -1,0 +1,48 @@
+"""Rendering without a window: a molecule and a style to pixels or a PNG file."""
+from pathlib import Path
+from typing import List, Tuple
+
+import numpy as np
+from PIL import Image
+
+from molstyle.errors import MolstyleError
+from molstyle.molecule import read_molecule
+from molstyle.providers.camera import View, rotation_matrix
+from molstyle.render.context import headless_context
+from molstyle.render.renderer import Renderer
+from molstyle.style.loader import load_style
+
+
+def render_array(molecule, style, size=(1024, 768), angles=(0.0, 0.0, 0.0), frame=0,
+                 orthographic=None, ctx=None) -> np.ndarray:
+    """(H, W, 3) uint8 of one molecule in one style. Makes a context if not given."""
+    own = ctx is None
+    ctx = ctx or headless_context()
+    try:
+        renderer = Renderer(ctx, molecule, style, size=size)
+        renderer.set_view(View(rotation=rotation_matrix(*angles), orthographic=orthographic))
+        if not 0 <= frame < molecule.n_frames:
+            raise MolstyleError(f"--frame {frame}: {molecule.source} has frames 0 to {molecule.n_frames - 1}")
+        renderer.set_frame(frame)
+        image = renderer.render_image()
+        renderer.release()
+        return image
+    finally:
+        if own:
+            ctx.release()
+
+
+def render_to_png(molecule_path, style_name, output: Path, **options) -> List[str]:
+    """Reads, renders and writes; returns the warnings met on the way."""
+    molecule = read_molecule(molecule_path)
+    style = load_style(style_name)
+    image = render_array(molecule, style, **options)
+    save_png(image, output)
+    return list(molecule.warnings) + list(getattr(style, "warnings", ()))
+
+
+def save_png(image: np.ndarray, path) -> None:
+    try:
+        Image.fromarray(image, "RGB").save(path)
+    except OSError as error:
+        raise MolstyleError(f"{path}: cannot write the image ({error})") from None

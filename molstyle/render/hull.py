@@ -1,0 +1,137 @@
+"""The hull outline pass (DESIGN.md §3): back faces pushed out past the silhouette.
+
+After the scene pass, atoms and bonds whose shader has a `hull_size` above 0 are
+drawn again with front faces culled and every vertex pushed sideways along its
+view-space normal, in the shader's `outline_color`. Depth testing against the
+scene keeps the hull behind the molecule's front surfaces, so only a rim around
+each silhouette shows. The hull writes colour, normal and depth like the scene
+pass, so the post effects treat it as part of the object it outlines.
+
+Bonds get their hull as one cylinder from atom to atom, not the two half-bonds
+the scene draws: two halves meet in the middle of the bond, where their hulls
+would draw a line across it. The cylinder mesh is open, so only its side is
+extruded: no caps to show through where bonds overlap at an atom.
+
+The push is `hull_size` in clip space (DESIGN.md §3), capped at a fraction of a
+typical atom's radius so that small atoms on screen are not buried in ink.
+"""
+from dataclasses import dataclass
+from typing import List
+
+import moderngl
+import numpy as np
+
+from molstyle.molecule.model import Molecule
+from molstyle.providers.camera import Camera
+from molstyle.render.instances import atom_radii
+from molstyle.render.programs import ProgramCache, set_uniforms
+from molstyle.render.scene import Group, SceneDrawables
+from molstyle.style.model import Representation
+
+HULL_FRAGMENT = "hull.frag"
+HULL_SPHERE_VERTEX = "geometry/hull_sphere.vert"
+HULL_CYLINDER_VERTEX = "geometry/hull_cylinder.vert"
+HULL_PROGRAMS = ((HULL_SPHERE_VERTEX, HULL_FRAGMENT, {}),
+                 (HULL_CYLINDER_VERTEX, HULL_FRAGMENT, {"CONNECTOR": True}))
+# the scene's atom instances are centre, radius, colour; the hull skips the colour
+ATOM_LAYOUT = ("3f 1f 12x/i", "a_center", "a_radius")
+BOND_LAYOUT = ("3f 3f 1f/i", "a_start", "a_end", "a_radius")
+
+
+def hull_size(group: Group) -> float:
+    """The group's hull width; 0 for shaders without a hull (or with it off)."""
+    return float(group.shader.properties.get("hull_size", 0.0))
+
+
+# The line may be at most this fraction of a typical atom's radius wide: where
+# atoms are a few pixels across (a protein) a fixed screen width would bury them.
+LIMIT_OF_ATOM_RADIUS = 0.3
+
+
+def hull_uniforms(camera: Camera, size: float, atom_radius: float) -> dict:
+    """hull_size as the vertex shaders use it: clip-space push, aspect, limit."""
+    p = camera.projection
+    return {"u_hull_size": float(size),
+            "u_hull_aspect": (float(p[0, 0] / p[1, 1]), 1.0),
+            # a world length L at view distance w spans L * p[1,1] in clip space (before / w)
+            "u_hull_limit": float(LIMIT_OF_ATOM_RADIUS * atom_radius * p[1, 1])}
+
+
+def whole_bonds(molecule: Molecule, rep: Representation, frame: int) -> np.ndarray:
+    """One instance per bond, atom to atom: start (3), end (3), radius (1)."""
+    positions = molecule.positions(frame).astype(np.float32)
+    a, b = molecule.bonds[:, 0], molecule.bonds[:, 1]
+    radius = np.full((len(a), 1), rep.bond_radius, np.float32)
+    return np.hstack([positions[a], positions[b], radius]).astype(np.float32)
+
+
+@dataclass
+class HullGroup:
+    source: Group                       # the scene group whose shader and properties it follows
+    vao: moderngl.VertexArray
+    program: moderngl.Program
+    count: int
+    buffer: moderngl.Buffer = None      # owned here (whole bonds); None: the scene's buffer
+
+
+class HullPass:
+    """Hull vertex arrays for the scene's groups whose shader declares `hull_size`."""
+
+    def __init__(self, ctx: moderngl.Context, programs: ProgramCache, drawables: SceneDrawables,
+                 molecule: Molecule, rep: Representation, frame: int):
+        self.ctx = ctx
+        self.groups: List[HullGroup] = []
+        radii = atom_radii(molecule, rep)
+        self.atom_radius = float(np.median(radii)) if len(radii) else 0.5
+        for group in drawables.groups:
+            if "hull_size" not in group.shader.shader.properties():
+                continue
+            if group.connector:
+                self._add_bonds(programs, drawables, group, whole_bonds(molecule, rep, frame))
+            else:
+                self._add_atoms(programs, drawables, group)
+
+    def _add_atoms(self, programs, drawables, group) -> None:
+        program = programs.get(*HULL_PROGRAMS[0])
+        vao = self._vertex_array(program, drawables.sphere, group.instances, ATOM_LAYOUT)
+        self.groups.append(HullGroup(group, vao, program, group.count))
+
+    def _add_bonds(self, programs, drawables, group, bonds) -> None:
+        if len(bonds) == 0:
+            return
+        program = programs.get(*HULL_PROGRAMS[1])
+        buffer = self.ctx.buffer(bonds.tobytes())
+        vao = self._vertex_array(program, drawables.cylinder, buffer, BOND_LAYOUT)
+        self.groups.append(HullGroup(group, vao, program, len(bonds), buffer))
+
+    def _vertex_array(self, program, mesh, instances, layout) -> moderngl.VertexArray:
+        return self.ctx.vertex_array(program, [(mesh.vertices, "3f", "a_position"),
+                                               (instances, *layout)],
+                                     index_buffer=mesh.indices, index_element_size=4)
+
+    def draw(self, gbuffer, camera: Camera) -> None:
+        """Draw the hulls that are on into the G-buffer (after the scene pass)."""
+        active = [group for group in self.groups if hull_size(group.source) > 0.0]
+        if not active:
+            return
+        gbuffer.fbo.use()
+        self.ctx.enable(moderngl.DEPTH_TEST | moderngl.CULL_FACE)
+        self.ctx.disable(moderngl.BLEND)
+        self.ctx.cull_face = "front"
+        view = np.asarray(camera.view, "f4").T.tobytes()
+        projection = np.asarray(camera.projection, "f4").T.tobytes()
+        for group in active:
+            set_uniforms(group.program, {
+                **hull_uniforms(camera, hull_size(group.source), self.atom_radius),
+                "u_outline_color": group.source.shader.uniforms["u_outline_color"]})
+            group.program["u_view"].write(view)
+            group.program["u_projection"].write(projection)
+            group.vao.render(moderngl.TRIANGLES, instances=group.count)
+        self.ctx.cull_face = "back"
+
+    def release(self) -> None:
+        for group in self.groups:
+            group.vao.release()
+            if group.buffer is not None:
+                group.buffer.release()
+        self.groups.clear()

@@ -1,0 +1,52 @@
+"""Compiled GL programs, cached by (files, defines), with readable compile errors."""
+from typing import Dict, Mapping, Tuple
+
+import moderngl
+
+from molstyle.errors import MolstyleError
+from molstyle.render.glsl import Source, preprocess
+from molstyle.resources import shaders_dir
+
+
+class ProgramCache:
+    def __init__(self, ctx: moderngl.Context):
+        self.ctx = ctx
+        self._programs: Dict[Tuple, moderngl.Program] = {}
+
+    def get(self, vertex: str, fragment: str, defines: Mapping[str, object] = None) -> moderngl.Program:
+        key = (vertex, fragment, tuple(sorted((defines or {}).items())))
+        program = self._programs.get(key)
+        if program is None:
+            program = self._programs[key] = self._build(vertex, fragment, defines or {})
+        return program
+
+    def _build(self, vertex: str, fragment: str, defines: Mapping) -> moderngl.Program:
+        root = shaders_dir()
+        vs = preprocess(root, vertex, {**defines, "VERTEX_SHADER": True})
+        fs = preprocess(root, fragment, {**defines, "FRAGMENT_SHADER": True})
+        try:
+            return self.ctx.program(vertex_shader=vs.text, fragment_shader=fs.text)
+        except moderngl.Error as error:
+            raise MolstyleError(f"shader {vertex} + {fragment}: {_explain(str(error), vs, fs)}") from None
+
+    def release(self) -> None:
+        for program in self._programs.values():
+            program.release()
+        self._programs.clear()
+
+    def __len__(self) -> int:
+        return len(self._programs)
+
+
+def _explain(message: str, vs: Source, fs: Source) -> str:
+    source = fs if "fragment_shader" in message else vs
+    lines = [line.strip() for line in source.explain(message).splitlines() if line.strip()]
+    return " | ".join(line for line in lines if not set(line) <= {"=", "-"})
+
+
+def set_uniforms(program: moderngl.Program, values: Mapping[str, object]) -> None:
+    """Write each value whose uniform the program uses (unused ones are compiled out)."""
+    for name, value in values.items():
+        member = program.get(name, None)
+        if member is not None:
+            member.value = value

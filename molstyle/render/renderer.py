@@ -1,0 +1,205 @@
+"""The Renderer: one molecule in one style, drawn by `render_frame` (DESIGN.md §1).
+
+Data flows one way: Molecule + Style -> providers -> GPU objects -> pixels. The
+renderer never sees JSON; a new style only rebuilds what it changes.
+"""
+from typing import Optional, Tuple
+
+import moderngl
+import numpy as np
+
+from molstyle.molecule.model import Molecule
+from molstyle.providers.camera import Camera, CameraProvider, View
+from molstyle.providers.lights import MAX_LIGHTS, LightProvider
+from molstyle.providers.shaders import ShaderProvider
+from molstyle.render import meshes
+from molstyle.render.hull import HullPass
+from molstyle.render.instances import build_geometry
+from molstyle.render.postchain import FULLSCREEN, PostChain
+from molstyle.render.profiler import PassTimer
+from molstyle.render.programs import ProgramCache, set_uniforms
+from molstyle.render.scene import SceneDrawables
+from molstyle.render.shadows import ShadowPass
+from molstyle.render.targets import GBuffer
+from molstyle.style.model import Style
+
+
+def gl_matrix(m: np.ndarray) -> bytes:
+    """A numpy (row-major) matrix as the column-major bytes GL expects."""
+    return np.asarray(m, "f4").T.tobytes()
+
+
+class Renderer:
+    def __init__(self, ctx: moderngl.Context, molecule: Molecule, style: Style,
+                 size: Tuple[int, int] = (1024, 768), pixel_ratio: float = 1.0,
+                 profile: bool = False):
+        self.ctx = ctx
+        self.molecule = molecule
+        self.size = tuple(size)
+        self.pixel_ratio = pixel_ratio
+        self.view = View()
+        self.frame_index = 0
+        self.programs = ProgramCache(ctx)
+        self.timer = PassTimer(ctx, enabled=profile)
+        self.gbuffer = GBuffer(ctx, self.size)
+        self._present_vao = None
+        self._drawables: Optional[SceneDrawables] = None
+        self._geometry_key = None
+        self._chain: Optional[PostChain] = None
+        self.hull: Optional[HullPass] = None
+        self.shadows = ShadowPass(ctx, self.programs)
+        self._depth_range_key = None
+        self.set_style(style)
+
+    # -- the frame --------------------------------------------------------------------
+
+    def render_frame(self) -> moderngl.Texture:
+        """Scene pass into the G-buffer, hull outlines, then the post effects in stylesheet order."""
+        camera = self.camera()
+        self.timer.start_frame()
+        with self.timer.measure("shadow"):
+            self.shadows.render(self._drawables, camera, self.lights, self._drawables_bounds)
+        with self.timer.measure("scene"):
+            self.scene_pass(camera)
+        with self.timer.measure("hull"):
+            self.hull.draw(self.gbuffer, camera)
+        self._gl_state(depth=False)
+        return self._chain.run(self.programs, self.gbuffer, camera, self.depth_range(camera),
+                               self.timer, self.pixel_ratio)
+
+    def scene_pass(self, camera: Camera) -> None:
+        self.gbuffer.clear(camera.bgcolor)
+        self.gbuffer.fbo.use()
+        self._gl_state(depth=True)
+        values, blocks = self._scene_uniforms(camera)
+        for group in self._drawables.groups:
+            set_uniforms(group.program, {**values, **group.shader.uniforms})
+            for name, data in blocks.items():
+                if name in group.program:
+                    group.program[name].write(data)
+            group.vao.render(moderngl.TRIANGLES, instances=group.count)
+
+    # -- what the frame needs ---------------------------------------------------------
+
+    def camera(self) -> Camera:
+        aspect = self.size[0] / self.size[1]
+        return self.camera_provider.camera(self._drawables_bounds, aspect, self.view)
+
+    def depth_range(self, camera: Camera) -> Tuple[float, float]:
+        """The molecule's own front and back as view distances (for DoF)."""
+        key = (camera.view.tobytes(), self.frame_index)
+        if key != self._depth_range_key:
+            positions = self.molecule.positions(self.frame_index)
+            distance = -(positions @ camera.view[2, :3] + camera.view[2, 3])
+            reach = self._max_radius
+            self._depth_range = (float(distance.min() - reach), float(distance.max() + reach))
+            self._depth_range_key = key
+        return self._depth_range
+
+    def _scene_uniforms(self, camera: Camera):
+        """Per-frame scene uniforms: plain values, and matrices/arrays as raw bytes."""
+        placed = self.light_provider.in_view(self.lights, camera.rotation, camera.center_view)
+        vectors = np.zeros((MAX_LIGHTS, 4), "f4")
+        colors = np.zeros((MAX_LIGHTS, 3), "f4")
+        for i, light in enumerate(placed):
+            vectors[i], colors[i] = light.vector, light.color
+        values = {"u_orthographic": camera.orthographic, "u_light_count": len(placed)}
+        blocks = {"u_view": gl_matrix(camera.view), "u_projection": gl_matrix(camera.projection),
+                  "u_light_vector": vectors.tobytes(), "u_light_color": colors.tobytes()}
+        self.shadows.add_uniforms(values, blocks)
+        return values, blocks
+
+    def _gl_state(self, depth: bool) -> None:
+        if depth:
+            self.ctx.enable(moderngl.DEPTH_TEST | moderngl.CULL_FACE)
+            self.ctx.cull_face = "back"
+        else:
+            self.ctx.disable(moderngl.DEPTH_TEST | moderngl.CULL_FACE)
+        self.ctx.disable(moderngl.BLEND)
+
+    # -- changes ----------------------------------------------------------------------
+
+    def set_style(self, style: Style) -> None:
+        """Apply a (re)loaded style, rebuilding only what it changes."""
+        self.style = style
+        self.camera_provider = CameraProvider(style.camera)
+        self.light_provider = LightProvider()
+        self.lights = self.light_provider.place_lights(style.lights)
+        shaders = ShaderProvider().resolve(style)
+        by_name = {s.instance: s for s in (shaders.atom, shaders.connector)}
+        key = (style.representation, shaders.atom.instance, shaders.connector.instance,
+               shaders.atom.shader.name, shaders.connector.shader.name)
+        if key != self._geometry_key:
+            self._build_geometry(by_name, key)
+        else:
+            self._drawables.update_shaders(by_name)
+        if self._chain is not None and self._chain.signature() == tuple(
+                (r.instance, r.shader.name) for r in shaders.post_effects):
+            self._chain.update_properties(shaders.post_effects)
+        else:
+            if self._chain is not None:
+                self._chain.release()
+            self._chain = PostChain(self.ctx, shaders.post_effects)
+
+    def set_frame(self, index: int) -> None:
+        index = int(index) % self.molecule.n_frames
+        if index != self.frame_index:
+            self.frame_index = index
+            self._geometry_key = None
+            self.set_style(self.style)
+
+    def set_view(self, view: View) -> None:
+        self.view = view
+
+    def resize(self, size: Tuple[int, int], pixel_ratio: float = None) -> None:
+        size = (max(1, int(size[0])), max(1, int(size[1])))
+        if pixel_ratio is not None:
+            self.pixel_ratio = pixel_ratio
+        if size != self.size:
+            self.size = size
+            self.gbuffer.release()
+            self.gbuffer = GBuffer(self.ctx, size)
+            self._chain.scratch.release()
+
+    def _build_geometry(self, shaders, key) -> None:
+        rep = self.style.representation
+        geometry = build_geometry(self.molecule, rep, key[1], key[2], self.frame_index)
+        self._drawables_bounds = geometry.bounds
+        radii = [a.radii for a in geometry.atoms.values() if len(a.radii)]
+        self._max_radius = float(max((r.max() for r in radii), default=0.0))
+        typical = float(np.median(np.concatenate(radii))) if radii else 0.5
+        radius_px = typical / (geometry.bounds.radius * self.style.camera.margin) * min(self.size) / 2
+        level = meshes.sphere_level(self.molecule.n_atoms, radius_px * self.view.zoom)
+        if self._drawables is not None:
+            self._drawables.release()
+            self.hull.release()
+        self._drawables = SceneDrawables(self.ctx, self.programs, geometry, shaders, level)
+        self.hull = HullPass(self.ctx, self.programs, self._drawables, self.molecule, rep, self.frame_index)
+        self._geometry_key = key
+
+    # -- output -----------------------------------------------------------------------
+
+    def read_pixels(self, texture: moderngl.Texture) -> np.ndarray:
+        """(H, W, 3) uint8 RGB, top row first."""
+        data = np.frombuffer(texture.read(), np.uint8).reshape(texture.height, texture.width, 4)
+        return np.ascontiguousarray(data[::-1, :, :3])
+
+    def present(self, texture: moderngl.Texture, target: moderngl.Framebuffer) -> None:
+        program = self.programs.get(FULLSCREEN, "post/copy.frag")
+        if self._present_vao is None:
+            self._present_vao = self.ctx.vertex_array(program, [])
+        target.use()
+        texture.use(location=0)
+        set_uniforms(program, {"t_color": 0})
+        self._present_vao.render(moderngl.TRIANGLES, vertices=3)
+
+    def render_image(self) -> np.ndarray:
+        return self.read_pixels(self.render_frame())
+
+    def release(self) -> None:
+        for part in (self._drawables, self.hull, self.shadows, self._chain, self.gbuffer, self.timer,
+                     self.programs):
+            if part is not None:
+                part.release()
+        if self._present_vao is not None:
+            self._present_vao.release()

@@ -1,0 +1,240 @@
+"""The shadow pass: one depth map per light that casts (DESIGN.md §3, Shadows).
+
+A directional light gets an orthographic map fitted to the molecule's bounding
+sphere; a point light a perspective map aimed at it (none, with a warning, from
+inside the bounds). Maps hold the depth of the back faces seen from the light
+with a slope-scaled polygon offset: a lit surface is always in front of what the
+map holds (no acne) and a surface behind an atom is behind it from the contact on
+(no detached shadows). `soft` filters with PCF (common/shadows.glsl), `strength`
+sets how dark. Lights live in view space, so a movable light's shadow follows
+the camera and a fixed light's turns with the molecule.
+
+Maps are created only for casting lights (at most MAX_CASTERS), kept while the
+casters' sizes do not change, and bounded in memory by TEXEL_BUDGET.
+"""
+import math
+import warnings
+from dataclasses import dataclass
+from typing import Dict, List, Optional, Sequence, Tuple
+
+import moderngl
+import numpy as np
+
+from molstyle.providers.camera import Bounds, Camera, orthographic, perspective
+from molstyle.providers.lights import LightProvider, MAX_LIGHTS, PlacedLight, shadow_problem
+from molstyle.render.programs import ProgramCache
+from molstyle.render.scene import SceneDrawables
+from molstyle.style.model import LightSettings
+
+MAX_CASTERS = 4                      # samplers t_shadow0..3 in common/shadows.glsl
+MAX_MAP_SIZE = 4096
+TEXEL_BUDGET = 4 * 2048 * 2048       # all maps together: 64 MiB of 32-bit depth
+FIRST_UNIT = 8                       # texture units of the maps, clear of the post passes'
+SOFT_RADIUS = 0.005                  # PCF disc radius, a fraction of the map side
+SLOPE_OFFSET = (2.0, 4.0)            # glPolygonOffset(factor, units) of the shadow pass
+RECEIVER_BIAS = 1e-4                 # in map depth; the back-face map does the real work
+MARGIN = 1.02                        # the map reaches a little past the bounding sphere
+
+SPHERE_DEPTH_VERTEX = "geometry/sphere_depth.vert"
+CYLINDER_DEPTH_VERTEX = "geometry/cylinder_depth.vert"
+DEPTH_FRAGMENT = "depth_only.frag"
+SHADOW_PROGRAMS = ((SPHERE_DEPTH_VERTEX, DEPTH_FRAGMENT, {}),
+                   (CYLINDER_DEPTH_VERTEX, DEPTH_FRAGMENT, {}))
+SPHERE_DEPTH_LAYOUT = ("3f 1f 12x/i", "a_center", "a_radius")          # colour skipped
+CYLINDER_DEPTH_LAYOUT = ("3f 3f 1f 12x/i", "a_start", "a_end", "a_radius")
+# Scene uniforms this module sets (beside the t_shadow<n> samplers).
+SHADOW_UNIFORMS = frozenset({"u_shadow_index", "u_shadow_matrix", "u_shadow_params"})
+
+# clip space [-1, 1] -> shadow-map texture coordinates and depth [0, 1]
+CLIP_TO_MAP = np.array([[0.5, 0, 0, 0.5], [0, 0.5, 0, 0.5], [0, 0, 0.5, 0.5], [0, 0, 0, 1.0]])
+
+
+class ShadowWarning(UserWarning):
+    """A light asked for a shadow it cannot have."""
+
+
+# -- pure geometry ------------------------------------------------------------------------
+
+def look_at(eye: np.ndarray, target: np.ndarray) -> np.ndarray:
+    """4x4 view matrix from `eye` toward `target` (looking down -z)."""
+    forward = target - eye
+    forward = forward / np.linalg.norm(forward)
+    up = np.array([0.0, 1.0, 0.0]) if abs(forward[1]) < 0.99 else np.array([1.0, 0.0, 0.0])
+    right = np.cross(forward, up)
+    right /= np.linalg.norm(right)
+    up = np.cross(right, forward)
+    m = np.eye(4)
+    m[0, :3], m[1, :3], m[2, :3] = right, up, -forward
+    m[:3, 3] = -m[:3, :3] @ eye
+    return m
+
+
+def light_matrices(light: PlacedLight, center: np.ndarray, radius: float
+                   ) -> Tuple[np.ndarray, np.ndarray]:
+    """(view, projection) of the light's map; view maps camera view space to the light's."""
+    reach = radius * MARGIN
+    vector = np.asarray(light.vector[:3], float)
+    if light.vector[3] == 0.0:  # directional: from 2 radii out along the light
+        view = look_at(center + vector * 2.0 * radius, center)
+        return view, orthographic(reach, reach, 2.0 * radius - reach, 2.0 * radius + reach)
+    distance = float(np.linalg.norm(vector - center))
+    half_angle = math.asin(min(reach / distance, 0.999))
+    near = max(distance - reach, distance * 0.01)
+    return look_at(vector, center), perspective(half_angle, 1.0, near, distance + reach)
+
+
+def map_sizes(requested: Sequence[int], max_texture_size: int = MAX_MAP_SIZE) -> List[int]:
+    """Texels per side for each caster: as asked, within the per-map and total budgets."""
+    if not requested:
+        return []
+    fair = int(math.isqrt(TEXEL_BUDGET // len(requested)))
+    cap = min(MAX_MAP_SIZE, max_texture_size, fair)
+    return [max(16, min(int(size), cap)) for size in requested]
+
+
+@dataclass(frozen=True)
+class Caster:
+    light: int                  # index among the placed lights (the shaders' i)
+    settings: LightSettings
+    matrices: Tuple[np.ndarray, np.ndarray]
+
+
+def casters(placed: Sequence[PlacedLight], center: np.ndarray, radius: float
+            ) -> Tuple[List[Caster], List[str]]:
+    """The lights that cast a shadow this frame, and why others asking for one do not."""
+    found, problems = [], []
+    for i, light in enumerate(placed):
+        if light.settings.shadow not in ("hard", "soft"):
+            continue
+        problem = shadow_problem(light, center, radius)
+        if problem is None and len(found) >= MAX_CASTERS:
+            problem = f"light {i}: at most {MAX_CASTERS} lights cast shadows; it casts none"
+        if problem:
+            problems.append(problem)
+        else:
+            found.append(Caster(i, light.settings, light_matrices(light, center, radius)))
+    return found, problems
+
+
+# -- GL -----------------------------------------------------------------------------------
+
+class ShadowMap:
+    def __init__(self, ctx: moderngl.Context, size: int):
+        self.size = size
+        self.texture = ctx.depth_texture((size, size))
+        self.texture.repeat_x = self.texture.repeat_y = False
+        self.texture.compare_func = "<="
+        self.fbo = ctx.framebuffer(depth_attachment=self.texture)
+
+    def set_soft(self, soft: bool) -> None:
+        # LINEAR on a comparison sampler is a 2x2 PCF per tap; a hard shadow stays crisp
+        mode = moderngl.LINEAR if soft else moderngl.NEAREST
+        self.texture.filter = (mode, mode)
+
+    def release(self) -> None:
+        self.fbo.release()
+        self.texture.release()
+
+
+class ShadowPass:
+    """Owns the shadow maps and the depth-only vertex arrays over the scene's instances."""
+
+    def __init__(self, ctx: moderngl.Context, programs: ProgramCache):
+        self.ctx = ctx
+        self.programs = programs
+        self.maps: List[ShadowMap] = []
+        self.warnings: List[str] = []
+        self._casters: List[Caster] = []
+        self._vaos: List[Tuple[moderngl.VertexArray, int, moderngl.Program]] = []
+        self._vao_source: Optional[SceneDrawables] = None
+
+    def render(self, drawables: SceneDrawables, camera: Camera, lights: Sequence[LightSettings],
+               bounds: Bounds) -> None:
+        """Draws every casting light's map for this frame's camera."""
+        placed = LightProvider().in_view(lights, camera.rotation, camera.center_view)
+        center = (camera.view @ np.append(np.asarray(bounds.center, float), 1.0))[:3]
+        self._casters, problems = casters(placed, center, bounds.radius)
+        self._warn(problems)
+        self._fit_maps([c.settings for c in self._casters])
+        if not self._casters:
+            return
+        self._build_vaos(drawables)
+        self.ctx.enable(moderngl.DEPTH_TEST | moderngl.CULL_FACE)
+        self.ctx.disable(moderngl.BLEND)
+        self.ctx.cull_face = "front"           # back faces only: see the module docstring
+        self.ctx.polygon_offset = SLOPE_OFFSET
+        for caster, shadow_map in zip(self._casters, self.maps):
+            shadow_map.fbo.use()
+            shadow_map.fbo.clear(depth=1.0)
+            view, projection = caster.matrices
+            object_to_light = (view @ camera.view).T.astype("f4").tobytes()
+            for vao, count, program in self._vaos:
+                program["u_view"].write(object_to_light)
+                program["u_projection"].write(projection.T.astype("f4").tobytes())
+                vao.render(moderngl.TRIANGLES, instances=count)
+        self.ctx.polygon_offset = (0.0, 0.0)
+        self.ctx.cull_face = "back"
+
+    def add_uniforms(self, values: Dict[str, object], blocks: Dict[str, bytes]) -> None:
+        """The scene pass's shadow uniforms (and the maps bound to their units)."""
+        index = np.zeros(MAX_LIGHTS, "i4")
+        matrices = np.zeros((MAX_CASTERS, 4, 4), "f4")
+        params = np.zeros((MAX_CASTERS, 4), "f4")
+        for slot, (caster, shadow_map) in enumerate(zip(self._casters, self.maps)):
+            index[caster.light] = slot + 1
+            view, projection = caster.matrices
+            matrices[slot] = (CLIP_TO_MAP @ projection @ view).T
+            soft = SOFT_RADIUS if caster.settings.shadow == "soft" else 0.0
+            params[slot] = (np.clip(caster.settings.strength, 0.0, 1.0), soft, RECEIVER_BIAS, 0.0)
+            shadow_map.texture.use(location=FIRST_UNIT + slot)
+        for slot in range(MAX_CASTERS):
+            values[f"t_shadow{slot}"] = FIRST_UNIT + slot
+        blocks.update({"u_shadow_index": index.tobytes(), "u_shadow_matrix": matrices.tobytes(),
+                       "u_shadow_params": params.tobytes()})
+
+    def _fit_maps(self, settings: Sequence[LightSettings]) -> None:
+        max_size = int(self.ctx.info.get("GL_MAX_TEXTURE_SIZE", MAX_MAP_SIZE))
+        sizes = map_sizes([s.shadow_map_size for s in settings], max_size)
+        if sizes != [m.size for m in self.maps]:
+            self._release_maps()
+            self.maps = [ShadowMap(self.ctx, size) for size in sizes]
+        for shadow_map, light in zip(self.maps, settings):
+            shadow_map.set_soft(light.shadow == "soft")
+
+    def _build_vaos(self, drawables: SceneDrawables) -> None:
+        """Depth-only vertex arrays over the scene's own instance buffers (no copies)."""
+        if drawables is self._vao_source:
+            return
+        self._release_vaos()
+        for group in drawables.groups:
+            if group.connector:
+                vertex, mesh, layout = CYLINDER_DEPTH_VERTEX, drawables.cylinder, CYLINDER_DEPTH_LAYOUT
+            else:
+                vertex, mesh, layout = SPHERE_DEPTH_VERTEX, drawables.sphere, SPHERE_DEPTH_LAYOUT
+            program = self.programs.get(vertex, DEPTH_FRAGMENT)
+            vao = self.ctx.vertex_array(program, [(mesh.vertices, "3f", "a_position"),
+                                                  (group.instances, *layout)],
+                                        index_buffer=mesh.indices, index_element_size=4)
+            self._vaos.append((vao, group.count, program))
+        self._vao_source = drawables
+
+    def _warn(self, problems: Sequence[str]) -> None:
+        for problem in problems:
+            if problem not in self.warnings:
+                self.warnings.append(problem)
+                warnings.warn(problem, ShadowWarning, stacklevel=3)
+
+    def _release_vaos(self) -> None:
+        for vao, _, _ in self._vaos:
+            vao.release()
+        self._vaos.clear()
+        self._vao_source = None
+
+    def _release_maps(self) -> None:
+        for shadow_map in self.maps:
+            shadow_map.release()
+        self.maps = []
+
+    def release(self) -> None:
+        self._release_vaos()
+        self._release_maps()

@@ -1,0 +1,28 @@
+"""Every (vertex, fragment, defines) program the renderer can build.
+
+The shader validation test runs glslangValidator over each of them, so a new
+shader or post effect is checked as GLSL ES 3.00 without being listed anywhere.
+"""
+from typing import Dict, Iterator, Tuple
+
+from molstyle.render.postchain import FULLSCREEN
+from molstyle.render.scene import CYLINDER_VERTEX, SCENE_FRAGMENT, SPHERE_VERTEX
+from molstyle.render.shadows import SHADOW_PROGRAMS
+from molstyle.shading.registry import OBJECT, registry
+
+Variant = Tuple[str, str, Dict[str, object]]
+
+
+def program_variants() -> Iterator[Variant]:
+    for shader in registry().values():
+        if shader.kind == OBJECT:
+            glsl = f'"{shader.glsl}"'
+            yield SPHERE_VERTEX, SCENE_FRAGMENT, {"SHADING": glsl}
+            yield CYLINDER_VERTEX, SCENE_FRAGMENT, {"SHADING": glsl, "CONNECTOR": True}
+        else:
+            for fragment in shader.glsl:
+                yield FULLSCREEN, fragment, {}
+        for extra in getattr(shader, "extra_programs", ()):
+            yield extra
+    yield from SHADOW_PROGRAMS  # the shadow pass belongs to the renderer, not to a shader
+    yield FULLSCREEN, "post/copy.frag", {}

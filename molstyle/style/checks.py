@@ -1,0 +1,81 @@
+"""What the schema cannot say: order within a list, unique names, references.
+
+`file_problems` runs on each file after its schema check, with that file's
+paths. `mapping_problems` runs on the merged stylesheet (after "extends"),
+because a mapping may name an instance that a parent file defines.
+"""
+import json
+from typing import Callable, Dict, List
+
+from molstyle.shading.registry import OBJECT, POST, registry
+from molstyle.style.document import Document
+from molstyle.style.problems import Problem, did_you_mean
+from molstyle.style.sections import slots
+
+DEFAULT_INSTANCE = "default"   # an instance of DEFAULT_SHADER unless the stylesheet defines it
+DEFAULT_SHADER = "default"
+
+
+def file_problems(document: Document) -> List[Problem]:
+    problems = []
+    for slot in slots(document.data):
+        check = getattr(slot.prop, "check", None)
+        message = check(slot.container[slot.key]) if check else None
+        if message:
+            problems.append(document.problem(slot.path, message))
+    first: Dict[str, int] = {}
+    for i, instance in enumerate(document.data.get("shaders", [])):
+        name = instance["name"]
+        if name in first:
+            problems.append(document.problem(("shaders", i, "name"),
+                            f"{json.dumps(name)} is already the name of shaders[{first[name]}], "
+                            "instance names must be unique"))
+        first.setdefault(name, i)
+    return problems
+
+
+def _shaders_of(kind: str) -> str:
+    names = [name for name, cls in registry().items() if cls.kind == kind]
+    return ", ".join(names[:-1]) + " or " + names[-1]
+
+
+_WANTS = {OBJECT: "an object shader instance ({})", POST: "a post effect instance ({})"}
+_IS = {OBJECT: "an object shader instance", POST: "a post effect instance"}
+
+
+def mapping_problems(data: dict, problem: Callable[[tuple, str], Problem]) -> List[Problem]:
+    """Every mapping entry that names no instance, or one of the wrong kind."""
+    instances = {inst["name"]: inst["shader"] for inst in data.get("shaders", [])}
+    mapping = data.get("mapping", {})
+    wanted = [(("mapping", key), mapping.get(key, DEFAULT_INSTANCE), OBJECT) for key in ("atom", "connector")]
+    wanted += [(("mapping", "post_effects", i), name, POST)
+               for i, name in enumerate(mapping.get("post_effects", []))]
+    problems = []
+    for path, name, kind in wanted:
+        message = _reference_message(path, name, kind, instances)
+        if message:
+            problems.append(problem(path, message))
+    return problems
+
+
+def _reference_message(path, name, kind, instances: Dict[str, str]):
+    slot = path[1]
+    if name not in instances:
+        if name == DEFAULT_INSTANCE and kind == OBJECT:
+            return None
+        defined = ", ".join(json.dumps(n) for n in instances) or "none"
+        return (f"{slot} names shader instance {json.dumps(name)}, which the stylesheet does not define"
+                f"{did_you_mean(name, instances)} (its instances: {defined})")
+    shader = instances[name]
+    found = registry()[shader].kind
+    if found == kind:
+        return None
+    return (f"{slot} needs {_WANTS[kind].format(_shaders_of(kind))}, but {json.dumps(name)} is "
+            f"{_IS[found]} (shader {shader})")
+
+
+def unused_instances(data: dict) -> List[str]:
+    mapping = data.get("mapping", {})
+    used = {mapping.get("atom", DEFAULT_INSTANCE), mapping.get("connector", DEFAULT_INSTANCE),
+            *mapping.get("post_effects", [])}
+    return [inst["name"] for inst in data.get("shaders", []) if inst["name"] not in used]

@@ -1,0 +1,116 @@
+"""Stylesheet (built-in name, file or text) -> Style, or every problem at once.
+
+The steps, per file: parse strict JSON (document.py), repair near-misses with
+a warning (coerce.py), check against the schema (schema.py, messages.py) and
+what the schema cannot say (checks.py). Then follow `extends` to the parent
+and do the same, merge parent and child (merge.py), check the merged mapping,
+and build the typed Style (build.py). Problems found at one step are reported
+together in one StylesheetError.
+"""
+import json
+from pathlib import Path
+from typing import List, Tuple, Union
+
+from molstyle.style.build import build_style
+from molstyle.style.checks import file_problems, mapping_problems, unused_instances
+from molstyle.style.coerce import repair
+from molstyle.style.document import Document
+from molstyle.style.merge import merge_stylesheets
+from molstyle.style.messages import schema_problems
+from molstyle.style.model import Style
+from molstyle.style.problems import Problem, StylesheetError
+from molstyle.style.sources import Source, resolve, resolve_extends
+
+MAX_EXTENDS = 16
+
+Layer = Tuple[Source, Document]
+
+
+def load_style(name_or_path: Union[str, Path]) -> Style:
+    """A built-in style ("education") or a stylesheet file, as a Style."""
+    source = resolve(name_or_path)
+    return _load(source, Document.read(source.path, source.display))
+
+
+def load_style_text(text: str, source: str = "<stylesheet>") -> Style:
+    """A stylesheet given as text; `source` names it in messages and anchors `extends`."""
+    path = Path(source)
+    return _load(Source(path, path.stem or "stylesheet", source), Document(text, source))
+
+
+def style_files(name_or_path: Union[str, Path]) -> List[Path]:
+    """The stylesheet file and every file it extends, for a watcher to watch.
+
+    Best effort: a broken file still yields itself (and the files up to it),
+    so that fixing the edit is noticed.
+    """
+    source = resolve(name_or_path)
+    files = [source.path]
+    try:
+        document = Document.read(source.path, source.display)
+        while isinstance(document.data, dict) and isinstance(document.data.get("extends"), str):
+            source = resolve_extends(document.data["extends"], source, lambda m: None)
+            if source.path in files or len(files) > MAX_EXTENDS:
+                break
+            files.append(source.path)
+            document = Document.read(source.path, source.display)
+    except (StylesheetError, TypeError):
+        pass
+    return files
+
+
+def _check_file(document: Document) -> Tuple[List[str], list]:
+    warnings = repair(document)
+    problems = schema_problems(document)
+    return warnings, problems or file_problems(document)
+
+
+def _layers(source: Source, document: Document, warnings: List[str]) -> List[Layer]:
+    """The file and its chain of parents, child first, each checked on its own."""
+    layers: List[Layer] = []
+    while True:
+        found, problems = _check_file(document)
+        warnings.extend(found)
+        if problems:
+            raise StylesheetError(problems, warnings)
+        layers.append((source, document))
+        value = document.data.get("extends")
+        if value is None:
+            return layers
+        here = document
+
+        def problem(message, here=here):
+            return here.problem(("extends",), message)
+
+        parent = resolve_extends(value, source, problem)
+        chain = [s.path.resolve() for s, _ in layers]
+        if parent.path.resolve() in chain:
+            names = " -> ".join([s.display for s, _ in layers] + [parent.display])
+            raise StylesheetError([problem(f"these stylesheets extend each other in a cycle: {names}")], warnings)
+        if len(layers) >= MAX_EXTENDS:
+            raise StylesheetError([problem(f"more than {MAX_EXTENDS} stylesheets extend one another")], warnings)
+        source, document = parent, Document.read(parent.path, parent.display)
+
+
+def _load(source: Source, document: Document) -> Style:
+    warnings: List[str] = []
+    layers = _layers(source, document, warnings)
+    data = layers[-1][1].data
+    for _, child in reversed(layers[:-1]):
+        data = merge_stylesheets(data, child.data)
+
+    def problem(path, message):
+        # Reported where the value was written: the nearest file that has it.
+        owner = next((doc for _, doc in layers if doc.has(path)), document)
+        return owner.problem(path, message)
+
+    problems = schema_problems(Document("", document.file, data)) or mapping_problems(data, problem)
+    if problems:
+        raise StylesheetError(problems, warnings)
+    top_names = {inst.get("name") for inst in document.data.get("shaders", [])}
+    for name in unused_instances(data):
+        if name in top_names:
+            warnings.append(str(Problem(document.file, f"shader instance {json.dumps(name)} is not used by the "
+                                "mapping (name it in mapping.atom, mapping.connector or mapping.post_effects)",
+                                warning=True)))
+    return build_style(data, name=source.name, source=source.display, warnings=warnings)

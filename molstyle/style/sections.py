@@ -1,0 +1,213 @@
+"""The fixed stylesheet sections, declared once like shader properties.
+
+Each section lists its keys as Property objects (type, range, one-line help);
+the defaults come from the Style dataclasses in model.py, so the two cannot
+drift apart. The schema, the near-miss repair, the error messages and the typed
+Style are all derived from these declarations and the shader registry.
+"""
+from dataclasses import MISSING, fields
+from typing import Dict, Iterator, NamedTuple
+
+from molstyle.shading.properties import Bool, Color, Float, FloatList, Int, Property
+from molstyle.shading.registry import registry
+from molstyle.style.model import (CameraSettings, LightSettings, Representation,
+                                  ShaderMapping)
+
+NAME_LENGTH = 64
+MAX_SHADERS = 64
+MAX_LIGHTS = 8
+MAX_POST_EFFECTS = 16
+MAX_ELEMENTS = 128
+ELEMENT_SYMBOL = "^[A-Z][a-z]{0,2}$"
+
+
+def _defaults(model) -> Dict[str, object]:
+    return {f.name: f.default if f.default is not MISSING else f.default_factory()
+            for f in fields(model)}
+
+
+class Choice(Property):
+    """One of a fixed set of words."""
+
+    kind = "choice"
+
+    def __init__(self, default: str, choices, *, help: str):
+        super().__init__(default, help=help, uniform=False)
+        self.choices = tuple(choices)
+
+    def range_text(self) -> str:
+        return " | ".join(self.choices)
+
+    def json_schema(self) -> dict:
+        return {"type": "string", "enum": list(self.choices), "default": self.default,
+                "description": self.help}
+
+
+class Text(Property):
+    """The name of a shader instance."""
+
+    kind = "text"
+
+    def __init__(self, default: str, *, help: str):
+        super().__init__(default, help=help, uniform=False)
+
+    def json_schema(self) -> dict:
+        return {"type": "string", "minLength": 1, "maxLength": NAME_LENGTH,
+                "default": self.default, "description": self.help}
+
+
+class Names(Property):
+    """An ordered list of shader instance names."""
+
+    kind = "text list"
+
+    def __init__(self, default, *, help: str, max_items: int):
+        super().__init__(tuple(default), help=help, uniform=False)
+        self.max_items = max_items
+
+    def range_text(self) -> str:
+        return f"at most {self.max_items}"
+
+    def json_schema(self) -> dict:
+        return {"type": "array", "maxItems": self.max_items, "default": list(self.default),
+                "items": {"type": "string", "minLength": 1, "maxLength": NAME_LENGTH},
+                "description": self.help}
+
+
+class ElementMap(Property):
+    """Element symbol -> value; `entry` is the declared property of each value."""
+
+    def __init__(self, entry: Property, *, help: str):
+        super().__init__({}, help=help, uniform=False)
+        self.entry = entry
+
+    def range_text(self) -> str:
+        return self.entry.range_text()
+
+    def json_schema(self) -> dict:
+        value = self.entry.json_schema()
+        value.pop("default", None)
+        return {"type": "object", "propertyNames": {"pattern": ELEMENT_SYMBOL},
+                "maxProperties": MAX_ELEMENTS, "additionalProperties": value,
+                "default": {}, "description": self.help}
+
+
+class ColorMap(ElementMap):
+    kind = "color map"
+
+    def __init__(self, *, help: str):
+        super().__init__(Color((0, 0, 0), help="element colour [r, g, b], 0-255"), help=help)
+
+
+class NumberMap(ElementMap):
+    kind = "number map"
+
+    def __init__(self, *, help: str, min: float, max: float):
+        super().__init__(Float(1.0, min=min, max=max, help="element radius in angstrom"), help=help)
+
+
+class Section:
+    """A fixed object section of the stylesheet; subclasses declare its keys."""
+
+    key = ""        # the stylesheet key
+    model = None    # the Style dataclass it becomes
+    summary = ""
+
+    @classmethod
+    def properties(cls) -> Dict[str, Property]:
+        return {name: value for name, value in vars(cls).items() if isinstance(value, Property)}
+
+
+_CAMERA = _defaults(CameraSettings)
+_MAPPING = _defaults(ShaderMapping)
+_LIGHT = _defaults(LightSettings)
+_REPR = _defaults(Representation)
+
+
+class CameraSection(Section):
+    key, model = "camera", CameraSettings
+    summary = "how the molecule is viewed"
+    orthographic = Bool(_CAMERA["orthographic"], help="true: parallel projection (equal atoms look equal at any depth)")
+    bgcolor = Color(_CAMERA["bgcolor"], help="background colour [r, g, b], 0-255")
+    fov = Float(_CAMERA["fov"], min=5.0, max=120.0, help="vertical field of view in degrees (perspective only)")
+    margin = Float(_CAMERA["margin"], min=1.0, max=4.0, help="framing margin: the molecule fills 1/margin of the smaller image side")
+
+
+class MappingSection(Section):
+    key, model = "mapping", ShaderMapping
+    summary = "which shader instance draws what"
+    atom = Text(_MAPPING["atom"], help="shader instance (an object shader) that draws the atoms")
+    connector = Text(_MAPPING["connector"], help="shader instance (an object shader) that draws the bonds")
+    post_effects = Names(_MAPPING["post_effects"], max_items=MAX_POST_EFFECTS,
+                         help="post effect instances, applied first to last")
+
+
+class LightSection(Section):
+    key, model = "lights", LightSettings
+    max_items = MAX_LIGHTS
+    summary = "one light; a stylesheet with lights replaces the default lights"
+    type = Choice(_LIGHT["type"], ("point", "directional"), help="point: shines from position; directional: from position toward the centre")
+    position = FloatList(_LIGHT["position"], length=3, min=-1000.0, max=1000.0,
+                         help="[x, y, z] in angstrom: x right, y up, z toward the viewer")
+    color = Color(_LIGHT["color"], help="light colour [r, g, b], 0-255")
+    intensity = Float(_LIGHT["intensity"], min=0.0, help="brightness multiplier")
+    shadow = Choice(_LIGHT["shadow"], ("none", "hard", "soft"), help="whether the light casts shadows, and their edge")
+    strength = Float(_LIGHT["strength"], min=0.0, max=1.0, help="shadow darkness: 0 invisible, 1 black")
+    movable = Bool(_LIGHT["movable"], help="true: moves with the camera; false: fixed to the molecule")
+    shadow_map_size = Int(_LIGHT["shadow_map_size"], min=256, max=8192, help="shadow map texels per side")
+
+
+class RepresentationSection(Section):
+    key, model = "representation", Representation
+    summary = "how atoms and bonds become spheres and cylinders"
+    atom_radius = Choice(_REPR["atom_radius"], ("covalent", "vdw"), help="which radius table sizes the atoms")
+    atom_scale = Float(_REPR["atom_scale"], min=0.01, max=4.0, help="sphere radius = table radius * atom_scale (1 with vdw: space-filling)")
+    bond_radius = Float(_REPR["bond_radius"], min=0.0, max=2.0, help="cylinder radius in angstrom (0 hides the bonds)")
+    bond_coloring = Choice(_REPR["bond_coloring"], ("split", "uniform"), help="split: each half after its atom; uniform: bond_color")
+    bond_color = Color(_REPR["bond_color"], help="bond colour [r, g, b] when bond_coloring is uniform")
+    element_colors = ColorMap(help='colours by element symbol, e.g. {"C": [80, 80, 80]}, over the CPK palette')
+    element_radii = NumberMap(min=0.05, max=5.0, help='radii in angstrom by element symbol, before atom_scale')
+
+
+OBJECT_SECTIONS = (CameraSection, MappingSection, RepresentationSection)   # a single object each
+LIST_SECTIONS = (LightSection,)                               # a list of objects each
+
+
+class Slot(NamedTuple):
+    """A declared value present in a document: where it is and what it must be."""
+
+    path: tuple
+    prop: Property
+    container: object   # the dict holding it, so a repair can replace it
+    key: str
+
+
+def slots(data) -> Iterator[Slot]:
+    """Every declared value present in a parsed stylesheet, wherever the structure allows."""
+    if not isinstance(data, dict):
+        return
+    for section in OBJECT_SECTIONS:
+        yield from _object_slots((section.key,), section.properties(), data.get(section.key))
+    for section in LIST_SECTIONS:
+        items = data.get(section.key)
+        for i, item in enumerate(items if isinstance(items, list) else ()):
+            yield from _object_slots((section.key, i), section.properties(), item)
+    shaders = data.get("shaders")
+    for i, instance in enumerate(shaders if isinstance(shaders, list) else ()):
+        shader = instance.get("shader") if isinstance(instance, dict) else None
+        if isinstance(shader, str) and shader in registry():
+            yield from _object_slots(("shaders", i, "properties"),
+                                     registry()[shader].properties(), instance.get("properties"))
+
+
+def _object_slots(path, props, obj) -> Iterator[Slot]:
+    if not isinstance(obj, dict):
+        return
+    for key, value in obj.items():
+        prop = props.get(key)
+        if prop is None:
+            continue
+        yield Slot(path + (key,), prop, obj, key)
+        if isinstance(prop, ElementMap) and isinstance(value, dict):
+            for symbol in value:
+                yield Slot(path + (key, symbol), prop.entry, value, symbol)

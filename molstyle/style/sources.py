@@ -1,0 +1,73 @@
+"""Where a stylesheet comes from: a built-in style name or a file path.
+
+`molview --style education` and `--style education.json` find the built-in
+style unless a file of that name exists. An `extends` value resolves the same
+way relative to the extending file, but may only ever reach a .json file: a
+stylesheet is data and must not be able to make the program read anything else.
+"""
+import json
+from dataclasses import dataclass
+from pathlib import Path
+from typing import List, Optional
+
+from molstyle.resources import stylesheets_dir
+from molstyle.style.problems import Problem, StylesheetError, did_you_mean
+
+
+@dataclass(frozen=True)
+class Source:
+    path: Path
+    name: str       # the style's name: the built-in name or the file's stem
+    display: str    # how messages name the file
+
+
+def builtin_names() -> List[str]:
+    return sorted(p.stem for p in stylesheets_dir().glob("*.json"))
+
+
+def _builtin(text: str) -> Optional[Source]:
+    """The built-in style a bare name ("education" or "education.json") means, if any."""
+    if "/" in text or "\\" in text:
+        return None
+    stem = text[:-5] if text.lower().endswith(".json") else text
+    if stem in builtin_names():
+        path = stylesheets_dir() / f"{stem}.json"
+        return Source(path, stem, str(path))
+    return None
+
+
+def _file(path: Path, display: str) -> Source:
+    return Source(path, path.stem, display)
+
+
+def resolve(name_or_path) -> Source:
+    """The stylesheet a command-line or API argument names."""
+    text = str(name_or_path)
+    path = Path(text)
+    if path.is_file():
+        return _file(path, text)
+    found = _builtin(text)
+    if found:
+        return found
+    reason = "is a folder, not a stylesheet" if path.is_dir() else \
+        "no such file, and no built-in style of that name" + did_you_mean(path.stem, builtin_names())
+    raise StylesheetError([Problem(text, f"{reason} (built-in styles: {', '.join(builtin_names())})")])
+
+
+def resolve_extends(value: str, parent: Source, problem) -> Source:
+    """The stylesheet an `extends` value in `parent` names; `problem(message)` reports."""
+    is_json = value.lower().endswith(".json")
+    if is_json:
+        path = parent.path.parent / value
+        if path.is_file():
+            return _file(path, str(Path(parent.display).parent / value))
+    found = _builtin(value)
+    if found:
+        return found
+    only = f"extends names a built-in style ({', '.join(builtin_names())}) or a .json stylesheet"
+    if not is_json:
+        hint = did_you_mean(value, builtin_names())
+        raise StylesheetError([problem(f"{json.dumps(value)} is neither a built-in style{hint} nor a .json file, "
+                                       f"and {only}")])
+    raise StylesheetError([problem(f"no file {json.dumps(value)} next to this stylesheet "
+                                   f"(looked for {path}), and {only}")])

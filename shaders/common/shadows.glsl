@@ -1,0 +1,49 @@
+// How much of light i reaches a view-space position (1 = unshadowed), from the
+// shadow maps of molstyle/render/shadows.py. The maps hold the depth of the back
+// faces as seen from the light (plus a slope-scaled offset), so a lit surface
+// never shadows itself (no acne) while anything behind an atom is in its shadow
+// from the contact on (no detached shadows).
+#define MAX_SHADOWS 4
+#define PCF_TAPS 12
+
+uniform int u_shadow_index[MAX_LIGHTS];      // light i -> its shadow map + 1; 0: none
+uniform mat4 u_shadow_matrix[MAX_SHADOWS];   // view space -> (shadow-map uv, depth, w)
+uniform vec4 u_shadow_params[MAX_SHADOWS];   // strength, PCF radius in uv (0: hard), bias
+uniform highp sampler2DShadow t_shadow0;
+uniform highp sampler2DShadow t_shadow1;
+uniform highp sampler2DShadow t_shadow2;
+uniform highp sampler2DShadow t_shadow3;
+
+// A Poisson disc in the unit circle: the soft shadow's PCF taps.
+const vec2 PCF_DISC[PCF_TAPS] = vec2[PCF_TAPS](
+    vec2(-0.326, -0.406), vec2(-0.840, -0.074), vec2(-0.696, 0.457), vec2(-0.203, 0.621),
+    vec2(0.962, -0.195), vec2(0.473, -0.480), vec2(0.519, 0.767), vec2(0.185, -0.893),
+    vec2(0.507, 0.064), vec2(0.896, 0.412), vec2(-0.322, -0.933), vec2(-0.792, -0.598));
+
+// Samplers cannot be indexed by a variable in GLSL ES 3.00: one branch per map.
+float shadow_test(int map, vec3 coord) {
+    if (map == 0) return textureLod(t_shadow0, coord, 0.0);
+    if (map == 1) return textureLod(t_shadow1, coord, 0.0);
+    if (map == 2) return textureLod(t_shadow2, coord, 0.0);
+    return textureLod(t_shadow3, coord, 0.0);
+}
+
+float light_visibility(int i, vec3 pos_view) {
+    int map = u_shadow_index[i] - 1;
+    if (map < 0) return 1.0;
+    vec4 p = u_shadow_matrix[map] * vec4(pos_view, 1.0);
+    vec3 coord = p.xyz / p.w;
+    if (any(lessThan(coord, vec3(0.0))) || any(greaterThan(coord, vec3(1.0)))) return 1.0;
+    vec4 params = u_shadow_params[map];
+    coord.z -= params.z;
+    float lit = 0.0;
+    if (params.y > 0.0) {
+        for (int k = 0; k < PCF_TAPS; ++k) {
+            lit += shadow_test(map, vec3(coord.xy + PCF_DISC[k] * params.y, coord.z));
+        }
+        lit /= float(PCF_TAPS);
+    } else {
+        lit = shadow_test(map, coord);
+    }
+    return 1.0 - params.x * (1.0 - lit);
+}

@@ -1,0 +1,27 @@
+"""Shared test fixtures: repository paths, the headless GL context, golden images."""
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parent.parent
+SHARED_MOLECULES = REPO.parent / "shared" / "molecules"
+BUNDLED_MOLECULES = REPO / "molecules"
+
+
+def pytest_addoption(parser):
+    parser.addoption("--regen-golden", action="store_true", default=False,
+                     help="rewrite the golden images from this run (review them by eye before committing)")
+
+
+@pytest.fixture(scope="session")
+def regen_golden(request):
+    return request.config.getoption("--regen-golden")
+
+
+@pytest.fixture(scope="session")
+def gl_ctx():
+    """One headless EGL context for the whole run. No EGL is a failure, not a skip."""
+    from molstyle.render.context import headless_context
+    ctx = headless_context()
+    yield ctx
+    ctx.release()

@@ -1,0 +1,42 @@
+"""Small synthetic molecules and styles for tests that isolate one effect."""
+import numpy as np
+
+from molstyle.molecule import elements
+from molstyle.molecule.model import Molecule
+from molstyle.style.model import (CameraSettings, LightSettings, ShaderInstance, ShaderMapping,
+                                  Style)
+
+
+def molecule(symbols, positions, bonds=()):
+    """A one-frame Molecule from element symbols, positions (ångström) and index pairs."""
+    symbols = np.array(symbols)
+    numbers = np.array([elements.atomic_number(s) for s in symbols], np.int16)
+    frames = np.asarray(positions, np.float32).reshape(1, len(symbols), 3)
+    pairs = np.asarray(bonds, np.int32).reshape(-1, 2)
+    return Molecule(symbols, numbers, frames, pairs, np.ones(len(pairs), np.int8), name="test")
+
+
+def style(shader="default", properties=None, post=(), lights=(), orthographic=False,
+          bgcolor=(255, 255, 255), **representation):
+    """A Style with one object shader for atoms and bonds and the given post effects.
+
+    `post` is a sequence of (shader name, properties) pairs.
+    """
+    from molstyle.style.model import Representation
+    shaders = {"obj": ShaderInstance("obj", shader, dict(properties or {}))}
+    names = []
+    for i, (name, props) in enumerate(post):
+        shaders[f"post{i}"] = ShaderInstance(f"post{i}", name, dict(props or {}))
+        names.append(f"post{i}")
+    return Style(camera=CameraSettings(orthographic=orthographic, bgcolor=tuple(bgcolor)),
+                 shaders=shaders, mapping=ShaderMapping("obj", "obj", tuple(names)),
+                 lights=tuple(lights), representation=Representation(**representation))
+
+
+def light(position, movable=True, **settings):
+    return LightSettings(type="directional", position=tuple(position), movable=movable, **settings)
+
+
+def foreground(image, bgcolor=(255, 255, 255)):
+    """Boolean mask of the pixels that are not background."""
+    return np.any(image != np.array(bgcolor, np.uint8), axis=2)
