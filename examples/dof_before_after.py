@@ -55,7 +55,6 @@ def main() -> None:
     molecule = read_molecule(sys.argv[1] if len(sys.argv) > 1 else default_molecule())
     ctx = headless_context()
     before, after = render(ctx, molecule, False), render(ctx, molecule, True)
-    ctx.release()
     picture = Image.fromarray(np.concatenate([before, after], axis=1))
     draw = ImageDraw.Draw(picture)
     draw.text((10, 10), "before: plain layered DoF", fill=(255, 255, 255))

@@ -94,7 +94,6 @@ def main(argv=None) -> None:
     methods.save(args.out / "outlines.png", optimize=True)
     steps = band_steps(ctx, read_molecule(find_molecule(args.steps_molecule)), (-90.0, 0.0, 0.0), 1.2)
     steps.save(args.out / "outlines_steps.png", optimize=True)
-    ctx.release()
     print(f"wrote {args.out / 'outlines.png'} and {args.out / 'outlines_steps.png'}")
 
 

@@ -20,8 +20,6 @@ def regen_golden(request):
 
 @pytest.fixture(scope="session")
 def gl_ctx():
-    """One headless EGL context for the whole run. No EGL is a failure, not a skip."""
+    """The process's headless EGL context. No EGL is a failure, not a skip."""
     from molstyle.render.context import headless_context
-    ctx = headless_context()
-    yield ctx
-    ctx.release()
+    return headless_context()

@@ -42,6 +42,8 @@ def add_arguments(parser) -> None:
     parser.add_argument("--csv", type=Path, default=None, help="CSV file (default: beside --json)")
     parser.add_argument("--plot", type=Path, default=None, help="box-plot PNG (default: beside --json)")
     parser.add_argument("--no-profile", action="store_true", help="no GL timer queries (no per-pass times)")
+    parser.add_argument("--geometry", choices=("auto", "mesh", "impostor"), default=None,
+                        help="meshes or ray-cast impostors for every style (default: as each style says)")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
     parser.add_argument("--quick", action="store_true",
                         help=f"smoke run: {QUICK['frames']} frames at {QUICK['size']}, "
@@ -72,7 +74,7 @@ def benchmark(args) -> dict:
     molecules = cases.molecule_cases(args.molecules or list(cases.MOLECULES))
     only = [s.strip() for s in args.styles.split(",") if s.strip()] if args.styles else ()
     names = cases.style_names(args.style, only)
-    styles = {cases.style_label(n): load_style(n) for n in names}
+    styles = {cases.style_label(n): _with_geometry(load_style(n), args.geometry) for n in names}
     loaded = [(m, cases.read_molecule(m.path)) for m in molecules]
     schedules = [_schedule(args, molecule.n_atoms) for _, molecule in loaded]
     progress = Progress(sum((s.warmup + s.frames) * len(styles) for s in schedules),
@@ -95,10 +97,18 @@ def benchmark(args) -> dict:
                                         "style": name, **summarize(sample, reference)})
     finally:
         progress.close()
-        ctx.release()
     result["host"]["load_average_before"] = load_before
     result["host"]["load_average_after"] = _load_average()
     return result
+
+
+def _with_geometry(style, geometry):
+    """The style with representation.geometry set (--geometry), or as it is."""
+    if not getattr(style.representation, "geometry", None) or geometry is None:
+        return style
+    import dataclasses
+    return dataclasses.replace(style, representation=dataclasses.replace(
+        style.representation, geometry=geometry))
 
 
 def _ticker(progress, molecule: str, planned: int):

@@ -158,7 +158,6 @@ def run(args) -> dict:
     finally:
         for r in renderers:
             r.release()
-        ctx.release()
         worker.close()
     return result
 

@@ -90,20 +90,17 @@ def run(args) -> dict:
               "created": datetime.datetime.now().astimezone().isoformat(timespec="seconds"),
               "budget_s": args.budget, "case_seconds": args.case_seconds, "cases": [], "skipped": []}
     started = time.perf_counter()
-    try:
-        for target in _atom_counts(args.atoms):
-            molecule = tiled(base, copies_for(target, base))
-            for mode in modes:
-                if time.perf_counter() - started > args.budget:
-                    result["skipped"].append({"atoms": molecule.n_atoms, "geometry": mode,
-                                              "why": f"total budget {args.budget:.0f} s spent"})
-                    continue
-                case = measure_case(ctx, molecule, style, size, mode, args)
-                result["cases"].append(case)
-                print(f"{mode:9s} {case['atoms']:8d} atoms  {case['frame_ms']['median']:9.1f} ms/frame"
-                      f"  ({case['frames']} frames, setup {case['setup_s']:.1f} s)", file=sys.stderr)
-    finally:
-        ctx.release()
+    for target in _atom_counts(args.atoms):
+        molecule = tiled(base, copies_for(target, base))
+        for mode in modes:
+            if time.perf_counter() - started > args.budget:
+                result["skipped"].append({"atoms": molecule.n_atoms, "geometry": mode,
+                                          "why": f"total budget {args.budget:.0f} s spent"})
+                continue
+            case = measure_case(ctx, molecule, style, size, mode, args)
+            result["cases"].append(case)
+            print(f"{mode:9s} {case['atoms']:8d} atoms  {case['frame_ms']['median']:9.1f} ms/frame"
+                  f"  ({case['frames']} frames, setup {case['setup_s']:.1f} s)", file=sys.stderr)
     return result
 
 

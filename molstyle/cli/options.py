@@ -44,3 +44,6 @@ def add_render_options(parser, several_styles: bool = False) -> None:
     parser.add_argument("--frame", type=int, default=0, help="frame (model) number, from 0")
     parser.add_argument("--orthographic", action="store_true", default=None,
                         help="orthographic projection whatever the style says")
+    parser.add_argument("--geometry", choices=("auto", "mesh", "impostor"), default=None,
+                        help="atoms and bonds as triangle meshes or ray-cast impostors, whatever "
+                             "the style's representation.geometry says (auto: by atom count)")

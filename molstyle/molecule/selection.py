@@ -8,6 +8,7 @@ A selection is an object whose keys all must hold (AND):
 An empty object selects every atom. Fields a format lacks (a chain in an XYZ
 file) select nothing rather than failing, so one stylesheet serves every file.
 """
+import difflib
 from typing import Callable, Dict
 
 import numpy as np
@@ -45,7 +46,9 @@ def select(molecule: Molecule, selection: dict) -> np.ndarray:
     for key, value in selection.items():
         evaluate = _EVALUATORS.get(key)
         if evaluate is None:
-            raise MolstyleError(f"selection: unknown key {key!r} (known: {', '.join(KEYS)})")
+            close = difflib.get_close_matches(str(key), list(KEYS), n=1, cutoff=0.6)
+            hint = f" (did you mean {close[0]!r}?)" if close else f" (known: {', '.join(KEYS)})"
+            raise MolstyleError(f"selection: unknown key {key!r}{hint}")
         mask &= evaluate(molecule, value)
     return mask
 

@@ -1,6 +1,6 @@
 """ShaderProvider: the mapping resolved to registered shaders with their properties."""
-from dataclasses import dataclass
-from typing import Mapping, Tuple, Type
+from dataclasses import dataclass, field
+from typing import Dict, Mapping, Tuple, Type
 
 from molstyle.errors import MolstyleError
 from molstyle.shading.registry import OBJECT, POST, Shader, registry
@@ -26,16 +26,30 @@ class SceneShaders:
     atom: ResolvedShader
     connector: ResolvedShader
     post_effects: Tuple[ResolvedShader, ...]
+    # every object-shader instance the mapping and the rules use, by name, mapping first
+    objects: Mapping[str, ResolvedShader] = field(default_factory=dict)
 
 
 class ShaderProvider:
     def resolve(self, style: Style) -> SceneShaders:
+        atom = self._one(style, style.mapping.atom, OBJECT, "mapping.atom")
+        connector = self._one(style, style.mapping.connector, OBJECT, "mapping.connector")
         return SceneShaders(
-            atom=self._one(style, style.mapping.atom, OBJECT, "mapping.atom"),
-            connector=self._one(style, style.mapping.connector, OBJECT, "mapping.connector"),
+            atom=atom,
+            connector=connector,
             post_effects=tuple(self._one(style, name, POST, f"mapping.post_effects[{i}]")
                                for i, name in enumerate(style.mapping.post_effects)),
+            objects=self._objects(style, atom, connector),
         )
+
+    def _objects(self, style: Style, atom, connector) -> Dict[str, ResolvedShader]:
+        objects = {atom.instance: atom, connector.instance: connector}
+        for i, rule in enumerate(style.rules):
+            for key in ("atom", "connector"):
+                name = getattr(rule, key)
+                if name is not None and name not in objects:
+                    objects[name] = self._one(style, name, OBJECT, f"rules[{i}].{key}")
+        return objects
 
     def _one(self, style: Style, name: str, kind: str, where: str) -> ResolvedShader:
         # The loader already checks these; a Style built in code gets the same care.

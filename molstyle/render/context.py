@@ -7,8 +7,23 @@ REQUIRED_VERSION = 330
 EGL_PACKAGES = "libegl1 libegl-mesa0 libgl1-mesa-dri"
 
 
+_shared = None
+
+
 def headless_context() -> moderngl.Context:
-    """A standalone OpenGL 3.3 core context through EGL, or one clear error line."""
+    """The process's headless OpenGL 3.3 core context through EGL, or one clear error line.
+
+    One context per process, made on first use and never released by its users:
+    moderngl does not switch contexts per call, so a second context made (and
+    released) in between would leave later calls on a dead one.
+    """
+    global _shared
+    if _shared is None:
+        _shared = _create()
+    return _shared
+
+
+def _create() -> moderngl.Context:
     try:
         ctx = moderngl.create_context(standalone=True, backend="egl", require=REQUIRED_VERSION)
     except Exception as error:  # glcontext raises plain Exceptions with driver text

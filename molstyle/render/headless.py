@@ -14,22 +14,17 @@ from molstyle.style.loader import load_style
 
 
 def render_array(molecule, style, size=(1024, 768), angles=(0.0, 0.0, 0.0), frame=0,
-                 orthographic=None, ctx=None) -> np.ndarray:
-    """(H, W, 3) uint8 of one molecule in one style. Makes a context if not given."""
-    own = ctx is None
-    ctx = ctx or headless_context()
+                 orthographic=None, ctx=None, geometry=None) -> np.ndarray:
+    """(H, W, 3) uint8 of one molecule in one style (in the process's context if none given)."""
+    if not 0 <= frame < molecule.n_frames:
+        raise MolstyleError(f"--frame {frame}: {molecule.source} has frames 0 to {molecule.n_frames - 1}")
+    renderer = Renderer(ctx or headless_context(), molecule, style, size=size, geometry=geometry)
     try:
-        renderer = Renderer(ctx, molecule, style, size=size)
         renderer.set_view(View(rotation=rotation_matrix(*angles), orthographic=orthographic))
-        if not 0 <= frame < molecule.n_frames:
-            raise MolstyleError(f"--frame {frame}: {molecule.source} has frames 0 to {molecule.n_frames - 1}")
         renderer.set_frame(frame)
-        image = renderer.render_image()
-        renderer.release()
-        return image
+        return renderer.render_image()
     finally:
-        if own:
-            ctx.release()
+        renderer.release()
 
 
 def render_to_png(molecule_path, style_name, output: Path, **options) -> List[str]:

@@ -38,6 +38,11 @@ ATOM_LAYOUT = ("3f 1f 12x/i", "a_center", "a_radius")
 BOND_LAYOUT = ("3f 3f 1f/i", "a_start", "a_end", "a_radius")
 
 
+def hull_programs(drawables):
+    """(atoms, bonds) programs: the meshes' here; impostors bring their own (inflated radius)."""
+    return getattr(drawables, "hull_programs", HULL_PROGRAMS)
+
+
 def hull_size(group: Group) -> float:
     """The group's hull width; 0 for shaders without a hull (or with it off)."""
     return float(group.shader.properties.get("hull_size", 0.0))
@@ -86,20 +91,21 @@ class HullPass:
         for group in drawables.groups:
             if "hull_size" not in group.shader.shader.properties():
                 continue
-            if group.connector:
-                self._add_bonds(programs, drawables, group, whole_bonds(molecule, rep, frame))
+            if group.connector:  # the group's own bonds (style rules split them by instance)
+                bonds = group.outline if group.outline is not None else whole_bonds(molecule, rep, frame)
+                self._add_bonds(programs, drawables, group, bonds)
             else:
                 self._add_atoms(programs, drawables, group)
 
     def _add_atoms(self, programs, drawables, group) -> None:
-        program = programs.get(*HULL_PROGRAMS[0])
+        program = programs.get(*hull_programs(drawables)[0])
         vao = self._vertex_array(program, drawables.sphere, group.instances, ATOM_LAYOUT)
         self.groups.append(HullGroup(group, vao, program, group.count))
 
     def _add_bonds(self, programs, drawables, group, bonds) -> None:
         if len(bonds) == 0:
             return
-        program = programs.get(*HULL_PROGRAMS[1])
+        program = programs.get(*hull_programs(drawables)[1])
         buffer = self.ctx.buffer(bonds.tobytes())
         vao = self._vertex_array(program, drawables.cylinder, buffer, BOND_LAYOUT)
         self.groups.append(HullGroup(group, vao, program, len(bonds), buffer))

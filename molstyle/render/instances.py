@@ -3,16 +3,22 @@
 Pure numpy, built once per molecule and frame (never per draw), grouped by the
 shader instance that draws them so that different atom sets can use different
 shaders. Colours are converted from sRGB 0-255 to linear floats here, once.
+
+The style rules (docs/rules.md) decide per atom which instance draws it, which
+draws the half-bond at it, its colour, radius and visibility (AtomStyling, made
+once per molecule and style); a bond between atoms of two groups is drawn half
+by each. A bond touching a hidden atom is hidden.
 """
-from dataclasses import dataclass
-from typing import Dict
+from dataclasses import dataclass, field
+from typing import Dict, Optional, Sequence, Tuple
 
 import numpy as np
 
 from molstyle.molecule import elements
 from molstyle.molecule.model import Molecule
+from molstyle.molecule.selection import select
 from molstyle.providers.camera import Bounds
-from molstyle.style.model import Representation
+from molstyle.style.model import Representation, Rule
 
 
 @dataclass(frozen=True)
@@ -67,22 +73,90 @@ def bounds(molecule: Molecule, radii: np.ndarray) -> Bounds:
 
 
 @dataclass(frozen=True)
+class AtomStyling:
+    """What the mapping and the rules give each atom (arrays over all atoms)."""
+    names: Tuple[str, ...]     # shader instances in order of first use: mapping first, then rules
+    atom_group: np.ndarray     # (N,) index into names: the instance drawing the atom
+    bond_group: np.ndarray     # (N,) index into names: the instance drawing the half-bond at it
+    colors: np.ndarray         # (N, 3) float32 linear
+    radii: np.ndarray          # (N,) float32 sphere radii
+    visible: np.ndarray        # (N,) bool
+
+
+def style_atoms(molecule: Molecule, rep: Representation, atom_shader: str, connector_shader: str,
+                rules: Sequence[Rule] = ()) -> AtomStyling:
+    """Apply the rules in order over the mapping's defaults; later rules win."""
+    names = [atom_shader] + ([connector_shader] if connector_shader != atom_shader else [])
+    atom_group = np.zeros(molecule.n_atoms, np.int32)
+    bond_group = np.full(molecule.n_atoms, names.index(connector_shader), np.int32)
+    colors = atom_colors(molecule, rep)
+    radii = atom_radii(molecule, rep)
+    visible = np.ones(molecule.n_atoms, bool)
+    for rule in rules:
+        mask = select(molecule, rule.select)
+        for instance, target in ((rule.atom, atom_group), (rule.connector, bond_group)):
+            if instance is not None:
+                if instance not in names:
+                    names.append(instance)
+                target[mask] = names.index(instance)
+        if rule.color is not None:
+            colors[mask] = srgb_to_linear(rule.color)
+        if rule.radius_scale is not None:
+            radii[mask] *= np.float32(rule.radius_scale)
+        if rule.visible is not None:
+            visible[mask] = rule.visible
+    return AtomStyling(tuple(names), atom_group, bond_group, colors, radii, visible)
+
+
+@dataclass(frozen=True)
 class SceneGeometry:
     atoms: Dict[str, AtomInstances]       # shader instance name -> its atoms
     bonds: Dict[str, BondInstances]       # shader instance name -> its half-bonds
     bounds: Bounds
+    # shader instance name -> the bonds its hull outlines, (k, 7) start, end, radius:
+    # whole bonds where the instance draws both halves (no seam mid-bond), else its half
+    outlines: Dict[str, np.ndarray] = field(default_factory=dict)
+    atom_radii: Optional[np.ndarray] = None   # (N,) every atom's sphere radius, hidden ones too
 
 
 def build_geometry(molecule: Molecule, rep: Representation, atom_shader: str,
-                   connector_shader: str, frame: int = 0) -> SceneGeometry:
+                   connector_shader: str, frame: int = 0, rules: Sequence[Rule] = (),
+                   styling: Optional[AtomStyling] = None) -> SceneGeometry:
+    """`styling` (from style_atoms with the same arguments) saves re-evaluating the rules."""
+    styling = styling or style_atoms(molecule, rep, atom_shader, connector_shader, rules)
     positions = molecule.positions(frame).astype(np.float32)
-    radii = atom_radii(molecule, rep)
-    colors = atom_colors(molecule, rep)
-    atoms = {atom_shader: AtomInstances(positions, radii, colors)}
-    bonds = {}
+    atoms = {}
+    for index, name in enumerate(styling.names):
+        mask = (styling.atom_group == index) & styling.visible
+        if mask.any():
+            atoms[name] = AtomInstances(positions[mask], styling.radii[mask], styling.colors[mask])
+    bonds, outlines = {}, {}
     if rep.bond_radius > 0 and molecule.n_bonds:
-        bonds[connector_shader] = half_bonds(positions, molecule.bonds, colors, rep)
-    return SceneGeometry(atoms, bonds, bounds(molecule, radii))
+        bonds, outlines = _bond_groups(positions, molecule.bonds, styling, rep)
+    return SceneGeometry(atoms, bonds, bounds(molecule, styling.radii), outlines, styling.radii)
+
+
+def _bond_groups(positions, pairs, styling: AtomStyling, rep: Representation):
+    """Half-bonds grouped by the instance at their atom; hull outlines per group."""
+    halves = half_bonds(positions, pairs, styling.colors, rep)
+    a, b = pairs[:, 0], pairs[:, 1]
+    shown = styling.visible[a] & styling.visible[b]
+    group_a, group_b = styling.bond_group[a], styling.bond_group[b]
+    half_group = np.concatenate([group_a, group_b])
+    half_shown = np.concatenate([shown, shown])
+    whole = np.column_stack([positions[a], positions[b], np.full(len(a), rep.bond_radius)])
+    bonds, outlines = {}, {}
+    for index, name in enumerate(styling.names):
+        mask = (half_group == index) & half_shown
+        if not mask.any():
+            continue
+        bonds[name] = BondInstances(halves.starts[mask], halves.ends[mask], halves.radii[mask],
+                                    halves.colors[mask])
+        both = (group_a == index) & (group_b == index) & shown
+        alone = mask & ~np.concatenate([both, both])
+        half_rows = np.column_stack([halves.starts[alone], halves.ends[alone], halves.radii[alone]])
+        outlines[name] = np.vstack([whole[both], half_rows]).astype(np.float32)
+    return bonds, outlines
 
 
 def half_bonds(positions: np.ndarray, pairs: np.ndarray, colors: np.ndarray,

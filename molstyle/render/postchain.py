@@ -4,7 +4,7 @@ Each effect gets a PostFrame: its input colour, the G-buffer (depth, normal), th
 target to write, and small helpers so that a multi-pass effect stays one class.
 """
 from dataclasses import dataclass
-from typing import Dict, Mapping, Optional, Sequence, Tuple
+from typing import Callable, Dict, Mapping, Optional, Sequence, Tuple
 
 import moderngl
 import numpy as np
@@ -55,6 +55,9 @@ class PostFrame:
     depth_range: Tuple[float, float]     # the molecule's own front/back view distance
     pixel_ratio: float = 1.0
     _vao_cache: Optional[dict] = None
+    # selection -> (front, back) view distances of the atoms it picks, or None if none;
+    # the renderer computes it once per view (an effect may focus on a selection)
+    selection_depth_range: Optional[Callable[[Mapping], Optional[Tuple[float, float]]]] = None
 
     @property
     def size(self) -> Tuple[int, int]:
@@ -113,13 +116,13 @@ class PostChain:
         self.resolved = tuple(effects)
 
     def run(self, programs, gbuffer: GBuffer, camera: Camera, depth_range, timer,
-            pixel_ratio=1.0) -> moderngl.Texture:
+            pixel_ratio=1.0, selection_depth_range=None) -> moderngl.Texture:
         """Runs every effect; returns the colour texture that holds the result."""
         current = gbuffer.color
         for resolved, effect in zip(self.resolved, self.effects):
             frame = PostFrame(self.ctx, programs, self.scratch, gbuffer, camera, current,
                               gbuffer.target_for(gbuffer.other(current)), depth_range,
-                              pixel_ratio, self.vaos)
+                              pixel_ratio, self.vaos, selection_depth_range)
             with timer.measure(resolved.instance):
                 effect.run(frame, resolved.properties)
             current = gbuffer.other(current)

@@ -9,12 +9,14 @@ import moderngl
 import numpy as np
 
 from molstyle.molecule.model import Molecule
+from molstyle.molecule.selection import select
 from molstyle.providers.camera import Camera, CameraProvider, View
 from molstyle.providers.lights import MAX_LIGHTS, LightProvider
 from molstyle.providers.shaders import ShaderProvider
 from molstyle.render import meshes
 from molstyle.render.hull import HullPass
-from molstyle.render.instances import build_geometry
+from molstyle.render.impostors import ImpostorDrawables, choose_geometry
+from molstyle.render.instances import build_geometry, style_atoms
 from molstyle.render.postchain import FULLSCREEN, PostChain
 from molstyle.render.profiler import PassTimer
 from molstyle.render.programs import ProgramCache, set_uniforms
@@ -22,6 +24,14 @@ from molstyle.render.scene import SceneDrawables
 from molstyle.render.shadows import ShadowPass
 from molstyle.render.targets import GBuffer
 from molstyle.style.model import Style
+from molstyle.style.rules import selection_key
+
+
+MIN_RENDER_SCALE = 0.2
+
+
+def scaled_size(size: Tuple[int, int], scale: float) -> Tuple[int, int]:
+    return max(1, int(round(size[0] * scale))), max(1, int(round(size[1] * scale)))
 
 
 def gl_matrix(m: np.ndarray) -> bytes:
@@ -32,16 +42,20 @@ def gl_matrix(m: np.ndarray) -> bytes:
 class Renderer:
     def __init__(self, ctx: moderngl.Context, molecule: Molecule, style: Style,
                  size: Tuple[int, int] = (1024, 768), pixel_ratio: float = 1.0,
-                 profile: bool = False):
+                 profile: bool = False, geometry: Optional[str] = None):
         self.ctx = ctx
         self.molecule = molecule
         self.size = tuple(size)
         self.pixel_ratio = pixel_ratio
+        # "mesh" | "impostor" | "auto" over the style's representation.geometry; None: the style's
+        self.geometry_override = geometry
         self.view = View()
         self.frame_index = 0
         self.programs = ProgramCache(ctx)
         self.timer = PassTimer(ctx, enabled=profile)
         self.gbuffer = GBuffer(ctx, self.size)
+        self.render_scale = 1.0                       # set_render_scale: fewer pixels while interacting
+        self._spare_gbuffer: Optional[GBuffer] = None  # the other scale's, kept for the switch back
         self._present_vao = None
         self._drawables: Optional[SceneDrawables] = None
         self._geometry_key = None
@@ -49,6 +63,9 @@ class Renderer:
         self.hull: Optional[HullPass] = None
         self.shadows = ShadowPass(ctx, self.programs)
         self._depth_range_key = None
+        self._styling_key = self._styling = None
+        self._selection_masks: dict = {}
+        self._selection_ranges: dict = {}
         self.set_style(style)
 
     # -- the frame --------------------------------------------------------------------
@@ -65,7 +82,8 @@ class Renderer:
             self.hull.draw(self.gbuffer, camera)
         self._gl_state(depth=False)
         return self._chain.run(self.programs, self.gbuffer, camera, self.depth_range(camera),
-                               self.timer, self.pixel_ratio)
+                               self.timer, self.pixel_ratio * self.render_scale,
+                               lambda selection: self.selection_depth_range(selection, camera))
 
     def scene_pass(self, camera: Camera) -> None:
         self.gbuffer.clear(camera.bgcolor)
@@ -95,6 +113,28 @@ class Renderer:
             self._depth_range = (float(distance.min() - reach), float(distance.max() + reach))
             self._depth_range_key = key
         return self._depth_range
+
+    def selection_depth_range(self, selection, camera: Camera) -> Optional[Tuple[float, float]]:
+        """Front and back view distances of the visible atoms a selection picks (None: none).
+
+        The mask is made once per selection and style, the range once per view."""
+        name = selection_key(selection)
+        mask = self._selection_masks.get(name)
+        if mask is None:
+            mask = select(self.molecule, selection) & self._styling.visible
+            self._selection_masks[name] = mask
+        key = (name, camera.view.tobytes(), self.frame_index)
+        if key not in self._selection_ranges:
+            if len(self._selection_ranges) > 16:   # views change: keep only recent ones
+                self._selection_ranges.clear()
+            self._selection_ranges[key] = self._range_of(mask, camera) if mask.any() else None
+        return self._selection_ranges[key]
+
+    def _range_of(self, mask, camera: Camera) -> Tuple[float, float]:
+        positions = self.molecule.positions(self.frame_index)[mask]
+        distance = -(positions @ camera.view[2, :3] + camera.view[2, 3])
+        radii = self._styling.radii[mask]
+        return float((distance - radii).min()), float((distance + radii).max())
 
     def _scene_uniforms(self, camera: Camera):
         """Per-frame scene uniforms: plain values, and matrices/arrays as raw bytes."""
@@ -126,9 +166,10 @@ class Renderer:
         self.light_provider = LightProvider()
         self.lights = self.light_provider.place_lights(style.lights)
         shaders = ShaderProvider().resolve(style)
-        by_name = {s.instance: s for s in (shaders.atom, shaders.connector)}
-        key = (style.representation, shaders.atom.instance, shaders.connector.instance,
-               shaders.atom.shader.name, shaders.connector.shader.name)
+        by_name = dict(shaders.objects)   # the mapping's instances and the rules'
+        # the grouping changes with the rules and with which shader draws each group
+        key = (style.representation, style.rules, style.mapping.atom, style.mapping.connector,
+               tuple((name, r.shader.name) for name, r in by_name.items()))
         if key != self._geometry_key:
             self._build_geometry(by_name, key)
         else:
@@ -158,12 +199,42 @@ class Renderer:
         if size != self.size:
             self.size = size
             self.gbuffer.release()
-            self.gbuffer = GBuffer(self.ctx, size)
+            self.gbuffer = GBuffer(self.ctx, scaled_size(size, self.render_scale))
+            self._release_spare_gbuffer()
             self._chain.scratch.release()
 
+    def set_render_scale(self, scale: float) -> None:
+        """Draw at `scale` times the size (present() upscales to the target): a cheaper
+        frame while the view moves, 1 for full quality. Pixel-sized style properties
+        shrink with it, so lines keep their width on screen. The G-buffers of the last
+        two scales are kept, so switching back and forth allocates nothing."""
+        self.render_scale = float(min(1.0, max(MIN_RENDER_SCALE, scale)))
+        size = scaled_size(self.size, self.render_scale)
+        if size == self.gbuffer.size:
+            return
+        spare = self._spare_gbuffer
+        if spare is not None and spare.size == size:
+            self._spare_gbuffer, self.gbuffer = self.gbuffer, spare
+            return
+        self._release_spare_gbuffer()
+        self._spare_gbuffer, self.gbuffer = self.gbuffer, GBuffer(self.ctx, size)
+        self._chain.scratch.release()   # the effects' targets of a size not used again
+
+    def _release_spare_gbuffer(self) -> None:
+        if self._spare_gbuffer is not None:
+            self._spare_gbuffer.release()
+            self._spare_gbuffer = None
+
     def _build_geometry(self, shaders, key) -> None:
-        rep = self.style.representation
-        geometry = build_geometry(self.molecule, rep, key[1], key[2], self.frame_index)
+        rep, mapping = self.style.representation, self.style.mapping
+        styling_key = (rep, self.style.rules, mapping.atom, mapping.connector)
+        if styling_key != self._styling_key:  # the rules' masks: once per style, not per frame
+            self._styling = style_atoms(self.molecule, rep, mapping.atom, mapping.connector,
+                                        self.style.rules)
+            self._styling_key = styling_key
+            self._selection_masks, self._selection_ranges = {}, {}
+        geometry = build_geometry(self.molecule, rep, mapping.atom, mapping.connector,
+                                  self.frame_index, styling=self._styling)
         self._drawables_bounds = geometry.bounds
         radii = [a.radii for a in geometry.atoms.values() if len(a.radii)]
         self._max_radius = float(max((r.max() for r in radii), default=0.0))
@@ -173,9 +244,19 @@ class Renderer:
         if self._drawables is not None:
             self._drawables.release()
             self.hull.release()
-        self._drawables = SceneDrawables(self.ctx, self.programs, geometry, shaders, level)
+        self._drawables = self._make_drawables(geometry, shaders, level)
         self.hull = HullPass(self.ctx, self.programs, self._drawables, self.molecule, rep, self.frame_index)
         self._geometry_key = key
+
+    def geometry_mode(self) -> str:
+        """"mesh" or "impostor": what draws the molecule (impostors.choose_geometry)."""
+        mode = self.geometry_override or getattr(self.style.representation, "geometry", "auto")
+        return choose_geometry(mode, self.molecule.n_atoms)
+
+    def _make_drawables(self, geometry, shaders, level):
+        if self.geometry_mode() == "impostor":
+            return ImpostorDrawables(self.ctx, self.programs, geometry, shaders)
+        return SceneDrawables(self.ctx, self.programs, geometry, shaders, level)
 
     # -- output -----------------------------------------------------------------------
 
@@ -197,6 +278,7 @@ class Renderer:
         return self.read_pixels(self.render_frame())
 
     def release(self) -> None:
+        self._release_spare_gbuffer()
         for part in (self._drawables, self.hull, self.shadows, self._chain, self.gbuffer, self.timer,
                      self.programs):
             if part is not None:

@@ -3,7 +3,7 @@ one vertex array per (group, program). Built when the molecule, its frame or the
 representation changes; drawing only binds and draws.
 """
 from dataclasses import dataclass
-from typing import Dict, List
+from typing import Dict, List, Optional
 
 import moderngl
 import numpy as np
@@ -39,6 +39,7 @@ class Group:
     instances: moderngl.Buffer
     vao: moderngl.VertexArray
     program: moderngl.Program
+    outline: Optional[np.ndarray] = None   # half-bond groups: the bonds their hull outlines
 
 
 class Mesh:
@@ -59,14 +60,15 @@ class SceneDrawables:
         self.cylinder = Mesh(ctx, *meshes.cylinder(meshes.CYLINDER_SEGMENTS[sphere_level]))
         self.sphere_level = sphere_level
         self.groups: List[Group] = []
+        # one group per shader instance: atoms, then half-bonds (the rules may give several)
         for name, atoms in geometry.atoms.items():
             self._add(programs, shaders[name], False, atoms.interleaved(), self.sphere,
                       SPHERE_VERTEX, SPHERE_LAYOUT)
         for name, bonds in geometry.bonds.items():
             self._add(programs, shaders[name], True, bonds.interleaved(), self.cylinder,
-                      CYLINDER_VERTEX, CYLINDER_LAYOUT)
+                      CYLINDER_VERTEX, CYLINDER_LAYOUT, geometry.outlines.get(name))
 
-    def _add(self, programs, shader, connector, data, mesh, vertex, layout):
+    def _add(self, programs, shader, connector, data, mesh, vertex, layout, outline=None):
         if len(data) == 0:
             return
         program = programs.get(vertex, SCENE_FRAGMENT, scene_defines(shader, connector))
@@ -74,7 +76,7 @@ class SceneDrawables:
         vao = self.ctx.vertex_array(program, [(mesh.vertices, "3f", "a_position"),
                                               (instances, *layout)],
                                     index_buffer=mesh.indices, index_element_size=4)
-        self.groups.append(Group(shader, connector, len(data), instances, vao, program))
+        self.groups.append(Group(shader, connector, len(data), instances, vao, program, outline))
 
     def update_shaders(self, shaders: Dict[str, ResolvedShader]) -> None:
         """New property values for the same shader instances (uniforms only)."""

@@ -206,12 +206,15 @@ class ShadowPass:
         if drawables is self._vao_source:
             return
         self._release_vaos()
+        # impostors ray-cast their far side into the light's projection instead
+        sphere_program, cylinder_program = getattr(drawables, "shadow_programs", SHADOW_PROGRAMS)
         for group in drawables.groups:
             if group.connector:
-                vertex, mesh, layout = CYLINDER_DEPTH_VERTEX, drawables.cylinder, CYLINDER_DEPTH_LAYOUT
+                mesh, layout = drawables.cylinder, CYLINDER_DEPTH_LAYOUT
+                program = self.programs.get(*cylinder_program)
             else:
-                vertex, mesh, layout = SPHERE_DEPTH_VERTEX, drawables.sphere, SPHERE_DEPTH_LAYOUT
-            program = self.programs.get(vertex, DEPTH_FRAGMENT)
+                mesh, layout = drawables.sphere, SPHERE_DEPTH_LAYOUT
+                program = self.programs.get(*sphere_program)
             vao = self.ctx.vertex_array(program, [(mesh.vertices, "3f", "a_position"),
                                                   (group.instances, *layout)],
                                         index_buffer=mesh.indices, index_element_size=4)

@@ -24,6 +24,7 @@ class GBuffer:
         self.normal.filter = (moderngl.NEAREST, moderngl.NEAREST)
         self.normal.repeat_x = self.normal.repeat_y = False
         self.depth = ctx.depth_texture(size)
+        self.depth.compare_func = ""  # post effects read depth values; no shadow comparison
         self.depth.repeat_x = self.depth.repeat_y = False
         self.fbo = ctx.framebuffer(color_attachments=[self.color, self.normal],
                                    depth_attachment=self.depth)

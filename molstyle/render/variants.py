@@ -5,6 +5,8 @@ shader or post effect is checked as GLSL ES 3.00 without being listed anywhere.
 """
 from typing import Dict, Iterator, Tuple
 
+from molstyle.render.impostors import (IMPOSTOR_HULL_PROGRAMS, IMPOSTOR_SHADOW_PROGRAMS,
+                                       impostor_program_variants)
 from molstyle.render.postchain import FULLSCREEN
 from molstyle.render.scene import CYLINDER_VERTEX, SCENE_FRAGMENT, SPHERE_VERTEX
 from molstyle.render.shadows import SHADOW_PROGRAMS
@@ -19,10 +21,13 @@ def program_variants() -> Iterator[Variant]:
             glsl = f'"{shader.glsl}"'
             yield SPHERE_VERTEX, SCENE_FRAGMENT, {"SHADING": glsl}
             yield CYLINDER_VERTEX, SCENE_FRAGMENT, {"SHADING": glsl, "CONNECTOR": True}
+            yield from impostor_program_variants(shader.glsl)
         else:
             for fragment in shader.glsl:
                 yield FULLSCREEN, fragment, {}
         for extra in getattr(shader, "extra_programs", ()):
             yield extra
     yield from SHADOW_PROGRAMS  # the shadow pass belongs to the renderer, not to a shader
+    yield from IMPOSTOR_SHADOW_PROGRAMS
+    yield from IMPOSTOR_HULL_PROGRAMS   # (the mesh hull's programs come with toon's extra_programs)
     yield FULLSCREEN, "post/copy.frag", {}

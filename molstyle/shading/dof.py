@@ -18,8 +18,16 @@ rest by that coverage, so a near atom's edge spreads softly over what lies behin
 Under a near atom's edge the hidden pixels are unknown after the scene pass; the
 blur of the surrounding pixels that are not near stands in for them (a third
 blurred layer), so the edge fades on both sides of the silhouette.
+
+With `focus` (a selection, docs/rules.md) the depth is normalised so that the
+selected atoms sit in the middle of the focus layer [TR1, TR2] (and follow it as
+the molecule turns): the layers keep the molecule's depth as their unit and
+count from there; where the selection is deeper than the focus layer the unit
+grows until it fits, so every selected atom stays sharp.
 """
-from molstyle.shading.properties import Bool, Float, FloatList
+from typing import Sequence, Tuple
+
+from molstyle.shading.properties import Bool, Float, FloatList, Selection
 from molstyle.shading.registry import PostEffect, register_post
 
 NEAR, FAR, BEHIND = 0, 1, 2   # u_layer in post/dof_blur.frag
@@ -37,26 +45,28 @@ class DOFPost(PostEffect):
                        help="[TR0, TR1, TR2, TR3]: focus starts at TR0, near ends at TR1, far starts at TR2, focus ends at TR3 (0 front, 1 back)")
     blur_size = Float(6.0, min=0.0, max=32.0, uniform=False, help="Gaussian blur radius of the near and far layers, in pixels")
     soft_edges = Bool(True, help="blur each layer from its own pixels and the near layer's coverage with it: soft near edges, no glow (false: the plain method)")
+    focus = Selection(help="atoms to keep sharp: the focus layer is centred on their depth range and `layers` count from there (none: the molecule's own depth)")
 
     def run(self, frame, properties) -> None:
         radius = float(properties["blur_size"]) * frame.pixel_ratio
-        near = self._blurred(frame, properties, NEAR, radius)
+        layers = self._layer_uniforms(frame, properties)
+        near = self._blurred(frame, layers, NEAR, radius)
         if properties["soft_edges"]:
-            far = self._blurred(frame, properties, FAR, radius)
-            behind = self._blurred(frame, properties, BEHIND, radius)
+            far = self._blurred(frame, layers, FAR, radius)
+            behind = self._blurred(frame, layers, BEHIND, radius)
         else:  # the plain method blurs everything once: every layer is that one image
             far = behind = near
         compose = frame.program("post/dof_compose.frag")
         frame.draw(compose, frame.output, {"color": frame.color, "depth": frame.depth,
                                            "near": near, "far": far, "behind": behind},
-                   self._layer_uniforms(properties))
+                   layers)
 
-    def _blurred(self, frame, properties, layer: int, radius: float):
+    def _blurred(self, frame, layers: dict, layer: int, radius: float):
         """One layer, blurred: rgb its normalised colour, a its blurred coverage."""
         program = frame.program("post/dof_blur.frag")
         across, across_fbo = frame.scratch.get(("dof-across", layer), frame.size)
         result, result_fbo = frame.scratch.get(("dof", layer), frame.size)
-        common = {**self._layer_uniforms(properties), "u_blur_radius": radius, "u_layer": layer}
+        common = {**layers, "u_blur_radius": radius, "u_layer": layer}
         frame.draw(program, across_fbo, {"color": frame.color, "depth": frame.depth},
                    {**common, "u_direction": (1.0, 0.0), "u_from_depth": True})
         frame.draw(program, result_fbo, {"color": across, "depth": frame.depth},
@@ -64,6 +74,28 @@ class DOFPost(PostEffect):
         return result
 
     @staticmethod
-    def _layer_uniforms(properties):
+    def _layer_uniforms(frame, properties):
         return {"u_layers": tuple(float(v) for v in properties["layers"]),
-                "u_soft_edges": bool(properties["soft_edges"])}
+                "u_soft_edges": bool(properties["soft_edges"]),
+                "u_depth_range": layer_depth_range(frame, properties)}
+
+
+def layer_depth_range(frame, properties) -> Tuple[float, float]:
+    """The view distances that normalised depth 0 and 1 stand for."""
+    molecule = tuple(float(v) for v in frame.depth_range)
+    focus = properties.get("focus")
+    if focus is None or frame.selection_depth_range is None:
+        return molecule
+    selected = frame.selection_depth_range(focus)
+    return molecule if selected is None else focus_depth_range(molecule, selected, properties["layers"])
+
+
+def focus_depth_range(molecule: Tuple[float, float], selected: Tuple[float, float],
+                      layers: Sequence[float]) -> Tuple[float, float]:
+    """A depth range of at least the molecule's extent that puts `selected` in the
+    middle of the focus layer [TR1, TR2], wholly inside it."""
+    extent = max(molecule[1] - molecule[0], 1e-4)
+    band = max(float(layers[2]) - float(layers[1]), 1e-3)
+    extent = max(extent, (selected[1] - selected[0]) / band)
+    front = (selected[0] + selected[1]) / 2.0 - (float(layers[1]) + float(layers[2])) / 2.0 * extent
+    return front, front + extent

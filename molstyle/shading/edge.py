@@ -32,8 +32,6 @@ class EdgePost(PostEffect):
     edge_color = Color((0, 0, 0), help="colour of the edge lines")
 
     def run(self, frame, properties) -> None:
-        # the depth texture is sampled as plain values, not compared
-        frame.depth.compare_func = ""
         uniforms = {**self.uniforms(properties),
                     "u_stride": stride_pixels(properties["sample_distance"], frame.pixel_ratio)}
         frame.draw(frame.program(EDGE_FRAGMENT), frame.output,

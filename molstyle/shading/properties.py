@@ -92,8 +92,9 @@ class Color(Property):
 
     kind = "color"
 
-    def __init__(self, default: Sequence[int], *, help: str, uniform: bool = True):
-        super().__init__(tuple(default), help=help, min=0, max=255, uniform=uniform)
+    def __init__(self, default: Optional[Sequence[int]], *, help: str, uniform: bool = True):
+        super().__init__(None if default is None else tuple(default), help=help, min=0, max=255,
+                         uniform=uniform)
 
     def json_schema(self) -> dict:
         return color_schema(self.help, self.default)
@@ -130,6 +131,25 @@ class FloatList(Property):
 
     def to_uniform(self, value):
         return tuple(float(v) for v in value)
+
+
+# The stylesheet schema defines the selection language once (molstyle/style/rules.py).
+SELECTION_REF = "#/$defs/selection"
+
+
+class Selection(Property):
+    """An atom selection (molstyle.molecule.selection), e.g. {"residue": ["HEM"]}; None: none given."""
+
+    kind = "selection"
+
+    def __init__(self, *, help: str):
+        super().__init__(None, help=help, uniform=False)
+
+    def range_text(self) -> str:
+        return "see docs/rules.md"
+
+    def json_schema(self) -> dict:
+        return {"$ref": SELECTION_REF, "description": self.help}
 
 
 def color_schema(description: str, default=None) -> dict:

@@ -10,6 +10,7 @@ from molstyle.shading.properties import Property
 from molstyle.shading.registry import registry
 from molstyle.style.checks import DEFAULT_INSTANCE, DEFAULT_SHADER
 from molstyle.style.model import ShaderInstance, Style, frozen_map
+from molstyle.style.rules import build_rules, freeze, rule_instances
 from molstyle.style.sections import (CameraSection, LightSection, MappingSection,
                                      RepresentationSection, Section)
 
@@ -24,6 +25,7 @@ _TYPED = {
     "text list": lambda v: tuple(str(x) for x in v),
     "color map": lambda v: frozen_map({k: tuple(int(c) for c in rgb) for k, rgb in v.items()}),
     "number map": lambda v: frozen_map({k: float(x) for k, x in v.items()}),
+    "selection": lambda v: None if v is None else freeze(v),
 }
 
 
@@ -48,7 +50,9 @@ def _instance(given: Mapping) -> ShaderInstance:
 def build_style(data: Mapping, *, name: str, source: str, warnings: Sequence[str] = ()) -> Style:
     mapping = _section(MappingSection, data.get("mapping", {}))
     shaders = {inst["name"]: _instance(inst) for inst in data.get("shaders", [])}
-    if DEFAULT_INSTANCE in (mapping.atom, mapping.connector) and DEFAULT_INSTANCE not in shaders:
+    rules = build_rules(data.get("rules", []))
+    used = (mapping.atom, mapping.connector, *rule_instances(rules))
+    if DEFAULT_INSTANCE in used and DEFAULT_INSTANCE not in shaders:
         shaders[DEFAULT_INSTANCE] = _instance({"name": DEFAULT_INSTANCE, "shader": DEFAULT_SHADER})
     return Style(
         name=name,
@@ -59,5 +63,6 @@ def build_style(data: Mapping, *, name: str, source: str, warnings: Sequence[str
         mapping=mapping,
         lights=tuple(_section(LightSection, light) for light in data.get("lights", [])),
         representation=_section(RepresentationSection, data.get("representation", {})),
+        rules=rules,
         warnings=tuple(warnings),
     )

@@ -10,6 +10,7 @@ from typing import Callable, Dict, List
 from molstyle.shading.registry import OBJECT, POST, registry
 from molstyle.style.document import Document
 from molstyle.style.problems import Problem, did_you_mean
+from molstyle.style.rules import rule_instances
 from molstyle.style.sections import slots
 
 DEFAULT_INSTANCE = "default"   # an instance of DEFAULT_SHADER unless the stylesheet defines it
@@ -50,6 +51,8 @@ def mapping_problems(data: dict, problem: Callable[[tuple, str], Problem]) -> Li
     wanted = [(("mapping", key), mapping.get(key, DEFAULT_INSTANCE), OBJECT) for key in ("atom", "connector")]
     wanted += [(("mapping", "post_effects", i), name, POST)
                for i, name in enumerate(mapping.get("post_effects", []))]
+    wanted += [(("rules", i, key), rule[key], OBJECT)
+               for i, rule in enumerate(data.get("rules", [])) for key in ("atom", "connector") if key in rule]
     problems = []
     for path, name, kind in wanted:
         message = _reference_message(path, name, kind, instances)
@@ -59,7 +62,7 @@ def mapping_problems(data: dict, problem: Callable[[tuple, str], Problem]) -> Li
 
 
 def _reference_message(path, name, kind, instances: Dict[str, str]):
-    slot = path[1]
+    slot = next(part for part in reversed(path) if isinstance(part, str))   # "atom", "post_effects"
     if name not in instances:
         if name == DEFAULT_INSTANCE and kind == OBJECT:
             return None
@@ -77,5 +80,5 @@ def _reference_message(path, name, kind, instances: Dict[str, str]):
 def unused_instances(data: dict) -> List[str]:
     mapping = data.get("mapping", {})
     used = {mapping.get("atom", DEFAULT_INSTANCE), mapping.get("connector", DEFAULT_INSTANCE),
-            *mapping.get("post_effects", [])}
+            *mapping.get("post_effects", []), *rule_instances(data.get("rules", []))}
     return [inst["name"] for inst in data.get("shaders", []) if inst["name"] not in used]

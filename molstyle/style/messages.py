@@ -53,6 +53,8 @@ def expectation(prop: Property) -> str:
         return "the name of a shader instance, in double quotes"
     if kind == "text list":
         return f"a list of at most {prop.max_items} shader instance names"
+    if kind == "selection":
+        return 'a selection object, like {"residue": ["HEM"]}'
     if isinstance(prop, ElementMap):
         return 'an object of element symbols, like {"C": ..., "Cl": ...}'
     return prop.kind
@@ -107,6 +109,8 @@ def _keyword_message(error: ValidationError) -> str:
         return f"expected {_schema_expectation(error.schema)}, found {found}"
     if kind == "enum":
         return f"expected one of {quoted(limit)}, found {found}{did_you_mean(value, limit)}"
+    if kind == "anyOf" and "description" in error.schema:
+        return f"expected {error.schema['description']}, found {found}"
     if kind == "maxItems":
         return f"at most {limit} entries are allowed, found {len(value)}"
     if kind == "minItems":
@@ -128,6 +132,8 @@ def schema_problems(document: Document) -> List[Problem]:
         path = tuple(error.absolute_path)
         # An error inside a declared value (a colour's channel) is about the whole value.
         owner = path if path in declared else path[:-1] if path[:-1] in declared else None
+        if owner is not None and owner != path and declared[owner].kind == "selection":
+            owner = None   # a mistake inside a selection is about its key, not the whole selection
         structural = error.validator in _STRUCTURAL or "propertyNames" in error.relative_schema_path
         if owner is not None and not structural:
             if owner not in done:

@@ -57,6 +57,23 @@ class Representation:
     bond_color: RGB = (160, 160, 160)    # used when bond_coloring is "uniform"
     element_colors: Mapping[str, RGB] = field(default_factory=frozen_map)
     element_radii: Mapping[str, float] = field(default_factory=frozen_map)  # ångström, before scale
+    geometry: str = "auto"               # "auto" | "mesh" | "impostor" (render/impostors.py)
+
+
+@dataclass(frozen=True)
+class Rule:
+    """One entry of the stylesheet's `rules`: what to change for the atoms `select` picks.
+
+    None keeps what earlier rules (or the mapping and representation) gave.
+    `connector` draws the half-bond at each selected atom; `visible` false hides
+    the atoms and every bond that touches them.
+    """
+    select: Mapping[str, object] = field(default_factory=frozen_map)  # molstyle.molecule.selection
+    atom: Optional[str] = None            # object-shader instance for the atoms
+    connector: Optional[str] = None       # object-shader instance for their half-bonds
+    color: Optional[RGB] = None           # 0-255, over the element colour
+    radius_scale: Optional[float] = None  # multiplies the atom's radius
+    visible: Optional[bool] = None
 
 
 @dataclass(frozen=True)
@@ -69,6 +86,7 @@ class Style:
     mapping: ShaderMapping = ShaderMapping()
     lights: Tuple[LightSettings, ...] = ()   # empty: the LightProvider's default rig
     representation: Representation = Representation()
+    rules: Tuple[Rule, ...] = ()             # applied in order, later rules win
     # How the loader read near-misses ("true" for true, "#ff8800"), one line each;
     # not part of the style's identity, so not compared.
     warnings: Tuple[str, ...] = field(default=(), compare=False)

@@ -12,6 +12,7 @@ from pathlib import Path
 import jsonschema
 
 from molstyle.shading.registry import registry
+from molstyle.style.rules import selection_schema
 from molstyle.style.sections import (LIST_SECTIONS, MAX_SHADERS, NAME_LENGTH,
                                      OBJECT_SECTIONS)
 
@@ -25,7 +26,8 @@ def _object(properties: dict, **extra) -> dict:
 
 def _section(section) -> dict:
     props = {name: prop.json_schema() for name, prop in section.properties().items()}
-    return _object(props, description=section.summary)
+    required = {"required": list(section.required)} if getattr(section, "required", ()) else {}
+    return _object(props, description=section.summary, **required)
 
 
 def _shader_properties(cls) -> dict:
@@ -53,6 +55,7 @@ def _shader_instance() -> dict:
 def build_schema() -> dict:
     defs = {f"shader.{name}": _shader_properties(cls) for name, cls in registry().items()}
     defs["shaderInstance"] = _shader_instance()
+    defs["selection"] = selection_schema()
     defs.update({s.__name__: _section(s) for s in OBJECT_SECTIONS + LIST_SECTIONS})
     top = {
         "$schema": {"type": "string", "description": "where editors find this schema"},

@@ -8,9 +8,10 @@ Style are all derived from these declarations and the shader registry.
 from dataclasses import MISSING, fields
 from typing import Dict, Iterator, NamedTuple
 
-from molstyle.shading.properties import Bool, Color, Float, FloatList, Int, Property
+from molstyle.shading.properties import (Bool, Color, Float, FloatList, Int, Property,
+                                        Selection)
 from molstyle.shading.registry import registry
-from molstyle.style.model import (CameraSettings, LightSettings, Representation,
+from molstyle.style.model import (CameraSettings, LightSettings, Representation, Rule,
                                   ShaderMapping)
 
 NAME_LENGTH = 64
@@ -18,6 +19,7 @@ MAX_SHADERS = 64
 MAX_LIGHTS = 8
 MAX_POST_EFFECTS = 16
 MAX_ELEMENTS = 128
+MAX_RULES = 64
 ELEMENT_SYMBOL = "^[A-Z][a-z]{0,2}$"
 
 
@@ -167,10 +169,28 @@ class RepresentationSection(Section):
     bond_color = Color(_REPR["bond_color"], help="bond colour [r, g, b] when bond_coloring is uniform")
     element_colors = ColorMap(help='colours by element symbol, e.g. {"C": [80, 80, 80]}, over the CPK palette')
     element_radii = NumberMap(min=0.05, max=5.0, help='radii in angstrom by element symbol, before atom_scale')
+    geometry = Choice(_REPR["geometry"], ("auto", "mesh", "impostor"),
+                      help="mesh: triangle spheres and cylinders; impostor: ray-cast, exact, "
+                           "for large molecules; auto: picked from the atom count")
+
+
+class RuleSection(Section):
+    """Style rules (docs/rules.md); built by molstyle.style.rules, not by defaults."""
+    key, model = "rules", Rule
+    max_items = MAX_RULES
+    required = ("select",)
+    summary = ("one style rule: the atoms `select` picks get what the rule gives; "
+               "rules apply in order, later ones win")
+    select = Selection(help='which atoms, e.g. {"residue": ["HEM"]} or {"not": {"protein": true}}')
+    atom = Text(None, help="object-shader instance that draws the selected atoms")
+    connector = Text(None, help="object-shader instance that draws the half-bonds at the selected atoms")
+    color = Color(None, help="colour [r, g, b], 0-255, of the selected atoms (and their bond halves)")
+    radius_scale = Float(None, min=0.01, max=10.0, help="multiplies the selected atoms' radii")
+    visible = Bool(None, help="false hides the selected atoms and every bond that touches them")
 
 
 OBJECT_SECTIONS = (CameraSection, MappingSection, RepresentationSection)   # a single object each
-LIST_SECTIONS = (LightSection,)                               # a list of objects each
+LIST_SECTIONS = (LightSection, RuleSection)                   # a list of objects each
 
 
 class Slot(NamedTuple):

@@ -18,6 +18,7 @@ from molstyle.molecule.model import Molecule
 from molstyle.providers.camera import View
 from molstyle.render.renderer import Renderer
 from molstyle.window import controls
+from molstyle.window.adaptive import AdaptiveResolution
 from molstyle.window.controls import Controls
 from molstyle.window.display import open_window, suspend_egl_context
 from molstyle.window.fpsmeter import FpsCounter, FpsOverlay
@@ -31,7 +32,7 @@ MAX_ERROR_IN_TITLE = 160    # characters
 class Window:
     def __init__(self, molecule: Molecule, styles: StyleSet, size=(1024, 768), view: View = View(),
                  frame: int = 0, screenshot_dir: Path = Path("."), visible: bool = True,
-                 out=None, err=None, clock=time.monotonic):
+                 out=None, err=None, clock=time.monotonic, geometry=None):
         self.molecule, self.styles = molecule, styles
         self.screenshot_dir = Path(screenshot_dir)
         self.out, self.err = out or sys.stdout, err or sys.stderr
@@ -49,7 +50,8 @@ class Window:
             self.fb_size, self.pixel_ratio = self._framebuffer_geometry()
             self.ctx.screen.viewport = (0, 0, *self.fb_size)
             self.renderer = Renderer(self.ctx, molecule, styles.current.style,
-                                     size=self.fb_size, pixel_ratio=self.pixel_ratio)
+                                     size=self.fb_size, pixel_ratio=self.pixel_ratio,
+                                     geometry=geometry)
         except Exception:
             self.glfw.destroy_window(self.handle)
             self.glfw.terminate()
@@ -59,13 +61,14 @@ class Window:
         self.renderer.set_view(view)
         self.renderer.set_frame(frame)
         self.fps = FpsCounter()
+        self.adaptive = AdaptiveResolution()   # reduced render scale while the view moves
         self.overlay = FpsOverlay(self.ctx)
         self.show_fps = False
         self.playing = False
         self._next_frame_at = 0.0
         self._texture: Optional[moderngl.Texture] = None
         self._cursor = tuple(self.glfw.get_cursor_pos(self.handle))
-        self._title, self._title_at = "", -1e9
+        self._title_fixed, self._title_fps, self._title_at = None, None, 0.0
         self.dirty = True
         self._register_callbacks()
 
@@ -86,6 +89,8 @@ class Window:
             self.glfw.poll_events()
         self._poll_styles()
         self._advance_playback()
+        if self.adaptive.full_frame_due(self.clock()):
+            self.dirty = True    # the view came to rest: one frame at full quality
         drew = False
         if (self.dirty or self.show_fps) and min(self.fb_size) > 0:
             self.draw()
@@ -94,11 +99,16 @@ class Window:
         return drew
 
     def wait_time(self) -> float:
-        if self.dirty or self.show_fps:
+        """How long the loop may sleep in glfw: until the next stylesheet poll or
+        playback frame, or not at all when a frame is due (minimised: never due)."""
+        if (self.dirty or self.show_fps) and min(self.fb_size) > 0:
             return 0.0
         wait = self.styles.next_poll_in()
         if self.playing:
             wait = min(wait, self._next_frame_at - self.clock())
+        settle = self.adaptive.wait_s(self.clock())
+        if settle is not None:
+            wait = min(wait, settle)
         return max(wait, 0.001)
 
     @property
@@ -107,8 +117,11 @@ class Window:
 
     def draw(self, capture: bool = False) -> Optional[np.ndarray]:
         """Render and present one frame. With capture, return the window's
-        framebuffer as (H, W, 3) uint8, read back before the buffer swap."""
+        framebuffer as (H, W, 3) uint8, read back before the buffer swap (always
+        at full quality; otherwise a moving view draws at a reduced scale)."""
         start = self.clock()
+        scale = 1.0 if capture else self.adaptive.scale_for_frame(start)
+        self.renderer.set_render_scale(scale)
         self._texture = self.renderer.render_frame()
         self.renderer.present(self._texture, self.ctx.screen)
         if self.show_fps:
@@ -116,6 +129,7 @@ class Window:
         pixels = self._read_screen() if capture else None
         self.glfw.swap_buffers(self.handle)
         self.fps.frame(start, self.clock())
+        self.adaptive.frame_done(scale, self.clock() - start, self.clock())
         self.dirty = False
         return pixels
 
@@ -129,12 +143,12 @@ class Window:
     def _set_view(self, changed: bool = True) -> None:
         if changed:
             self.renderer.set_view(self.controls.view)
+            self.adaptive.view_changed(self.clock())
             self.dirty = True
 
     def _poll_styles(self) -> None:
         for index, event in self.styles.poll():
             live = self.styles.styles[index]
-            self._title_at = -1e9   # a new error or its fix shows in the title at once
             if event == BROKEN:
                 print(f"molview: error: {live.error} (showing the last good style until the next save)",
                       file=self.err, flush=True)
@@ -159,10 +173,12 @@ class Window:
 
     def _framebuffer_geometry(self):
         """The framebuffer size drives the render targets; the pixel ratio scales
-        pixel-sized style properties (HiDPI: framebuffer larger than the window)."""
+        pixel-sized style properties. HiDPI shows as a framebuffer larger than the
+        window (macOS, Wayland) or, on X11 and Windows, as the content scale."""
         fb = tuple(self.glfw.get_framebuffer_size(self.handle))
         window = self.glfw.get_window_size(self.handle)
-        ratio = fb[0] / window[0] if window[0] > 0 else 1.0
+        content_scale = self.glfw.get_window_content_scale(self.handle)[0]
+        ratio = max(fb[0] / window[0] if window[0] > 0 else 1.0, content_scale or 1.0)
         return fb, ratio
 
     def _resize(self) -> None:
@@ -209,8 +225,8 @@ class Window:
     def screenshot(self) -> Path:
         """The current frame at framebuffer resolution, as a new PNG; prints its path."""
         from molstyle.render.headless import save_png
-        if self._texture is None or self.dirty:
-            self.draw()
+        if self._texture is None or self.dirty or self.renderer.render_scale < 1.0:
+            self.draw(capture=True)   # full quality, whatever the view is doing
         stem = f"{self._molecule_name()}-{self.styles.current.name}"
         path = next(p for p in (self.screenshot_dir / f"{stem}-{n:03d}.png" for n in range(1, 100000))
                     if not p.exists())
@@ -227,32 +243,31 @@ class Window:
     # -- title ------------------------------------------------------------------------
 
     def title(self) -> str:
+        head, fps, tail = self._title_parts()
+        return " \u2014 ".join([*head, fps, *tail])
+
+    def _title_parts(self):
+        """(molecule and style, frames per second, error): the FPS part alone is rate-limited."""
         live = self.styles.current
-        parts = [self._molecule_name()]
+        name = self._molecule_name()
         if self.molecule.n_frames > 1:
-            parts[0] += f" [frame {self.renderer.frame_index + 1}/{self.molecule.n_frames}]"
+            name += f" [frame {self.renderer.frame_index + 1}/{self.molecule.n_frames}]"
         style = live.name if len(self.styles) == 1 else \
             f"{live.name} ({self.styles.index + 1}/{len(self.styles)})"
-        parts.append(style)
         fps = self.fps.fps
-        parts.append(f"{fps:.0f} fps" if fps is not None else "- fps")
-        broken = [s for s in self.styles.styles if s.error]
-        if broken:
-            error = broken[0].error
-            if len(error) > MAX_ERROR_IN_TITLE:
-                error = error[:MAX_ERROR_IN_TITLE - 3] + "..."
-            parts.append(f"STYLE ERROR: {error}")
-        return " \u2014 ".join(parts)
+        errors = [s.error for s in self.styles.styles if s.error][:1]
+        tail = [f"STYLE ERROR: {_shorten(e, MAX_ERROR_IN_TITLE)}" for e in errors]
+        return (name, style), (f"{fps:.0f} fps" if fps is not None else "- fps"), tuple(tail)
 
     def _update_title(self) -> None:
+        """Changes of molecule, style or error show at once; FPS changes twice a second."""
+        head, fps, tail = self._title_parts()
         now = self.clock()
-        if now - self._title_at < TITLE_REFRESH:
+        if (head, tail) == self._title_fixed and \
+                (fps == self._title_fps or now - self._title_at < TITLE_REFRESH):
             return
-        self._title_at = now
-        title = self.title()
-        if title != self._title:
-            self.glfw.set_window_title(self.handle, title)
-            self._title = title
+        self.glfw.set_window_title(self.handle, " \u2014 ".join([*head, fps, *tail]))
+        self._title_fixed, self._title_fps, self._title_at = (head, tail), fps, now
 
     def _molecule_name(self) -> str:
         return self.molecule.name or Path(self.molecule.source or "molecule").stem
@@ -350,3 +365,7 @@ def _key_action(g, key, scancode, mods):
     letters = {"r": ("reset_view",), "o": ("toggle_orthographic",), "s": ("screenshot",),
                "f": ("toggle_fps",), "h": ("print_help",), "q": ("quit",)}
     return letters.get(char)
+
+
+def _shorten(text: str, limit: int) -> str:
+    return text if len(text) <= limit else text[:limit - 3] + "..."

@@ -47,9 +47,11 @@ class LiveStyle:
             self.error = message
             self._rewatch()
             return BROKEN if news else None
+        self._rewatch()
+        if style == self.style and self.error is None:
+            return None   # saved unchanged, or a save seen twice (mid-write, then complete)
         self.style, self.error = style, None
         self.reloads += 1
-        self._rewatch()
         return RELOADED
 
     def _rewatch(self) -> None:

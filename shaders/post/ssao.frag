@@ -1,7 +1,7 @@
 #version 300 es
 // SSAO (DESIGN.md §3): kernel samples reflected about a tiled random normal, offset
 // in texture space by radius / (1 + depth); ao = mean(max(0, n.(S-P)/|S-P|) / (1 + |S-P|)),
-// written as 1 - ao. Depth is normalised over the molecule (0 front, 1 back) and
+// scaled by `intensity` (1: the plain mean) and written as 1 - ao. Depth is normalised over the molecule (0 front, 1 back) and
 // |S-P| is in units of the sample reach in view space, so neither depends on the
 // molecule's size (see molstyle/shading/ssao.py).
 precision highp float;
@@ -17,6 +17,7 @@ uniform mat4 u_inverse_projection;
 uniform bool u_orthographic;
 uniform vec2 u_depth_range;          // the molecule's front and back, view distances
 uniform float u_radius;              // fraction of the screen height
+uniform float u_intensity;           // scales the mean before it is stored
 uniform int u_samples;
 uniform vec3 u_kernel[MAX_SAMPLES];
 
@@ -68,5 +69,5 @@ void main() {
         float in_range = 1.0 - smoothstep(2.0, 4.0, d);
         ao += max(0.0, dot(n, v / distance)) / (1.0 + d) * in_range;
     }
-    o_ao = vec4(1.0 - ao / float(u_samples));
+    o_ao = vec4(1.0 - clamp(u_intensity * ao / float(u_samples), 0.0, 1.0));
 }

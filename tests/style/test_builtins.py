@@ -46,7 +46,7 @@ def test_education_is_toon_with_edges():
 def test_education_dot_outlines_in_the_toon_shader():
     style = load_style("education-dot")
     toon = style.shaders[style.mapping.atom]
-    assert toon.shader == "toon" and toon.properties["outline_bias"] == pytest.approx(0.3)
+    assert toon.shader == "toon" and toon.properties["outline_bias"] == pytest.approx(0.5)
     assert style.mapping.post_effects == ()
 
 

@@ -41,6 +41,9 @@ def value_of(prop):
         return st.dictionaries(SYMBOLS, value_of(prop.entry), max_size=3)
     if kind == "number map":
         return st.dictionaries(SYMBOLS, value_of(prop.entry), max_size=3)
+    if kind == "selection":  # flags and nesting (a list would load as a tuple, unequal here)
+        return st.sampled_from([{}, {"ligand": True}, {"not": {"water": True}},
+                                {"hetero": False, "not": {"protein": True}}])
     raise AssertionError(f"no strategy for {kind}")
 
 

@@ -25,7 +25,8 @@ def run(args) -> int:
     if output.parent and not output.parent.exists():
         raise MolstyleError(f"-o {args.output}: folder {output.parent} does not exist")
     warnings = render_to_png(args.molecule, args.style, output, size=size, angles=angles,
-                             frame=args.frame, orthographic=args.orthographic)
+                             frame=args.frame, orthographic=args.orthographic,
+                             geometry=args.geometry)
     for warning in warnings:
         print(f"molview: warning: {warning}", file=sys.stderr)
     print(output)

@@ -1,0 +1,66 @@
+"""Adaptive resolution: fewer pixels while the view moves, one full frame when it rests.
+
+On a CPU renderer a frame's cost is mostly fill (pixels times shading, and every
+post effect is a full-screen pass), so while the user drags the window renders
+at a reduced internal size (Renderer.set_render_scale; present() upscales) chosen
+to hold a frame-time budget, and once the view has been still for `settle`
+seconds it draws one frame at full quality. Pure Python, given a clock, so the
+policy is unit-tested without a window.
+
+The scale follows the measured frame time: cost ~ fixed + fill * scale^2, so the
+next scale is the last times sqrt(budget / time) (damped, in steps of 1/8 so the
+G-buffer is not reallocated every frame for a tiny change).
+"""
+import math
+from typing import Optional
+
+BUDGET_S = 1.0 / 30.0        # interactive frame budget
+SETTLE_S = 0.25              # still this long: the full-quality frame
+MIN_SCALE, MAX_SCALE = 0.25, 1.0
+FIRST_SCALE = 0.5            # the first moving frame, before anything is measured
+STEP = 1.0 / 8.0
+
+
+def quantize(scale: float) -> float:
+    return min(MAX_SCALE, max(MIN_SCALE, round(scale / STEP) * STEP))
+
+
+class AdaptiveResolution:
+    def __init__(self, budget_s: float = BUDGET_S, settle_s: float = SETTLE_S, enabled: bool = True):
+        self.budget_s, self.settle_s, self.enabled = budget_s, settle_s, enabled
+        self.interactive_scale = FIRST_SCALE
+        self._moved_at: Optional[float] = None   # last view change not yet drawn at full quality
+        self.last_scale = 1.0                    # what the last frame was drawn at
+
+    def view_changed(self, now: float) -> None:
+        self._moved_at = now
+
+    def moving(self, now: float) -> bool:
+        return self._moved_at is not None and now - self._moved_at < self.settle_s
+
+    def scale_for_frame(self, now: float) -> float:
+        """The render scale for a frame drawn now."""
+        if not self.enabled or not self.moving(now):
+            return 1.0
+        return self.interactive_scale
+
+    def frame_done(self, scale: float, seconds: float, now: float) -> None:
+        """Learn from a frame: a moving frame sets the next moving frame's scale."""
+        self.last_scale = scale
+        if scale >= 1.0:
+            if not self.moving(now):
+                self._moved_at = None    # the full-quality frame is on screen
+            return
+        wanted = scale * math.sqrt(self.budget_s / max(seconds, 1e-4))
+        # damped: halfway in the log, so one slow frame (a hiccup) does not halve it
+        self.interactive_scale = quantize(math.sqrt(scale * wanted))
+
+    def full_frame_due(self, now: float) -> bool:
+        """The view has come to rest after frames drawn at a reduced scale."""
+        return self.last_scale < 1.0 and not self.moving(now)
+
+    def wait_s(self, now: float) -> Optional[float]:
+        """Seconds until the full-quality frame is due (None: none pending)."""
+        if self.last_scale >= 1.0 or self._moved_at is None:
+            return None
+        return max(0.0, self._moved_at + self.settle_s - now)

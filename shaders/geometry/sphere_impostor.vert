@@ -1,0 +1,53 @@
+#version 300 es
+// A ray-cast sphere (geometry/impostor_raycast.glsl) on one quad per atom. The
+// quad faces the eye through the atom's centre and is just big enough to hold
+// the sphere's silhouette: in perspective that is the tangent cone's section,
+// wider than the radius by d / sqrt(d^2 - r^2). HULL adds the hull width to the
+// radius; FAR_SIDE turns the quad's winding round, so the passes that draw back
+// faces only (hull, shadow) draw it.
+precision highp float;
+#include "common/camera.glsl"
+
+in vec3 a_position;      // quad corner (+-1, +-1, 0)
+in vec3 a_center;        // per atom
+in float a_radius;
+in vec3 a_color;         // linear RGB
+
+#ifdef HULL
+uniform float u_hull_size;    // as in geometry/hull_sphere.vert
+uniform float u_hull_limit;
+#endif
+
+out vec3 v_position;
+out vec3 v_offset;
+flat out vec4 v_axis_radius;
+flat out vec3 v_color;
+
+void main() {
+    vec3 center = (u_view * vec4(a_center, 1.0)).xyz;
+    bool orthographic = u_projection[2][3] == 0.0;
+    float radius = a_radius;
+#ifdef HULL
+    // the mesh hull pushes clip xy by min(size * w, limit): that is this many
+    // world units at the atom's distance w
+    float w = orthographic ? 1.0 : -center.z;
+    radius += min(u_hull_size * w, u_hull_limit) / u_projection[1][1];
+#endif
+    vec3 to_eye = orthographic ? vec3(0.0, 0.0, 1.0) : -center / max(length(center), 1e-20);
+    float d = length(center);
+    // eye inside the sphere: nothing to see (the mesh is clipped away there too)
+    float half_side = orthographic ? radius
+                    : d > radius * 1.0001 ? radius * d / sqrt(d * d - radius * radius) : 0.0;
+    vec3 helper = abs(to_eye.y) < 0.99 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0);
+    vec3 right = normalize(cross(helper, to_eye));
+    vec3 up = cross(to_eye, right);
+    vec2 corner = a_position.xy;
+#ifdef FAR_SIDE
+    corner.x = -corner.x;
+#endif
+    v_offset = (right * corner.x + up * corner.y) * half_side;
+    v_position = center + v_offset;
+    v_axis_radius = vec4(0.0, 0.0, 0.0, radius);
+    v_color = a_color;
+    gl_Position = u_projection * vec4(v_position, 1.0);
+}

@@ -1,0 +1,40 @@
+#version 300 es
+// Scene pass for ray-cast impostors: the same G-buffer as scene.frag (sRGB colour,
+// view-space normal with alpha 1 atom / 0.5 connector) and the exact depth of the
+// hit through gl_FragDepth. The object shader's shade() comes in through SHADING.
+precision highp float;
+precision highp int;
+#include "common/color.glsl"
+#include "common/lights.glsl"
+#include "common/shadows.glsl"
+#include "common/surface.glsl"
+#include "geometry/impostor_raycast.glsl"
+#include SHADING
+
+layout(location = 0) out vec4 o_color;
+layout(location = 1) out vec4 o_normal;
+
+void main() {
+    Hit hit = cast_ray(false);
+    float depth;
+    bool inside = hit_depth(hit.position, depth);
+#ifndef CONNECTOR
+    if (!hit.found || !inside) discard;   // atoms' shading takes no derivatives
+#endif
+    Surface s;
+    s.base = v_color;
+    s.normal = hit.normal;
+    s.to_eye = hit.to_eye;
+    s.position = hit.position;
+    // shade before discarding: shaders may take derivatives (toon's rim on bonds),
+    // which need every fragment of the 2x2 quad still running
+    vec3 color = shade(s);
+    if (!hit.found || !inside) discard;
+    gl_FragDepth = depth;
+    o_color = vec4(linear_to_srgb(color), 1.0);
+#ifdef CONNECTOR
+    o_normal = vec4(s.normal * 0.5 + 0.5, 0.5);
+#else
+    o_normal = vec4(s.normal * 0.5 + 0.5, 1.0);
+#endif
+}
