@@ -13,11 +13,22 @@ $(BIN)/molview: pyproject.toml
 
 venv: $(BIN)/molview
 
+# The main job: caffeine in the education style, in a window where there is a
+# display, otherwise rendered headless to out/caffeine-education.png.
 demo: venv
-	$(BIN)/molview info molecules/caffeine.xyz
+	@if [ -n "$$DISPLAY$$WAYLAND_DISPLAY" ]; then \
+	  $(BIN)/molview --style stylesheets/education.json molecules/caffeine.xyz; \
+	else \
+	  mkdir -p out && $(BIN)/molview render --style stylesheets/education.json \
+	    molecules/caffeine.xyz -o out/caffeine-education.png; \
+	fi
 
 test: venv
 	$(BIN)/python -m pytest -q
+
+# FPS per style x molecule relative to `default` (docs/benchmark.md); `make bench ARGS=--quick`
+bench: venv
+	$(BIN)/molview bench $(ARGS)
 
 clean:
 	rm -rf $(VENV) out tests/_failures

@@ -2,6 +2,12 @@
 // Scene pass for ray-cast impostors: the same G-buffer as scene.frag (sRGB colour,
 // view-space normal with alpha 1 atom / 0.5 connector) and the exact depth of the
 // hit through gl_FragDepth. The object shader's shade() comes in through SHADING.
+//
+// DEPTH_TESTED: the second pass after a depth pre-pass (impostors.py). The quad
+// sits in front of its object (FRONT_PLANE), so the early depth test drops the
+// fragments of hidden objects before they are shaded; a fragment that passes is
+// kept only where its hit is the pre-pass's depth. No gl_FragDepth, which would
+// turn the early test off.
 precision highp float;
 precision highp int;
 #include "common/color.glsl"
@@ -11,6 +17,11 @@ precision highp int;
 #include "geometry/impostor_raycast.glsl"
 #include SHADING
 
+#ifdef DEPTH_TESTED
+uniform highp sampler2D t_scene_depth;   // the pre-pass depth (a copy: the target's own is bound)
+const float DEPTH_EPSILON = 2e-5;        // depth units: both passes cast the same ray
+#endif
+
 layout(location = 0) out vec4 o_color;
 layout(location = 1) out vec4 o_normal;
 
@@ -18,6 +29,9 @@ void main() {
     Hit hit = cast_ray(false);
     float depth;
     bool inside = hit_depth(hit.position, depth);
+#ifdef DEPTH_TESTED
+    inside = inside && abs(depth - texelFetch(t_scene_depth, ivec2(gl_FragCoord.xy), 0).r) <= DEPTH_EPSILON;
+#endif
 #ifndef CONNECTOR
     if (!hit.found || !inside) discard;   // atoms' shading takes no derivatives
 #endif
@@ -30,7 +44,9 @@ void main() {
     // which need every fragment of the 2x2 quad still running
     vec3 color = shade(s);
     if (!hit.found || !inside) discard;
+#ifndef DEPTH_TESTED
     gl_FragDepth = depth;
+#endif
     o_color = vec4(linear_to_srgb(color), 1.0);
 #ifdef CONNECTOR
     o_normal = vec4(s.normal * 0.5 + 0.5, 0.5);

@@ -119,15 +119,16 @@ def run(args) -> dict:
     case = cases.find_molecule(args.molecule)
     molecule = cases.read_molecule(case.path)
     base = load_style("default")
-    styles = [our_style(base, rep, ssao) for rep, ssao in PAIRINGS]
+    pairings = [PAIRINGS[int(i)] for i in args.only.split(",")] if args.only else PAIRINGS
+    styles = [our_style(base, rep, ssao) for rep, ssao in pairings]
     worker = VtkWorker({
         "molecule": str(case.path.resolve()), "size": list(size), "bgcolor": list(base.camera.bgcolor),
         "representations": {rep: {"atom_scale": s.representation.atom_scale,
                                   "bond_radius": s.representation.bond_radius}
-                            for (rep, _), s in zip(PAIRINGS, styles)},
-        "pairings": [[rep, ssao, ssao_samples(s)] for (rep, ssao), s in zip(PAIRINGS, styles)]})
+                            for (rep, _), s in zip(pairings, styles)},
+        "pairings": [[rep, ssao, ssao_samples(s)] for (rep, ssao), s in zip(pairings, styles)]})
     ctx = headless_context()
-    renderers = [Renderer(ctx, molecule, s, size=size) for s in styles]
+    renderers = [Renderer(ctx, molecule, s, size=size, geometry=args.geometry) for s in styles]
     try:
         ours, theirs = measure(ctx, renderers, worker, args.frames, args.warmup, args.step)
         images = args.images or Path(tempfile.mkdtemp(prefix="peers-"))
@@ -140,10 +141,11 @@ def run(args) -> dict:
         result = {"benchmark": "peers", "molecule": case.path.name, "atoms": molecule.n_atoms,
                   "bonds": molecule.n_bonds, "size": list(size), "frames": args.frames,
                   "warmup": args.warmup, "renderer": renderer_name(ctx), "vtk": worker.hello["vtk"],
+                  "geometry": renderers[0].geometry_mode(),
                   "created": datetime.datetime.now().astimezone().isoformat(timespec="seconds"),
                   "load_average": [round(v, 2) for v in os.getloadavg()], "pairings": []}
         for (rep, ssao), renderer, mine, other, vtk_path, vtk_covers in zip(
-                PAIRINGS, renderers, ours, theirs, vtk_paths, vtk_coverage):
+                pairings, renderers, ours, theirs, vtk_paths, vtk_coverage):
             image = renderer.render_image()
             vtk_image = np.asarray(Image.open(vtk_path).convert("RGB"))
             Image.fromarray(np.concatenate([image, vtk_image], axis=1)).save(
@@ -182,6 +184,10 @@ def main(argv=None) -> int:
     parser.add_argument("--warmup", type=int, default=3)
     parser.add_argument("--step", type=float, default=2.0)
     parser.add_argument("--size", default="1024x768")
+    parser.add_argument("--geometry", choices=("auto", "mesh", "impostor"), default=None,
+                        help="our geometry mode (default: as the style says, auto)")
+    parser.add_argument("--only", default=None, metavar="N,...",
+                        help="pairings to run, by index: 0 ball-and-stick, 1 +SSAO, 2 space-filling, 3 +SSAO")
     parser.add_argument("--json", type=Path, default=None)
     parser.add_argument("--images", type=Path, default=None,
                         help="folder for side-by-side images (ours left, VTK right)")

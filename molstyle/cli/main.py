@@ -6,6 +6,7 @@ Bad input (MolstyleError) ends as one line on stderr and exit status 2.
 """
 import argparse
 import importlib
+import os
 import pkgutil
 import sys
 
@@ -58,6 +59,9 @@ def main(argv=None) -> int:
         return 2
     except KeyboardInterrupt:
         return 130
+    except BrokenPipeError:  # `molview shaders | head`: the reader left, nothing to report
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 0
 
 
 if __name__ == "__main__":

@@ -1,11 +1,11 @@
 """GPU side of ball-and-stick as ray-cast impostors, parallel to scene.SceneDrawables.
 
-Each atom is one quad and each half-bond one box; the fragment shader casts a
+Each atom and each half-bond is one quad; the fragment shader casts a
 ray against the exact sphere or cylinder and writes its depth through
 gl_FragDepth and its exact normal into the G-buffer (shaders/scene_impostor.frag).
 On a CPU renderer the cost of a mesh is its vertices (80+ triangles an atom, on
-one thread); an impostor has 4 vertices an atom and costs fill rate, which the
-adaptive resolution and culling can cut.
+one thread); an impostor has 4 vertices (two triangles) an atom or half-bond and
+costs fill rate, which the adaptive resolution and culling can cut.
 
 The groups have the same shape as the mesh's (scene.Group), over the same
 instance arrays (instances.SceneGeometry), so the scene pass, the hull and the
@@ -13,6 +13,7 @@ shadow pass draw either. The hull and shadow passes ask the drawables which
 programs to use (`hull_programs`, `shadow_programs`); the proxies stand where
 the meshes do (`sphere`, `cylinder`), with the same `a_position` attribute.
 """
+from dataclasses import dataclass
 from typing import Dict, List
 
 import moderngl
@@ -20,7 +21,7 @@ import numpy as np
 
 from molstyle.providers.shaders import ResolvedShader
 from molstyle.render.instances import SceneGeometry
-from molstyle.render.programs import ProgramCache
+from molstyle.render.programs import ProgramCache, set_uniforms
 from molstyle.render.scene import CYLINDER_LAYOUT, SPHERE_LAYOUT, Group, Mesh, scene_defines
 
 SPHERE_IMPOSTOR_VERTEX = "geometry/sphere_impostor.vert"
@@ -28,6 +29,10 @@ CYLINDER_IMPOSTOR_VERTEX = "geometry/cylinder_impostor.vert"
 IMPOSTOR_FRAGMENT = "scene_impostor.frag"
 IMPOSTOR_HULL_FRAGMENT = "scene_impostor_hull.frag"
 IMPOSTOR_DEPTH_FRAGMENT = "scene_impostor_depth.frag"
+# the depth pre-pass reads no colour (its programs have no a_color)
+DEPTH_LAYOUTS = {False: ("3f 1f 12x/i", "a_center", "a_radius"),
+                 True: ("3f 3f 1f 12x/i", "a_start", "a_end", "a_radius")}
+DEPTH_COPY_UNIT = 12          # texture unit of the pre-pass depth copy (shadow maps use 8-11)
 # (vertex, fragment, defines) of the hull pass: atoms, then bonds (hull.HULL_PROGRAMS' order)
 IMPOSTOR_HULL_PROGRAMS = (
     (SPHERE_IMPOSTOR_VERTEX, IMPOSTOR_HULL_FRAGMENT, {"HULL": True, "FAR_SIDE": True}),
@@ -38,9 +43,11 @@ IMPOSTOR_SHADOW_PROGRAMS = (
     (CYLINDER_IMPOSTOR_VERTEX, IMPOSTOR_DEPTH_FRAGMENT, {"FAR_SIDE": True, "CONNECTOR": True}))
 
 
-# `auto` draws impostors from this many atoms on (bench/scaling.py measures where
-# they overtake meshes; see docs/benchmark.md, Scaling)
-AUTO_IMPOSTOR_ATOMS = 10_000
+# `auto` draws impostors from this many atoms on. bench/scaling.py (llvmpipe,
+# 1024x768, docs/benchmark.md "Scaling"): impostors 4x faster at 1k atoms, 2.5x at
+# 5k to 10k; below 1k (small molecules, big atoms on screen) meshes stay, which
+# also keeps their golden images.
+AUTO_IMPOSTOR_ATOMS = 1_000
 GEOMETRY_MODES = ("auto", "mesh", "impostor")
 
 
@@ -54,35 +61,31 @@ def choose_geometry(mode: str, n_atoms: int) -> str:
 
 
 def impostor_program_variants(shader_glsl: str):
-    """The scene programs for one object shader (for variants.py)."""
-    yield SPHERE_IMPOSTOR_VERTEX, IMPOSTOR_FRAGMENT, {"SHADING": f'"{shader_glsl}"'}
-    yield CYLINDER_IMPOSTOR_VERTEX, IMPOSTOR_FRAGMENT, {"SHADING": f'"{shader_glsl}"', "CONNECTOR": True}
+    """The scene programs for one object shader (for variants.py): one pass, and the
+    shading pass after the depth pre-pass."""
+    for vertex, connector in ((SPHERE_IMPOSTOR_VERTEX, {}), (CYLINDER_IMPOSTOR_VERTEX, {"CONNECTOR": True})):
+        yield vertex, IMPOSTOR_FRAGMENT, {"SHADING": f'"{shader_glsl}"', **connector}
+        yield vertex, IMPOSTOR_FRAGMENT, {"SHADING": f'"{shader_glsl}"', **connector, **TESTED}
+    yield SPHERE_IMPOSTOR_VERTEX, IMPOSTOR_DEPTH_FRAGMENT, {}
+    yield CYLINDER_IMPOSTOR_VERTEX, IMPOSTOR_DEPTH_FRAGMENT, {"CONNECTOR": True}
+
+
+TESTED = {"FRONT_PLANE": True, "DEPTH_TESTED": True}
+
+
+@dataclass
+class TwoPass:
+    """A group's vertex arrays for the depth pre-pass and the depth-tested shading."""
+    depth_vao: moderngl.VertexArray
+    depth_program: moderngl.Program
+    shade_vao: moderngl.VertexArray
+    shade_program: moderngl.Program
 
 
 def quad():
     """The atom's proxy: corners (+-1, +-1, 0), two counter-clockwise triangles."""
     vertices = np.array([(-1, -1, 0), (1, -1, 0), (-1, 1, 0), (1, 1, 0)], np.float32)
     return vertices, np.array([(0, 1, 2), (2, 1, 3)], np.int32)
-
-
-def box():
-    """The half-bond's proxy: x, y in +-1 (times the radius), z 0..1 along the axis.
-
-    Twelve triangles, counter-clockwise seen from outside, so back-face culling
-    keeps the faces toward the eye (scene) or away from it (hull, shadow).
-    """
-    corners = np.array([(x, y, z) for z in (0, 1) for y in (-1, 1) for x in (-1, 1)], np.float32)
-    centre = np.array([0.0, 0.0, 0.5])
-    triangles = []
-    for axis in range(3):
-        for side in (corners[:, axis].min(), corners[:, axis].max()):
-            face = [i for i in range(8) if corners[i, axis] == side]   # 4 corners, a square
-            a, b, c, d = face          # in binary order: a and d are opposite corners
-            for tri in ((a, b, d), (a, d, c)):
-                p = corners[list(tri)]
-                outward = np.dot(np.cross(p[1] - p[0], p[2] - p[0]), p[0] - centre) > 0
-                triangles.append(tri if outward else (tri[0], tri[2], tri[1]))
-    return corners, np.array(triangles, np.int32)
 
 
 class ImpostorDrawables:
@@ -96,8 +99,11 @@ class ImpostorDrawables:
                  shaders: Dict[str, ResolvedShader]):
         self.ctx = ctx
         self.sphere = Mesh(ctx, *quad())
-        self.cylinder = Mesh(ctx, *box())
+        self.cylinder = Mesh(ctx, *quad())   # laid along the bond by geometry/cylinder_impostor.vert
         self.groups: List[Group] = []
+        self.two_pass: List[TwoPass] = []          # parallel to groups
+        self.use_prepass = None                    # None: by prepass_pays(); True / False: forced
+        self._targets: Dict[int, "PrepassTargets"] = {}
         for name, atoms in geometry.atoms.items():
             self._add(programs, shaders[name], False, atoms.interleaved(), self.sphere,
                       SPHERE_IMPOSTOR_VERTEX, SPHERE_LAYOUT)
@@ -109,12 +115,65 @@ class ImpostorDrawables:
     def _add(self, programs, shader, connector, data, mesh, vertex, layout, outline=None):
         if len(data) == 0:
             return
-        program = programs.get(vertex, IMPOSTOR_FRAGMENT, scene_defines(shader, connector))
+        defines = scene_defines(shader, connector)
+        program = programs.get(vertex, IMPOSTOR_FRAGMENT, defines)
         instances = self.ctx.buffer(data.tobytes())
-        vao = self.ctx.vertex_array(program, [(mesh.vertices, "3f", "a_position"),
-                                              (instances, *layout)],
-                                    index_buffer=mesh.indices, index_element_size=4)
+        vao = self._vertex_array(program, mesh, instances, layout)
         self.groups.append(Group(shader, connector, len(data), instances, vao, program, outline))
+        depth = programs.get(vertex, IMPOSTOR_DEPTH_FRAGMENT, {"CONNECTOR": True} if connector else {})
+        tested = programs.get(vertex, IMPOSTOR_FRAGMENT, {**defines, **TESTED})
+        self.two_pass.append(TwoPass(self._vertex_array(depth, mesh, instances, DEPTH_LAYOUTS[connector]), depth,
+                                     self._vertex_array(tested, mesh, instances, layout), tested))
+
+    def _vertex_array(self, program, mesh, instances, layout) -> moderngl.VertexArray:
+        return self.ctx.vertex_array(program, [(mesh.vertices, "3f", "a_position"),
+                                               (instances, *layout)],
+                                     index_buffer=mesh.indices, index_element_size=4)
+
+    def draw_scene(self, gbuffer, values: Dict[str, object], blocks: Dict[str, bytes]) -> None:
+        """The scene pass (the renderer has cleared the G-buffer and set the depth test).
+
+        A ray-cast depth turns the early depth test off, so in one pass every
+        fragment of every quad is shaded, hidden or not. With the pre-pass the
+        depth is ray-cast first with a cheap shader; the shading pass then draws
+        quads in front of their objects with the depth test on and depth writes
+        off, and only the visible fragments are shaded: the same pixels, less work.
+        """
+        prepass = self.use_prepass if self.use_prepass is not None else prepass_pays(
+            gbuffer.size, sum(group.count for group in self.groups))
+        if not prepass:
+            for group in self.groups:
+                _draw(group.vao, group.program, group.count, {**values, **group.shader.uniforms}, blocks)
+            return
+        targets = self._prepass_targets(gbuffer)
+        targets.depth_fbo.use()
+        for group, passes in zip(self.groups, self.two_pass):
+            _draw(passes.depth_vao, passes.depth_program, group.count, {}, blocks)
+        self.ctx.copy_framebuffer(targets.copy_fbo, gbuffer.normal_fbo)   # one colour + depth, like the copy
+        gbuffer.fbo.use()
+        gbuffer.fbo.depth_mask = False
+        self.ctx.depth_func = "<="
+        targets.copy_depth.use(location=DEPTH_COPY_UNIT)
+        try:
+            for group, passes in zip(self.groups, self.two_pass):
+                _draw(passes.shade_vao, passes.shade_program, group.count,
+                      {**values, **group.shader.uniforms, "t_scene_depth": DEPTH_COPY_UNIT}, blocks)
+        finally:
+            gbuffer.fbo.depth_mask = True
+            self.ctx.depth_func = "<"
+
+    def _prepass_targets(self, gbuffer) -> "PrepassTargets":
+        key = id(gbuffer)   # PrepassTargets holds the G-buffer: its id is not reused
+        if key not in self._targets:
+            if len(self._targets) >= 2:    # the renderer keeps two G-buffers at most
+                self._release_targets()
+            self._targets[key] = PrepassTargets(self.ctx, gbuffer)
+        return self._targets[key]
+
+    def _release_targets(self) -> None:
+        for targets in self._targets.values():
+            targets.release()
+        self._targets.clear()
 
     def update_shaders(self, shaders: Dict[str, ResolvedShader]) -> None:
         """New property values for the same shader instances (uniforms only)."""
@@ -125,6 +184,48 @@ class ImpostorDrawables:
         for group in self.groups:
             group.vao.release()
             group.instances.release()
+        for passes in self.two_pass:
+            passes.depth_vao.release()
+            passes.shade_vao.release()
         self.groups.clear()
+        self.two_pass.clear()
+        self._release_targets()
         self.sphere.release()
         self.cylinder.release()
+
+
+# Measured (bench/interactive.py, llvmpipe): the pre-pass costs a second vertex pass
+# and saves fill. 4HHB (15k quads) gains at every scale; 9BHH (280k quads) gains
+# 2.3x at 1024x768 and loses 1.7x at a quarter of it, where vertices dominate.
+PREPASS_PIXELS_PER_QUAD = 1.0
+
+
+def prepass_pays(size, quads: int) -> bool:
+    return size[0] * size[1] >= PREPASS_PIXELS_PER_QUAD * quads
+
+
+class PrepassTargets:
+    """For one G-buffer: a depth-only target over its depth, and the copy the shading reads."""
+
+    def __init__(self, ctx: moderngl.Context, gbuffer):
+        self.gbuffer = gbuffer
+        self.depth_fbo = ctx.framebuffer(depth_attachment=gbuffer.depth)
+        # the blit copies depth with colour; the colour copy is not used
+        self.copy_color = ctx.texture(gbuffer.size, 4)
+        self.copy_depth = ctx.depth_texture(gbuffer.size)
+        self.copy_depth.compare_func = ""
+        self.copy_depth.filter = (moderngl.NEAREST, moderngl.NEAREST)
+        self.copy_fbo = ctx.framebuffer(color_attachments=[self.copy_color],
+                                        depth_attachment=self.copy_depth)
+
+    def release(self) -> None:
+        for obj in (self.depth_fbo, self.copy_fbo, self.copy_color, self.copy_depth):
+            obj.release()
+
+
+def _draw(vao, program, count, values, blocks) -> None:
+    set_uniforms(program, values)
+    for name, data in blocks.items():
+        if name in program:
+            program[name].write(data)
+    vao.render(moderngl.TRIANGLES, instances=count)

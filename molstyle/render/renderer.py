@@ -90,6 +90,9 @@ class Renderer:
         self.gbuffer.fbo.use()
         self._gl_state(depth=True)
         values, blocks = self._scene_uniforms(camera)
+        if hasattr(self._drawables, "draw_scene"):   # impostors draw in two passes
+            self._drawables.draw_scene(self.gbuffer, values, blocks)
+            return
         for group in self._drawables.groups:
             set_uniforms(group.program, {**values, **group.shader.uniforms})
             for name, data in blocks.items():
@@ -209,6 +212,7 @@ class Renderer:
         shrink with it, so lines keep their width on screen. The G-buffers of the last
         two scales are kept, so switching back and forth allocates nothing."""
         self.render_scale = float(min(1.0, max(MIN_RENDER_SCALE, scale)))
+        self.shadows.detail = max(self.render_scale, 0.5)
         size = scaled_size(self.size, self.render_scale)
         if size == self.gbuffer.size:
             return

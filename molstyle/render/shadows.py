@@ -147,6 +147,9 @@ class ShadowPass:
         self._casters: List[Caster] = []
         self._vaos: List[Tuple[moderngl.VertexArray, int, moderngl.Program]] = []
         self._vao_source: Optional[SceneDrawables] = None
+        # fraction of each light's shadow_map_size drawn: the renderer lowers it with
+        # its render scale while the view moves (a cheaper, blurrier shadow)
+        self.detail = 1.0
 
     def render(self, drawables: SceneDrawables, camera: Camera, lights: Sequence[LightSettings],
                bounds: Bounds) -> None:
@@ -194,7 +197,7 @@ class ShadowPass:
 
     def _fit_maps(self, settings: Sequence[LightSettings]) -> None:
         max_size = int(self.ctx.info.get("GL_MAX_TEXTURE_SIZE", MAX_MAP_SIZE))
-        sizes = map_sizes([s.shadow_map_size for s in settings], max_size)
+        sizes = map_sizes([max(1, int(s.shadow_map_size * self.detail)) for s in settings], max_size)
         if sizes != [m.size for m in self.maps]:
             self._release_maps()
             self.maps = [ShadowMap(self.ctx, size) for size in sizes]

@@ -16,6 +16,16 @@ Variant = Tuple[str, str, Dict[str, object]]
 
 
 def program_variants() -> Iterator[Variant]:
+    """Each program once, though several shaders may share one (the hull's, say)."""
+    seen = set()
+    for variant in _all_variants():
+        key = (variant[0], variant[1], tuple(sorted(variant[2].items())))
+        if key not in seen:
+            seen.add(key)
+            yield variant
+
+
+def _all_variants() -> Iterator[Variant]:
     for shader in registry().values():
         if shader.kind == OBJECT:
             glsl = f'"{shader.glsl}"'
@@ -29,5 +39,5 @@ def program_variants() -> Iterator[Variant]:
             yield extra
     yield from SHADOW_PROGRAMS  # the shadow pass belongs to the renderer, not to a shader
     yield from IMPOSTOR_SHADOW_PROGRAMS
-    yield from IMPOSTOR_HULL_PROGRAMS   # (the mesh hull's programs come with toon's extra_programs)
+    yield from IMPOSTOR_HULL_PROGRAMS   # (the mesh hull's come with HullOutline's extra_programs)
     yield FULLSCREEN, "post/copy.frag", {}

@@ -1,10 +1,11 @@
 """`basic`: physically based shading (GGX / Schlick, metallic-roughness)."""
+from molstyle.shading.outline import HullOutline
 from molstyle.shading.properties import Float
 from molstyle.shading.registry import ObjectShader, register_object
 
 
 @register_object("basic")
-class Basic(ObjectShader):
+class Basic(HullOutline, ObjectShader):
     summary = "physically based shading: GGX specular, Schlick Fresnel, metallic-roughness"
     glsl = "shading/basic.glsl"
 

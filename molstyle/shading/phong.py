@@ -1,10 +1,11 @@
 """`default`: plain Phong shading, the reference style for benchmarks."""
+from molstyle.shading.outline import HullOutline
 from molstyle.shading.properties import Float
 from molstyle.shading.registry import ObjectShader, register_object
 
 
 @register_object("default")
-class Phong(ObjectShader):
+class Phong(HullOutline, ObjectShader):
     summary = "plain Phong shading (diffuse + specular + ambient); the benchmark reference"
     glsl = "shading/phong.glsl"
 

@@ -23,10 +23,10 @@ class Shader:
     @classmethod
     def properties(cls) -> Dict[str, Property]:
         found = {}
-        for klass in reversed(cls.__mro__):
+        for klass in cls.__mro__:  # the class's own first, then mixins' (HullOutline)
             for attr, value in vars(klass).items():
                 if isinstance(value, Property):
-                    found[attr] = value
+                    found.setdefault(attr, value)
         return found
 
     @classmethod

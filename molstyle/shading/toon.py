@@ -4,18 +4,15 @@ The banding and the dot-product outline live in shaders/shading/toon.glsl; the
 hull outline is an extra pass (molstyle/render/hull.py) that reads `hull_size`
 and `outline_color` from here. docs/styles.md compares the outline methods.
 """
-from molstyle.render.hull import HULL_PROGRAMS
+from molstyle.shading.outline import HullOutline
 from molstyle.shading.properties import Color, Float, Int
 from molstyle.shading.registry import ObjectShader, register_object
 
 
 @register_object("toon")
-class Toon(ObjectShader):
+class Toon(HullOutline, ObjectShader):
     summary = "comic shading: `steps` hard bands of a modified Lambert term, optional outlines"
     glsl = "shading/toon.glsl"
-    extra_programs = HULL_PROGRAMS
-    # hull_size as the hull pass uploads it (molstyle/render/hull.py)
-    internal_uniforms = ("u_hull_size", "u_hull_aspect", "u_hull_limit")
 
     scale = Float(0.5, min=0.0, max=4.0, help="alpha in max(alpha*(n.l)+beta, 0)^gamma")
     bias = Float(0.5, min=-2.0, max=2.0, help="beta in max(alpha*(n.l)+beta, 0)^gamma: shifts the band borders")
@@ -27,7 +24,3 @@ class Toon(ObjectShader):
         "dot-product outline where dot(view, normal) <= this (0 disables in practice, 0.5 is a clear rim, as in education-dot); "
         "on bonds the dot is divided by the sine of the view-to-axis angle, so the rim is the same "
         "fraction of the bond's width at every angle and a bond seen end-on does not turn dark"))
-    hull_size = Float(0.0, min=0.0, max=0.2, uniform=False, help=(
-        "hull outline width, in clip-space units (1 = half the image height; 0.02 is a thin line), "
-        "the same at every zoom but never more than 0.3 of an atom's radius on screen; "
-        "0 disables the hull pass. Bonds get one hull from atom to atom"))

@@ -1,12 +1,18 @@
 #version 300 es
-// A ray-cast open cylinder (geometry/impostor_raycast.glsl) in its bounding box,
-// one box per half-bond: its front faces cover the cylinder's whole image in
-// perspective and orthographic alike, and its back faces do for the passes that
-// draw back faces only (hull, shadow). HULL adds the hull width to the radius.
+// A ray-cast open cylinder (geometry/impostor_raycast.glsl) on one quad per
+// half-bond. The quad is laid out on the image: a rectangle along the projected
+// axis holding a circle around each end that bounds the end's disc, so it holds
+// the cylinder's whole image in perspective and orthographic alike (two
+// triangles, where a bounding box would take twelve). Its corners are put at the
+// bond's own depth, so each fragment knows a point on its ray; FRONT_PLANE puts
+// them at the bond's nearest depth instead, in front of every point of it (for
+// the early depth test of scene_impostor.frag, DEPTH_TESTED). HULL adds the hull
+// width to the radius; FAR_SIDE turns the winding round for the passes that draw
+// back faces only (hull, shadow).
 precision highp float;
 #include "common/camera.glsl"
 
-in vec3 a_position;      // box corner: (+-1, +-1) across the axis, 0 or 1 along it
+in vec3 a_position;      // quad corner: x -1 at the atom end, +1 at the midpoint; y across
 in vec3 a_start;         // per half-bond: the atom end (the whole bond for the hull)
 in vec3 a_end;           // the bond's midpoint (the other atom for the hull)
 in float a_radius;
@@ -22,22 +28,50 @@ out vec3 v_offset;
 flat out vec4 v_axis_radius;
 flat out vec3 v_color;
 
+// In perspective the image plane is "tan space" (x/depth, y/depth); in
+// orthographic plain view-space x, y. A sphere of radius r around p stays within
+// this radius of p's image there: (dx*Z - X*dz) / (Z * (Z+dz)) over |d| <= r.
+float image_radius(vec3 p, float r, bool orthographic) {
+    if (orthographic) return r;
+    float depth = -p.z;
+    return r * (depth + length(p.xy)) / (depth * max(depth - r, 1e-6 * depth));
+}
+
+vec2 image_of(vec3 p, bool orthographic) {
+    return orthographic ? p.xy : p.xy / -p.z;
+}
+
 void main() {
-    vec3 start = (u_view * vec4(a_start, 1.0)).xyz;
-    vec3 axis = mat3(u_view) * (a_end - a_start);
-    float radius = a_radius;
-#ifdef HULL
     bool orthographic = u_projection[2][3] == 0.0;
-    float w = orthographic ? 1.0 : -(start.z + 0.5 * axis.z);
-    radius += min(u_hull_size * w, u_hull_limit) / u_projection[1][1];
+    vec3 start = (u_view * vec4(a_start, 1.0)).xyz;
+    vec3 end = (u_view * vec4(a_end, 1.0)).xyz;
+    float radius = a_radius;
+    float depth = -(start.z + end.z) * 0.5;
+#ifdef HULL
+    radius += min(u_hull_size * (orthographic ? 1.0 : depth), u_hull_limit) / u_projection[1][1];
 #endif
-    vec3 along = normalize(axis);
-    vec3 helper = abs(along.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0);
-    vec3 u = normalize(cross(along, helper));
-    vec3 v = cross(along, u);
-    v_offset = (u * a_position.x + v * a_position.y) * radius + axis * a_position.z;
-    v_position = start + v_offset;
-    v_axis_radius = vec4(axis, radius);
+#ifdef FRONT_PLANE
+    depth = min(-start.z, -end.z) - radius;
+#endif
+    // an end at or behind the eye: nothing sensible to draw (clipped for the mesh too)
+    bool visible = orthographic || min(-start.z, -end.z) > radius;
+    vec2 a = image_of(start, orthographic);
+    vec2 b = image_of(end, orthographic);
+    float reach = max(image_radius(start, radius, orthographic), image_radius(end, radius, orthographic));
+    vec2 along = b - a;
+    float half_length = 0.5 * length(along);
+    along = half_length > 1e-12 ? along / (2.0 * half_length) : vec2(1.0, 0.0);
+    vec2 across = vec2(-along.y, along.x);
+    vec2 corner = a_position.xy;
+#ifdef FAR_SIDE
+    corner.y = -corner.y;
+#endif
+    vec2 image = 0.5 * (a + b) + along * corner.x * (half_length + reach) + across * corner.y * reach;
+    // the corner's point at the bond's depth (perspective: on the corner's ray)
+    vec3 point = orthographic ? vec3(image, -depth) : vec3(image * depth, -depth);
+    v_position = point;
+    v_offset = point - start;
+    v_axis_radius = vec4(end - start, radius);
     v_color = a_color;
-    gl_Position = u_projection * vec4(v_position, 1.0);
+    gl_Position = visible ? u_projection * vec4(point, 1.0) : vec4(0.0, 0.0, 2.0, 1.0);
 }

@@ -4,7 +4,10 @@
 // the sphere's silhouette: in perspective that is the tangent cone's section,
 // wider than the radius by d / sqrt(d^2 - r^2). HULL adds the hull width to the
 // radius; FAR_SIDE turns the quad's winding round, so the passes that draw back
-// faces only (hull, shadow) draw it.
+// faces only (hull, shadow) draw it. FRONT_PLANE moves the quad forward onto the
+// plane that touches the sphere's nearest point: every point of the sphere is
+// behind it, so the quad's own depth can be early-tested (scene_impostor.frag,
+// DEPTH_TESTED) where a ray-cast depth cannot.
 precision highp float;
 #include "common/camera.glsl"
 
@@ -46,6 +49,9 @@ void main() {
     corner.x = -corner.x;
 #endif
     v_offset = (right * corner.x + up * corner.y) * half_side;
+#ifdef FRONT_PLANE
+    v_offset = v_offset * (orthographic ? 1.0 : (d - radius) / d) + to_eye * radius;
+#endif
     v_position = center + v_offset;
     v_axis_radius = vec4(0.0, 0.0, 0.0, radius);
     v_color = a_color;

@@ -38,9 +38,10 @@ void main() {
     vec3 colour = vec3(0.0);
     float weight = 0.0;
     float gauss = 0.0;
-    for (int i = -MAX_TAPS; i <= MAX_TAPS; ++i) {
-        if (abs(float(i)) > taps) continue;
-        float offset = float(i) * stride;
+    int count = 2 * int(taps) + 1;
+    for (int k = 0; k < 2 * MAX_TAPS + 1; ++k) {
+        if (k >= count) break;   // the same for every pixel: the loop really ends here
+        float offset = float(k - int(taps)) * stride;
         ivec2 at = clamp(pixel + ivec2(u_direction * floor(offset + 0.5)), ivec2(0), last);
         vec4 c = texelFetch(t_color, at, 0);
         float g = exp(-offset * offset / (2.0 * sigma * sigma));

@@ -5,8 +5,7 @@ import numpy as np
 import pytest
 
 from molstyle.providers.camera import View, rotation_matrix
-from molstyle.render.impostors import (AUTO_IMPOSTOR_ATOMS, ImpostorDrawables, box,
-                                       choose_geometry, quad)
+from molstyle.render.impostors import AUTO_IMPOSTOR_ATOMS, ImpostorDrawables, choose_geometry, quad
 from molstyle.render.renderer import Renderer
 from molstyle.render.scene import SceneDrawables
 from tests.render.test_hull import OUTLINE, is_outline, ring_widths
@@ -54,10 +53,15 @@ def test_impostor_sphere_looks_like_the_mesh_sphere(gl_ctx, shader, orthographic
     assert mean < 2.0, f"shading differs by {mean:.2f} on average"
 
 
+@pytest.mark.parametrize("angles", [(25, 40, 10), (0, 80, 0), (10, -88, 0)])
 @pytest.mark.parametrize("orthographic", [False, True])
-def test_impostor_bonds_look_like_mesh_bonds(gl_ctx, orthographic):
-    view = View(rotation=rotation_matrix(25, 40, 10))
-    images = [draw(gl_ctx, CHAIN, g, view=view, orthographic=orthographic) for g in ("mesh", "impostor")]
+@pytest.mark.parametrize("atom_scale", [0.25, 0.05])
+def test_impostor_bonds_look_like_mesh_bonds(gl_ctx, orthographic, angles, atom_scale):
+    # (0, 80, 0) and (10, -88, 0) turn the chain's bonds nearly toward the viewer;
+    # tiny atoms leave the bonds' ends in view
+    view = View(rotation=rotation_matrix(*angles))
+    images = [draw(gl_ctx, CHAIN, g, view=view, orthographic=orthographic, atom_scale=atom_scale)
+              for g in ("mesh", "impostor")]
     assert differ(*images) < 0.01
 
 
@@ -207,13 +211,30 @@ def test_the_stylesheet_and_the_override_pick_the_drawables(gl_ctx):
             renderer.release()
 
 
-def test_proxies_wind_outward():
-    for vertices, triangles in (quad(), box()):
-        p = vertices[triangles]
-        normals = np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])
-        outward = p.mean(axis=1) - vertices.mean(axis=0)
-        if np.allclose(vertices[:, 2], 0):
-            assert (normals[:, 2] > 0).all()           # the quad faces +z, toward the eye
-        else:
-            assert ((normals * outward).sum(axis=1) > 0).all()
-    assert len(box()[1]) == 12
+def test_the_proxy_quad_faces_the_eye():
+    vertices, triangles = quad()
+    p = vertices[triangles]
+    normals = np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])
+    assert (normals[:, 2] > 0).all()   # counter-clockwise: kept by back-face culling
+
+
+@pytest.mark.parametrize("shader", ["default", "toon"])
+def test_the_depth_prepass_changes_no_pixel_only_the_work(gl_ctx, shader):
+    # overlapping atoms and bonds in front of each other: the pre-pass must keep
+    # exactly the fragments the single pass keeps
+    mol = molecule(["C", "O", "N", "C", "S"], [(-1.0, 0.0, 0.0), (-0.2, 0.3, 0.8), (0.5, -0.2, -0.5),
+                                               (1.3, 0.4, 0.3), (0.1, 0.1, -1.5)],
+                   [(0, 1), (1, 2), (2, 3), (2, 4)])
+    sty = style(shader, lights=FRONT, post=[("ssaoPost", {})], atom_scale=0.6)
+    images, depths = [], []
+    for prepass in (False, True):
+        renderer = Renderer(gl_ctx, mol, sty, size=SIZE, geometry="impostor")
+        try:
+            renderer._drawables.use_prepass = prepass
+            images.append(renderer.render_image().astype(int))
+            depths.append(np.frombuffer(renderer.gbuffer.depth.read(), np.float32))
+        finally:
+            renderer.release()
+    assert foreground(images[0].astype(np.uint8)).any()
+    assert np.array_equal(depths[0], depths[1])
+    assert np.abs(images[0] - images[1]).max() <= 2
