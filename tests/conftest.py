@@ -18,8 +18,9 @@ def regen_golden(request):
     return request.config.getoption("--regen-golden")
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture
 def gl_ctx():
-    """The process's headless EGL context. No EGL is a failure, not a skip."""
+    """The process's headless EGL context, current for this test (a window test may
+    have made its own current before). No EGL is a failure, not a skip."""
     from molstyle.render.context import headless_context
     return headless_context()

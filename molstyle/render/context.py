@@ -15,11 +15,14 @@ def headless_context() -> moderngl.Context:
 
     One context per process, made on first use and never released by its users:
     moderngl does not switch contexts per call, so a second context made (and
-    released) in between would leave later calls on a dead one.
+    released) in between would leave later calls on a dead one. Each call makes
+    it current in this thread.
     """
     global _shared
     if _shared is None:
         _shared = _create()
+    # current in this thread again: a window's context may have been current since
+    _shared.__enter__()
     return _shared
 
 

@@ -5,6 +5,7 @@ from typing import List, Tuple
 import numpy as np
 from PIL import Image
 
+from molstyle.cli.options import MAX_SIDE
 from molstyle.errors import MolstyleError
 from molstyle.molecule import read_molecule
 from molstyle.providers.camera import View, rotation_matrix
@@ -14,17 +15,34 @@ from molstyle.style.loader import load_style
 
 
 def render_array(molecule, style, size=(1024, 768), angles=(0.0, 0.0, 0.0), frame=0,
-                 orthographic=None, ctx=None, geometry=None) -> np.ndarray:
-    """(H, W, 3) uint8 of one molecule in one style (in the process's context if none given)."""
+                 orthographic=None, ctx=None, geometry=None, supersample=1) -> np.ndarray:
+    """(H, W, 3) uint8 of one molecule in one style (in the process's context if none given).
+
+    `supersample` N renders N times larger (pixel-sized properties scale with it)
+    and averages each N x N block: anti-aliased stills.
+    """
     if not 0 <= frame < molecule.n_frames:
         raise MolstyleError(f"--frame {frame}: {molecule.source} has frames 0 to {molecule.n_frames - 1}")
-    renderer = Renderer(ctx or headless_context(), molecule, style, size=size, geometry=geometry)
+    n = int(supersample)
+    if n < 1 or max(size) * n > MAX_SIDE:
+        raise MolstyleError(f"--supersample {supersample}: needs a whole number from 1 to {MAX_SIDE // max(size)} at {size[0]}x{size[1]}")
+    renderer = Renderer(ctx or headless_context(), molecule, style, size=(size[0] * n, size[1] * n),
+                        pixel_ratio=float(n), geometry=geometry)
     try:
         renderer.set_view(View(rotation=rotation_matrix(*angles), orthographic=orthographic))
         renderer.set_frame(frame)
-        return renderer.render_image()
+        return downsample(renderer.render_image(), n)
     finally:
         renderer.release()
+
+
+def downsample(image: np.ndarray, n: int) -> np.ndarray:
+    """Each n x n block averaged (in sRGB values, as image viewers resample)."""
+    if n == 1:
+        return image
+    h, w = image.shape[0] // n, image.shape[1] // n
+    blocks = image[:h * n, :w * n].reshape(h, n, w, n, 3).astype(np.float32)
+    return np.round(blocks.mean(axis=(1, 3))).astype(np.uint8)
 
 
 def render_to_png(molecule_path, style_name, output: Path, **options) -> List[str]:

@@ -20,12 +20,18 @@ POST_UNIFORMS = frozenset({"u_near", "u_far", "u_orthographic", "u_texel", "u_de
                            "u_projection"})
 
 
+def half_size(size: Tuple[int, int]) -> Tuple[int, int]:
+    """A half-resolution target's size (odd sizes round up: every pixel has its texel)."""
+    return max(1, (size[0] + 1) // 2), max(1, (size[1] + 1) // 2)
+
+
 class Scratch:
     """Intermediate render targets, cached by key and size, reused every frame."""
 
     def __init__(self, ctx: moderngl.Context):
         self.ctx = ctx
         self._targets: Dict[Tuple, Tuple[moderngl.Texture, moderngl.Framebuffer]] = {}
+        self._many: Dict[Tuple, Tuple[Tuple[moderngl.Texture, ...], moderngl.Framebuffer]] = {}
 
     def get(self, key, size, components=4, dtype="f1") -> Tuple[moderngl.Texture, moderngl.Framebuffer]:
         full_key = (key, tuple(size), components, dtype)
@@ -36,7 +42,19 @@ class Scratch:
             self._targets[full_key] = (texture, self.ctx.framebuffer(color_attachments=[texture]))
         return self._targets[full_key]
 
+    def get_many(self, key, size, count, components=4, dtype="f1"
+                 ) -> Tuple[Tuple[moderngl.Texture, ...], moderngl.Framebuffer]:
+        """`count` textures behind one framebuffer (multiple render targets), cached like get."""
+        full_key = ("mrt", key, tuple(size), count, components, dtype)
+        if full_key not in self._many:
+            textures = tuple(self.get((key, i), size, components, dtype)[0] for i in range(count))
+            self._many[full_key] = (textures, self.ctx.framebuffer(color_attachments=list(textures)))
+        return self._many[full_key]
+
     def release(self) -> None:
+        for _, fbo in self._many.values():
+            fbo.release()
+        self._many.clear()
         for texture, fbo in self._targets.values():
             fbo.release()
             texture.release()

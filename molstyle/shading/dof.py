@@ -5,8 +5,12 @@ its back; the background lies beyond 1), so a stylesheet means the same for
 every molecule and zoom. With `layers` = [TR0, TR1, TR2, TR3] a pixel is
   near for t <= TR0, lerp(near, focus) to TR1, focus to TR2, lerp(focus, far) to
   TR3, far beyond.
-Near and far are blurred with a separable Gaussian (post/dof_blur.frag, x then y
-for each layer) and composed with the sharp image (post/dof_compose.frag).
+One pass splits the image into its layers at half resolution (post/dof_split.frag:
+per layer the mean colour of its pixels and their coverage, the depth read once
+per pixel); a separable Gaussian blurs all three layers together, x then y, into
+multiple render targets (post/dof_blur.frag); the composition upsamples them by
+coverage and mixes them with the sharp full-resolution image (post/dof_compose.frag).
+Half resolution costs a quarter of the fill and the blur hides it.
 
 The plain method blurs the whole image and picks per pixel by its own depth, so
 near atoms keep a sharp outline (the pixels around them are focus pixels) and
@@ -27,19 +31,20 @@ grows until it fits, so every selected atom stays sharp.
 """
 from typing import Sequence, Tuple
 
+from molstyle.render.postchain import half_size
 from molstyle.shading.properties import Bool, Float, FloatList, Selection
 from molstyle.shading.registry import PostEffect, register_post
 
-NEAR, FAR, BEHIND = 0, 1, 2   # u_layer in post/dof_blur.frag
 MAX_TAPS = 48  # per side, in post/dof_blur.frag; larger radii take every n-th pixel
+LAYER_COUNT = 3  # near, far, behind: the render targets of post/dof_split.frag and dof_blur.frag
 
 
 @register_post("dofPost")
 class DOFPost(PostEffect):
     summary = "layered depth of field: near and far layers blurred, the focus layer sharp"
-    glsl = ("post/dof_blur.frag", "post/dof_compose.frag")
+    glsl = ("post/dof_split.frag", "post/dof_blur.frag", "post/dof_compose.frag")
     needs = frozenset({"depth"})
-    internal_uniforms = frozenset({"u_direction", "u_blur_radius", "u_layer", "u_from_depth"})
+    internal_uniforms = frozenset({"u_direction", "u_blur_radius"})
 
     layers = FloatList((0.1, 0.2, 0.37, 0.43), length=4, min=0.0, max=1.0, ascending=True,
                        help="[TR0, TR1, TR2, TR3]: focus starts at TR0, near ends at TR1, far starts at TR2, focus ends at TR3 (0 front, 1 back)")
@@ -49,29 +54,30 @@ class DOFPost(PostEffect):
 
     def run(self, frame, properties) -> None:
         radius = float(properties["blur_size"]) * frame.pixel_ratio
+        if radius <= 0.0:   # nothing to blur: the image as it is
+            frame.ctx.copy_framebuffer(frame.output, frame.gbuffer.target_for(frame.color))
+            return
         layers = self._layer_uniforms(frame, properties)
-        near = self._blurred(frame, layers, NEAR, radius)
-        if properties["soft_edges"]:
-            far = self._blurred(frame, layers, FAR, radius)
-            behind = self._blurred(frame, layers, BEHIND, radius)
-        else:  # the plain method blurs everything once: every layer is that one image
-            far = behind = near
+        near, far, behind = self._blurred(frame, layers, radius)
         compose = frame.program("post/dof_compose.frag")
         frame.draw(compose, frame.output, {"color": frame.color, "depth": frame.depth,
                                            "near": near, "far": far, "behind": behind},
                    layers)
 
-    def _blurred(self, frame, layers: dict, layer: int, radius: float):
-        """One layer, blurred: rgb its normalised colour, a its blurred coverage."""
-        program = frame.program("post/dof_blur.frag")
-        across, across_fbo = frame.scratch.get(("dof-across", layer), frame.size)
-        result, result_fbo = frame.scratch.get(("dof", layer), frame.size)
-        common = {**layers, "u_blur_radius": radius, "u_layer": layer}
-        frame.draw(program, across_fbo, {"color": frame.color, "depth": frame.depth},
-                   {**common, "u_direction": (1.0, 0.0), "u_from_depth": True})
-        frame.draw(program, result_fbo, {"color": across, "depth": frame.depth},
-                   {**common, "u_direction": (0.0, 1.0), "u_from_depth": False})
-        return result
+    def _blurred(self, frame, layers: dict, radius: float):
+        """The three layers at half resolution, blurred: rgb colour, a coverage."""
+        size = half_size(frame.size)
+        split, split_fbo = frame.scratch.get_many("dof-layers", size, LAYER_COUNT)
+        across, across_fbo = frame.scratch.get_many("dof-across", size, LAYER_COUNT)
+        frame.draw(frame.program("post/dof_split.frag"), split_fbo,
+                   {"color": frame.color, "depth": frame.depth}, layers)
+        blur = frame.program("post/dof_blur.frag")
+        half_radius = radius * size[1] / frame.size[1]
+        for direction, source, target in (((1.0, 0.0), split, across_fbo),
+                                          ((0.0, 1.0), across, split_fbo)):
+            frame.draw(blur, target, dict(zip(("near", "far", "behind"), source)),
+                       {"u_direction": direction, "u_blur_radius": half_radius})
+        return split
 
     @staticmethod
     def _layer_uniforms(frame, properties):

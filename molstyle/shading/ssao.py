@@ -2,7 +2,9 @@
 
 Three passes: occlusion from the depth and normal buffers (post/ssao.frag), a
 two-pass bilateral blur that stops at silhouettes (post/blur_bilateral.frag), and
-the blend `c = c_s * ao^k` in linear light (post/ssao_blend.frag).
+the blend `c = c_s * ao^k` in linear light (post/ssao_blend.frag). Occlusion and
+blur run at half resolution (a quarter of the fill; occlusion is smooth); the
+blend upsamples it depth-aware, so no occlusion crosses a silhouette.
 
 The depth in `radius / (1 + depth)` is the linear depth normalised over the
 molecule's own depth extent (u_depth_range: 0 at its front, 1 at its back), so
@@ -13,6 +15,7 @@ space, for the same reason.
 """
 import numpy as np
 
+from molstyle.render.postchain import half_size
 from molstyle.shading.properties import Float, Int
 from molstyle.shading.registry import PostEffect, register_post
 
@@ -66,7 +69,8 @@ class SSAOPost(PostEffect):
             ao = self._occlusion(frame, properties)
             ao = self._blur(frame, ao, round(properties["blur_size"] * frame.pixel_ratio))
         blend = frame.program("post/ssao_blend.frag")
-        frame.draw(blend, frame.output, {"color": frame.color, "ao": ao, "normal": frame.normal},
+        frame.draw(blend, frame.output, {"color": frame.color, "ao": ao, "normal": frame.normal,
+                                         "depth": frame.depth},
                    {"u_ssao_factor": float(properties["ssao_factor"])})
 
     def _occlusion(self, frame, properties):
@@ -76,7 +80,7 @@ class SSAOPost(PostEffect):
             self._kernels[samples] = sample_kernel(samples).tobytes()
         program["u_kernel"].write(self._kernels[samples])
         inverse = np.linalg.inv(frame.camera.projection)
-        texture, fbo = frame.scratch.get("ssao", frame.size, components=1)
+        texture, fbo = frame.scratch.get("ssao", half_size(frame.size), components=1)
         frame.draw(program, fbo, {"depth": frame.depth, "normal": frame.normal,
                                   "noise": self._noise_texture(frame.ctx)},
                    {**self.uniforms(properties), "u_samples": samples,
@@ -84,11 +88,13 @@ class SSAOPost(PostEffect):
         return texture
 
     def _blur(self, frame, ao, radius: int):
+        radius = (radius + 1) // 2 if radius > 0 else 0     # in half-resolution texels
         if radius <= 0:
             return ao
         program = frame.program("post/blur_bilateral.frag")
-        across, across_fbo = frame.scratch.get("ssao-blur", frame.size, components=1)
-        _, back_fbo = frame.scratch.get("ssao", frame.size, components=1)
+        size = half_size(frame.size)
+        across, across_fbo = frame.scratch.get("ssao-blur", size, components=1)
+        _, back_fbo = frame.scratch.get("ssao", size, components=1)
         for direction, source, target in (((1, 0), ao, across_fbo), ((0, 1), across, back_fbo)):
             frame.draw(program, target, {"ao": source, "depth": frame.depth, "normal": frame.normal},
                        {"u_direction": direction, "u_blur_radius": radius})

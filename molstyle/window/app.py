@@ -61,7 +61,7 @@ class Window:
         self.renderer.set_view(view)
         self.renderer.set_frame(frame)
         self.fps = FpsCounter()
-        self.adaptive = AdaptiveResolution(enabled=False)   # reduced render scale while the view moves
+        self.adaptive = AdaptiveResolution()   # reduced render scale while the view moves
         self.overlay = FpsOverlay(self.ctx)
         self.show_fps = False
         self.playing = False

@@ -4,7 +4,7 @@
 // never shadows itself (no acne) while anything behind an atom is in its shadow
 // from the contact on (no detached shadows).
 #define MAX_SHADOWS 4
-#define PCF_TAPS 12
+#define PCF_TAPS 5
 
 uniform int u_shadow_index[MAX_LIGHTS];      // light i -> its shadow map + 1; 0: none
 uniform mat4 u_shadow_matrix[MAX_SHADOWS];   // view space -> (shadow-map uv, depth, w)
@@ -14,11 +14,11 @@ uniform highp sampler2DShadow t_shadow1;
 uniform highp sampler2DShadow t_shadow2;
 uniform highp sampler2DShadow t_shadow3;
 
-// A Poisson disc in the unit circle: the soft shadow's PCF taps.
+// The soft shadow's PCF taps in the unit circle: the centre and four around it.
+// Each tap is itself a 2x2 comparison filtered bilinearly (LINEAR on the map),
+// which fills in between them.
 const vec2 PCF_DISC[PCF_TAPS] = vec2[PCF_TAPS](
-    vec2(-0.326, -0.406), vec2(-0.840, -0.074), vec2(-0.696, 0.457), vec2(-0.203, 0.621),
-    vec2(0.962, -0.195), vec2(0.473, -0.480), vec2(0.519, 0.767), vec2(0.185, -0.893),
-    vec2(0.507, 0.064), vec2(0.896, 0.412), vec2(-0.322, -0.933), vec2(-0.792, -0.598));
+    vec2(0.0, 0.0), vec2(0.66, 0.24), vec2(-0.24, 0.66), vec2(-0.66, -0.24), vec2(0.24, -0.66));
 
 // Samplers cannot be indexed by a variable in GLSL ES 3.00: one branch per map.
 float shadow_test(int map, vec3 coord) {

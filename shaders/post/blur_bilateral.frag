@@ -1,7 +1,9 @@
 #version 300 es
 // One direction of the bilateral ("smart") Gaussian blur of the occlusion: a
 // neighbour counts only if its depth and normal are close to the centre's, so
-// occlusion never bleeds across a silhouette. Run twice (x, then y).
+// occlusion never bleeds across a silhouette. Run twice (x, then y). The
+// occlusion is half resolution (post/ssao.frag): its texel (x, y) stands for the
+// full-resolution pixel (2x, 2y), whose depth and normal it is compared by.
 precision highp float;
 precision highp int;
 #include "common/depth.glsl"
@@ -15,33 +17,36 @@ uniform highp sampler2D t_depth;
 uniform sampler2D t_normal;
 uniform vec2 u_depth_range;
 uniform vec2 u_direction;             // (1, 0) or (0, 1)
-uniform int u_blur_radius;            // pixels
+uniform int u_blur_radius;            // texels of t_ao
 
 out vec4 o_ao;
 
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     ivec2 last = textureSize(t_ao, 0) - 1;
-    vec4 centre_normal = texelFetch(t_normal, pixel, 0);
+    ivec2 full_last = textureSize(t_depth, 0) - 1;
+    vec4 centre_normal = texelFetch(t_normal, min(pixel * 2, full_last), 0);
     float centre_ao = texelFetch(t_ao, pixel, 0).r;
     if (centre_normal.a == 0.0) {
         o_ao = vec4(centre_ao);
         return;
     }
     vec3 n = centre_normal.xyz * 2.0 - 1.0;
-    float z = linear_depth(texelFetch(t_depth, pixel, 0).r);
+    float z = linear_depth(texelFetch(t_depth, min(pixel * 2, full_last), 0).r);
     float tolerance = DEPTH_TOLERANCE * max(u_depth_range.y - u_depth_range.x, 1e-4);
     float sigma = max(float(u_blur_radius) * 0.5, 0.5);
     ivec2 stride = ivec2(u_direction);
     float sum = 0.0;
     float weights = 0.0;
     for (int i = -MAX_RADIUS; i <= MAX_RADIUS; ++i) {
-        if (abs(i) > u_blur_radius) continue;
+        if (i < -u_blur_radius) continue;
+        if (i > u_blur_radius) break;
         ivec2 at = clamp(pixel + stride * i, ivec2(0), last);
-        vec4 other = texelFetch(t_normal, at, 0);
+        ivec2 full = min(at * 2, full_last);
+        vec4 other = texelFetch(t_normal, full, 0);
         if (other.a == 0.0) continue;
         if (dot(other.xyz * 2.0 - 1.0, n) < NORMAL_TOLERANCE) continue;
-        if (abs(linear_depth(texelFetch(t_depth, at, 0).r) - z) > tolerance) continue;
+        if (abs(linear_depth(texelFetch(t_depth, full, 0).r) - z) > tolerance) continue;
         float w = exp(-float(i * i) / (2.0 * sigma * sigma));
         sum += w * texelFetch(t_ao, at, 0).r;
         weights += w;

@@ -4,7 +4,8 @@
 // gradient exceeds u_normal_threshold, or the depth gradient exceeds
 // u_depth_threshold times the pixel's own depth (so it holds in perspective).
 // Both are normalised so that a hard step of d anywhere inside the window reads
-// as d: the lines are about 2 * stride pixels wide.
+// as d: the lines are about 2 * stride pixels wide. Each texel is fetched once;
+// a window of background only reads no depth.
 precision highp float;
 precision highp int;
 #include "common/color.glsl"
@@ -18,21 +19,7 @@ uniform float u_normal_threshold;
 uniform float u_depth_threshold;
 uniform vec3 u_edge_color;      // linear RGB
 
-in vec2 v_uv;
 out vec4 o_color;
-
-ivec2 tap(ivec2 offset) {
-    ivec2 last = textureSize(t_normal, 0) - 1;
-    return clamp(ivec2(gl_FragCoord.xy) + offset * u_stride, ivec2(0), last);
-}
-
-vec3 normal_at(ivec2 offset) {
-    return texelFetch(t_normal, tap(offset), 0).xyz * 2.0 - 1.0;
-}
-
-float depth_at(ivec2 offset) {
-    return linear_depth(texelFetch(t_depth, tap(offset), 0).r);
-}
 
 // The window's columns (x) and rows (y) at -stride, 0, +stride, each averaged
 // with the Sobel weights 1, 2, 1. The depth test is the Sobel difference
@@ -45,13 +32,27 @@ vec3 normal_jump(vec3 before, vec3 here, vec3 after) {
 }
 
 void main() {
+    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    ivec2 last = textureSize(t_normal, 0) - 1;
+    ivec2 at[9];
     vec3 n[9];
+    float covered = 0.0;                  // any atom or bond in the window
+    for (int k = 0; k < 9; ++k) {
+        at[k] = clamp(pixel + (ivec2(k % 3, k / 3) - 1) * u_stride, ivec2(0), last);
+        vec4 encoded = texelFetch(t_normal, at[k], 0);
+        n[k] = encoded.xyz * 2.0 - 1.0;
+        covered += encoded.a;
+    }
+    vec4 color = texelFetch(t_color, pixel, 0);
+    // all background: the normals and the depth are the same everywhere, no edge
+    // (and no depth to read, which is most of the screen)
+    if (covered == 0.0) {
+        o_color = color;
+        return;
+    }
     float d[9];
-    for (int j = 0; j < 3; ++j) {
-        for (int i = 0; i < 3; ++i) {
-            n[3 * j + i] = normal_at(ivec2(i - 1, j - 1));
-            d[3 * j + i] = depth_at(ivec2(i - 1, j - 1));
-        }
+    for (int k = 0; k < 9; ++k) {
+        d[k] = linear_depth(texelFetch(t_depth, at[k], 0).r);
     }
     vec3 column[3], row[3];
     float depth_column[3], depth_row[3];
@@ -66,6 +67,5 @@ void main() {
     float depth_gradient = length(vec2(depth_column[2] - depth_column[0], depth_row[2] - depth_row[0]))
                            / max(d[4], 1e-6);
     bool edge = normal_gradient > u_normal_threshold || depth_gradient > u_depth_threshold;
-    vec4 color = texture(t_color, v_uv);
     o_color = edge ? vec4(linear_to_srgb(u_edge_color), 1.0) : color;
 }

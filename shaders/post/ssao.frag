@@ -3,7 +3,8 @@
 // in texture space by radius / (1 + depth); ao = mean(max(0, n.(S-P)/|S-P|) / (1 + |S-P|)),
 // scaled by `intensity` (1: the plain mean) and written as 1 - ao. Depth is normalised over the molecule (0 front, 1 back) and
 // |S-P| is in units of the sample reach in view space, so neither depends on the
-// molecule's size (see molstyle/shading/ssao.py).
+// molecule's size (see molstyle/shading/ssao.py). It runs at half resolution:
+// each texel stands for the full-resolution pixel at twice its coordinates.
 precision highp float;
 precision highp int;
 
@@ -37,8 +38,9 @@ float view_height(vec3 p) {
 }
 
 void main() {
-    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    ivec2 low = ivec2(gl_FragCoord.xy);
     ivec2 isize = textureSize(t_depth, 0);
+    ivec2 pixel = min(low * 2, isize - 1);
     vec2 size = vec2(isize);
     vec4 encoded = texelFetch(t_normal, pixel, 0);
     if (encoded.a == 0.0) {          // background: nothing to occlude
@@ -52,7 +54,7 @@ void main() {
     float reach = u_radius / (1.0 + depth);              // of the screen height
     float reach_view = max(reach * view_height(p), 1e-6); // the same in ångström
     vec2 to_uv = vec2(size.y / size.x, 1.0) * reach;
-    vec3 random_normal = texelFetch(t_noise, pixel % textureSize(t_noise, 0), 0).xyz;
+    vec3 random_normal = texelFetch(t_noise, low % textureSize(t_noise, 0), 0).xyz;
 
     float ao = 0.0;
     for (int i = 0; i < MAX_SAMPLES; ++i) {

@@ -43,3 +43,8 @@ def test_unreadable_molecule_in_a_real_process(tmp_path):
     assert result.returncode == 2
     assert "Traceback" not in result.stderr
     assert result.stderr.count("\n") == 1 and "bad.xyz" in result.stderr
+
+
+def test_supersample_out_of_range(tmp_path, capsys):
+    assert main(["render", "--supersample", "0", "-o", str(tmp_path / "x.png"), WATER]) == 2
+    assert "--supersample 0" in capsys.readouterr().err

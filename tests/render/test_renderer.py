@@ -113,3 +113,19 @@ def test_metallic_takes_the_highlight_colour(gl_ctx):
 def test_render_is_deterministic(gl_ctx):
     mol = molecule(["O", "H"], [[0, 0, 0], [0.96, 0, 0]], bonds=[(0, 1)])
     assert np.array_equal(render(gl_ctx, mol, style()), render(gl_ctx, mol, style()))
+
+
+def test_supersampling_softens_silhouettes_and_keeps_the_picture(gl_ctx):
+    from molstyle.render.headless import render_array
+    # a flat-coloured sphere (ambient only) on black: two colours without anti-aliasing
+    flat = style(properties={"ambient": 1.0, "specular": 0.0}, bgcolor=(0, 0, 0),
+                 lights=[light((0, 0, 10), intensity=0.0)])
+    mol = molecule(["C"], [[0, 0, 0]])
+    plain = render_array(mol, flat, size=SIZE, ctx=gl_ctx)
+    smooth = render_array(mol, flat, size=SIZE, ctx=gl_ctx, supersample=3)
+    assert smooth.shape == plain.shape
+    covered_plain = foreground(plain, (0, 0, 0)).sum()
+    assert abs(int(foreground(smooth, (0, 0, 0)).sum()) - int(covered_plain)) < 0.1 * covered_plain
+    colours = lambda image: len({tuple(p) for p in image.reshape(-1, 3)})
+    assert colours(plain) == 2
+    assert colours(smooth) > 8, "edge pixels mix sphere and background"

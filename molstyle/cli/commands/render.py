@@ -13,6 +13,8 @@ def add_arguments(parser) -> None:
     parser.add_argument("molecule", help="molecule file (XYZ, PDB, mmCIF, SDF/MOL; .gz too)")
     parser.add_argument("-o", "--output", required=True, help="PNG file to write")
     add_render_options(parser)
+    parser.add_argument("--supersample", type=int, default=1, metavar="N",
+                        help="render N times larger and average down: smooth edges for stills (default 1, as the window)")
 
 
 def run(args) -> int:
@@ -26,7 +28,7 @@ def run(args) -> int:
         raise MolstyleError(f"-o {args.output}: folder {output.parent} does not exist")
     warnings = render_to_png(args.molecule, args.style, output, size=size, angles=angles,
                              frame=args.frame, orthographic=args.orthographic,
-                             geometry=args.geometry)
+                             geometry=args.geometry, supersample=args.supersample)
     for warning in warnings:
         print(f"molview: warning: {warning}", file=sys.stderr)
     print(output)
