@@ -45,7 +45,7 @@ class LightSettings:
     shadow: str = "none"                 # "none" | "hard" | "soft"
     strength: float = 0.6                # shadow darkness 0..1
     movable: bool = True                 # True: moves with the camera
-    shadow_map_size: int = 2048          # texels per side of the shadow map
+    shadow_map_size: int = 1024          # texels per side of the shadow map (soft PCF hides the texels)
 
 
 @dataclass(frozen=True)

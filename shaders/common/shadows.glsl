@@ -4,7 +4,7 @@
 // never shadows itself (no acne) while anything behind an atom is in its shadow
 // from the contact on (no detached shadows).
 #define MAX_SHADOWS 4
-#define PCF_TAPS 5
+#define PCF_TAPS 8
 
 uniform int u_shadow_index[MAX_LIGHTS];      // light i -> its shadow map + 1; 0: none
 uniform mat4 u_shadow_matrix[MAX_SHADOWS];   // view space -> (shadow-map uv, depth, w)
@@ -14,11 +14,13 @@ uniform highp sampler2DShadow t_shadow1;
 uniform highp sampler2DShadow t_shadow2;
 uniform highp sampler2DShadow t_shadow3;
 
-// The soft shadow's PCF taps in the unit circle: the centre and four around it.
-// Each tap is itself a 2x2 comparison filtered bilinearly (LINEAR on the map),
-// which fills in between them.
+// The soft shadow's PCF taps: a golden-angle (Vogel) disc, spread evenly along
+// every direction, reaching a little past the unit circle so that the penumbra
+// keeps the width of the 12-tap Poisson disc it replaced. Each tap is itself a
+// 2x2 comparison filtered bilinearly (LINEAR on the map), which fills in between.
 const vec2 PCF_DISC[PCF_TAPS] = vec2[PCF_TAPS](
-    vec2(0.0, 0.0), vec2(0.66, 0.24), vec2(-0.24, 0.66), vec2(-0.66, -0.24), vec2(0.24, -0.66));
+    vec2(0.287, 0.089), vec2(-0.470, 0.222), vec2(0.254, -0.621), vec2(0.275, 0.744),
+    vec2(-0.800, -0.412), vec2(0.960, -0.262), vec2(-0.577, 0.915), vec2(-0.207, -1.143));
 
 // Samplers cannot be indexed by a variable in GLSL ES 3.00: one branch per map.
 float shadow_test(int map, vec3 coord) {
