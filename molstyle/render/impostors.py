@@ -119,7 +119,7 @@ class ImpostorDrawables:
         program = programs.get(vertex, IMPOSTOR_FRAGMENT, defines)
         instances = self.ctx.buffer(data.tobytes())
         vao = self._vertex_array(program, mesh, instances, layout)
-        self.groups.append(Group(shader, connector, len(data), instances, vao, program, outline))
+        self.groups.append(Group(shader, connector, len(data), instances, vao, program, outline, data))
         depth = programs.get(vertex, IMPOSTOR_DEPTH_FRAGMENT, {"CONNECTOR": True} if connector else {})
         tested = programs.get(vertex, IMPOSTOR_FRAGMENT, {**defines, **TESTED})
         self.two_pass.append(TwoPass(self._vertex_array(depth, mesh, instances, DEPTH_LAYOUTS[connector]), depth,
@@ -130,7 +130,8 @@ class ImpostorDrawables:
                                                (instances, *layout)],
                                      index_buffer=mesh.indices, index_element_size=4)
 
-    def draw_scene(self, gbuffer, values: Dict[str, object], blocks: Dict[str, bytes]) -> None:
+    def draw_scene(self, gbuffer, values: Dict[str, object], blocks: Dict[str, bytes],
+                   culled=None) -> None:
         """The scene pass (the renderer has cleared the G-buffer and set the depth test).
 
         A ray-cast depth turns the early depth test off, so in one pass every
@@ -138,25 +139,31 @@ class ImpostorDrawables:
         depth is ray-cast first with a cheap shader; the shading pass then draws
         quads in front of their objects with the depth test on and depth writes
         off, and only the visible fragments are shaded: the same pixels, less work.
+        `culled` (culling.SceneCulling) draws only the instances that can be seen.
         """
         prepass = self.use_prepass if self.use_prepass is not None else prepass_pays(
             gbuffer.size, sum(group.count for group in self.groups))
         if not prepass:
-            for group in self.groups:
-                _draw(group.vao, group.program, group.count, {**values, **group.shader.uniforms}, blocks)
+            for i, group in enumerate(self.groups):
+                vao, count = culled.single(i) if culled else (group.vao, group.count)
+                _draw(vao, group.program, count, {**values, **group.shader.uniforms}, blocks)
             return
         targets = self._prepass_targets(gbuffer)
         targets.depth_fbo.use()
-        for group, passes in zip(self.groups, self.two_pass):
-            _draw(passes.depth_vao, passes.depth_program, group.count, {}, blocks)
+        for i, (group, passes) in enumerate(zip(self.groups, self.two_pass)):
+            vao, count = culled.depth(i) if culled else (passes.depth_vao, group.count)
+            _draw(vao, passes.depth_program, count, {}, blocks)
         self.ctx.copy_framebuffer(targets.copy_fbo, gbuffer.normal_fbo)   # one colour + depth, like the copy
+        if culled:
+            culled.occlude(targets.copy_depth)   # the final depth: skip the hidden in the shading
         gbuffer.fbo.use()
         gbuffer.fbo.depth_mask = False
         self.ctx.depth_func = "<="
         targets.copy_depth.use(location=DEPTH_COPY_UNIT)
         try:
-            for group, passes in zip(self.groups, self.two_pass):
-                _draw(passes.shade_vao, passes.shade_program, group.count,
+            for i, (group, passes) in enumerate(zip(self.groups, self.two_pass)):
+                vao, count = culled.shade(i) if culled else (passes.shade_vao, group.count)
+                _draw(vao, passes.shade_program, count,
                       {**values, **group.shader.uniforms, "t_scene_depth": DEPTH_COPY_UNIT}, blocks)
         finally:
             gbuffer.fbo.depth_mask = True
@@ -224,6 +231,8 @@ class PrepassTargets:
 
 
 def _draw(vao, program, count, values, blocks) -> None:
+    if count == 0:
+        return
     set_uniforms(program, values)
     for name, data in blocks.items():
         if name in program:

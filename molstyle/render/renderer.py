@@ -14,6 +14,7 @@ from molstyle.providers.camera import Camera, CameraProvider, View
 from molstyle.providers.lights import MAX_LIGHTS, LightProvider
 from molstyle.providers.shaders import ShaderProvider
 from molstyle.render import meshes
+from molstyle.render.culling import SceneCulling
 from molstyle.render.hull import HullPass
 from molstyle.render.impostors import ImpostorDrawables, choose_geometry
 from molstyle.render.instances import build_geometry, style_atoms
@@ -42,13 +43,15 @@ def gl_matrix(m: np.ndarray) -> bytes:
 class Renderer:
     def __init__(self, ctx: moderngl.Context, molecule: Molecule, style: Style,
                  size: Tuple[int, int] = (1024, 768), pixel_ratio: float = 1.0,
-                 profile: bool = False, geometry: Optional[str] = None):
+                 profile: bool = False, geometry: Optional[str] = None, culling: bool = True):
         self.ctx = ctx
         self.molecule = molecule
         self.size = tuple(size)
         self.pixel_ratio = pixel_ratio
         # "mesh" | "impostor" | "auto" over the style's representation.geometry; None: the style's
         self.geometry_override = geometry
+        self.culling = culling      # draw only what can be seen (culling.py); the image is the same
+        self._culling: Optional[SceneCulling] = None
         self.view = View()
         self.frame_index = 0
         self.programs = ProgramCache(ctx)
@@ -90,15 +93,19 @@ class Renderer:
         self.gbuffer.fbo.use()
         self._gl_state(depth=True)
         values, blocks = self._scene_uniforms(camera)
+        culled = self._culling.update(camera, self.gbuffer.size) if self.culling else None
         if hasattr(self._drawables, "draw_scene"):   # impostors draw in two passes
-            self._drawables.draw_scene(self.gbuffer, values, blocks)
+            self._drawables.draw_scene(self.gbuffer, values, blocks, culled)
             return
-        for group in self._drawables.groups:
+        for i, group in enumerate(self._drawables.groups):
+            vao, count = culled.single(i) if culled else (group.vao, group.count)
+            if count == 0:
+                continue
             set_uniforms(group.program, {**values, **group.shader.uniforms})
             for name, data in blocks.items():
                 if name in group.program:
                     group.program[name].write(data)
-            group.vao.render(moderngl.TRIANGLES, instances=group.count)
+            vao.render(moderngl.TRIANGLES, instances=count)
 
     # -- what the frame needs ---------------------------------------------------------
 
@@ -247,8 +254,10 @@ class Renderer:
         level = meshes.sphere_level(self.molecule.n_atoms, radius_px * self.view.zoom)
         if self._drawables is not None:
             self._drawables.release()
+            self._culling.release()
             self.hull.release()
         self._drawables = self._make_drawables(geometry, shaders, level)
+        self._culling = SceneCulling(self.ctx, self._drawables)
         self.hull = HullPass(self.ctx, self.programs, self._drawables, self.molecule, rep, self.frame_index)
         self._geometry_key = key
 
@@ -283,7 +292,7 @@ class Renderer:
 
     def release(self) -> None:
         self._release_spare_gbuffer()
-        for part in (self._drawables, self.hull, self.shadows, self._chain, self.gbuffer, self.timer,
+        for part in (self._drawables, self._culling, self.hull, self.shadows, self._chain, self.gbuffer, self.timer,
                      self.programs):
             if part is not None:
                 part.release()

@@ -40,6 +40,7 @@ class Group:
     vao: moderngl.VertexArray
     program: moderngl.Program
     outline: Optional[np.ndarray] = None   # half-bond groups: the bonds their hull outlines
+    data: Optional[np.ndarray] = None      # the instance rows on the CPU (culling.py compacts them)
 
 
 class Mesh:
@@ -76,7 +77,7 @@ class SceneDrawables:
         vao = self.ctx.vertex_array(program, [(mesh.vertices, "3f", "a_position"),
                                               (instances, *layout)],
                                     index_buffer=mesh.indices, index_element_size=4)
-        self.groups.append(Group(shader, connector, len(data), instances, vao, program, outline))
+        self.groups.append(Group(shader, connector, len(data), instances, vao, program, outline, data))
 
     def update_shaders(self, shaders: Dict[str, ResolvedShader]) -> None:
         """New property values for the same shader instances (uniforms only)."""

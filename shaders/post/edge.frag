@@ -4,8 +4,9 @@
 // gradient exceeds u_normal_threshold, or the depth gradient exceeds
 // u_depth_threshold times the pixel's own depth (so it holds in perspective).
 // Both are normalised so that a hard step of d anywhere inside the window reads
-// as d: the lines are about 2 * stride pixels wide. Each texel is fetched once;
-// a window of background only reads no depth.
+// as d: the lines are about 2 * stride pixels wide. Objects under about 3 strides
+// across keep their colour (tiny, thin: docs/styles.md). Each texel is fetched
+// once; a window of background only reads no depth.
 precision highp float;
 precision highp int;
 #include "common/color.glsl"
@@ -29,6 +30,36 @@ out vec4 o_color;
 // across a small sphere or a thin bond reads as ~0 instead of flooding it.
 vec3 normal_jump(vec3 before, vec3 here, vec3 after) {
     return (after - here) - (here - before);
+}
+
+// Behind a silhouette: some pixel of the window is nearer by more than the threshold.
+bool far_side(float d[9]) {
+    float nearest = d[0];
+    for (int k = 1; k < 9; ++k) nearest = min(nearest, d[k]);
+    return d[4] - nearest > u_depth_threshold * d[4];
+}
+
+// On the near side of a silhouette, ink only objects at least 3 strides across:
+// the pixel that far inward (away from the depth step) must still be the same
+// surface. Small atoms and thin bonds then keep their colour, and a protein seen
+// whole stays a picture of atoms instead of a sheet of ink.
+bool thin(ivec2 pixel, ivec2 last, float d[9], float depth_column[3], float depth_row[3]) {
+    vec2 toward_far = vec2(depth_column[2] - depth_column[0], depth_row[2] - depth_row[0]);
+    vec2 inward = -normalize(toward_far + vec2(1e-12));
+    ivec2 inside = clamp(pixel + ivec2(round(inward * 3.0 * float(u_stride))), ivec2(0), last);
+    if (texelFetch(t_normal, inside, 0).a == 0.0) return true;
+    float depth_inside = linear_depth(texelFetch(t_depth, inside, 0).r);
+    return abs(depth_inside - d[4]) > u_depth_threshold * d[4];
+}
+
+// On a sphere or across a cylinder, n.xy changes by stride / R per stride (R the
+// radius in pixels). The smaller of the two one-sided changes along an axis
+// ignores a crease's jump on one side; when even that says the object is under
+// about 3 strides in radius, its creases would only flood it with ink.
+bool tiny(vec3 column[3], vec3 row[3]) {
+    float across = min(length(column[1].xy - column[0].xy), length(column[2].xy - column[1].xy));
+    float down = min(length(row[1].xy - row[0].xy), length(row[2].xy - row[1].xy));
+    return max(across, down) > 1.0 / 3.0;
 }
 
 void main() {
@@ -66,6 +97,11 @@ void main() {
                                         length(normal_jump(row[0], row[1], row[2]))));
     float depth_gradient = length(vec2(depth_column[2] - depth_column[0], depth_row[2] - depth_row[0]))
                            / max(d[4], 1e-6);
-    bool edge = normal_gradient > u_normal_threshold || depth_gradient > u_depth_threshold;
+    bool depth_edge = depth_gradient > u_depth_threshold;
+    if (depth_edge && !far_side(d) && thin(pixel, last, d, depth_column, depth_row)) {
+        depth_edge = false;   // a small atom or thin bond keeps its colour; the ink goes outside it
+    }
+    bool normal_edge = normal_gradient > u_normal_threshold && !tiny(column, row);
+    bool edge = normal_edge || depth_edge;
     o_color = edge ? vec4(linear_to_srgb(u_edge_color), 1.0) : color;
 }

@@ -108,3 +108,17 @@ def test_small_atoms_keep_their_colour_inside(render):
         centre = run[len(run) // 2]
         assert not is_edge(image[h // 2, centre])
         assert is_edge(image[h // 2, run[0]]) and is_edge(image[h // 2, run[-1]])
+
+
+def test_a_protein_seen_whole_stays_a_picture_not_a_sheet_of_ink(gl_ctx):
+    """4HHB at thumbnail size: atoms 1-2 px in radius. Their creases and inner rims
+    would be all ink; they keep their colour and the ink stays between them."""
+    from molstyle.molecule import read_molecule
+    from molstyle.render.headless import render_array
+    from molstyle.style.loader import load_style
+    from tests.conftest import BUNDLED_MOLECULES
+    image = render_array(read_molecule(BUNDLED_MOLECULES / "4hhb.pdb"), load_style("education"),
+                         size=(320, 240), ctx=gl_ctx)
+    pixels = image[foreground(image)].astype(int)
+    ink = (pixels.max(axis=1) < 40).mean()
+    assert ink < 0.8, f"{ink:.0%} of the protein is ink"  # plain Sobel: 100 %
