@@ -80,18 +80,20 @@ def run(args) -> dict:
             molecule = cases.read_molecule(case.path)
             for style_name in args.styles.split(","):
                 style = load_style(style_name)
-                renderer = Renderer(ctx, molecule, style, size=size, geometry=args.geometry)
-                try:
-                    row = measure(ctx, renderer, args)
-                finally:
-                    mode = renderer.geometry_mode()
-                    renderer.release()
-                row.update(molecule=case.path.name, atoms=molecule.n_atoms, style=style_name,
-                           geometry=mode)
-                result["cases"].append(row)
-                print(f"{case.path.name:14s} {style_name:15s} {mode:8s} interactive "
-                      f"{row['interactive_fps']:6.1f} fps (scale {row['scale_median']:.3f})   full "
-                      f"{row['full_fps']:6.2f} fps", file=sys.stderr, flush=True)
+                for culling in args.culling.split(","):   # on, off: one after the other, same run
+                    renderer = Renderer(ctx, molecule, style, size=size, geometry=args.geometry,
+                                        culling=culling == "on")
+                    try:
+                        row = measure(ctx, renderer, args)
+                    finally:
+                        mode = renderer.geometry_mode()
+                        renderer.release()
+                    row.update(molecule=case.path.name, atoms=molecule.n_atoms, style=style_name,
+                               geometry=mode, culling=culling)
+                    result["cases"].append(row)
+                    print(f"{case.path.name:14s} {style_name:15s} {mode:8s} culling {culling:3s} interactive "
+                          f"{row['interactive_fps']:6.1f} fps (scale {row['scale_median']:.3f})   full "
+                          f"{row['full_fps']:6.2f} fps", file=sys.stderr, flush=True)
     finally:
         ctx.release()
     result["load_average"] = [round(v, 2) for v in os.getloadavg()]
@@ -104,6 +106,7 @@ def main(argv=None) -> int:
     parser.add_argument("--styles", default=",".join(BUILTIN_STYLES))
     parser.add_argument("--geometry", choices=("auto", "mesh", "impostor"), default=None)
     parser.add_argument("--size", default="1024x768")
+    parser.add_argument("--culling", default="on", help="on, off or on,off (both, in one run)")
     parser.add_argument("--target-fps", type=float, default=30.0, help="the interactive frame budget")
     parser.add_argument("--frames", type=int, default=10)
     parser.add_argument("--warmup", type=int, default=6, help="frames for the scale to settle")

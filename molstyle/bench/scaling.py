@@ -35,9 +35,11 @@ def available_modes():
     return list(KNOWN_MODES) if takes else ["mesh"]
 
 
-def make_renderer(ctx, molecule, style, size, mode):
+def make_renderer(ctx, molecule, style, size, mode, culling=None):
     from molstyle.render.renderer import Renderer
     from molstyle.style.model import Representation
+    if culling is not None:   # the renderer culls by default; "off" measures without
+        return Renderer(ctx, molecule, style, size=size, geometry=mode, culling=culling == "on")
     if "geometry" in {f.name for f in dataclasses.fields(Representation)}:
         rep = dataclasses.replace(style.representation, geometry=mode)
         return Renderer(ctx, molecule, dataclasses.replace(style, representation=rep), size=size)
@@ -48,11 +50,11 @@ def make_renderer(ctx, molecule, style, size, mode):
     return Renderer(ctx, molecule, style, size=size)
 
 
-def measure_case(ctx, molecule, style, size, mode, args) -> dict:
+def measure_case(ctx, molecule, style, size, mode, args, culling=None) -> dict:
     from molstyle.bench.sampler import view_for
     from molstyle.bench.stats import spread
     start = time.perf_counter()
-    renderer = make_renderer(ctx, molecule, style, size, mode)
+    renderer = make_renderer(ctx, molecule, style, size, mode, culling)
     setup_s = time.perf_counter() - start
     try:
         times = []
@@ -62,7 +64,7 @@ def measure_case(ctx, molecule, style, size, mode, args) -> dict:
             times.append(_frame_ms(ctx, renderer, view_for(i, args.step)))
     finally:
         renderer.release()
-    return {"geometry": mode, "atoms": molecule.n_atoms, "bonds": molecule.n_bonds,
+    return {"geometry": mode, "culling": culling or "on", "atoms": molecule.n_atoms, "bonds": molecule.n_bonds,
             "frames": len(times), "setup_s": setup_s, "warmup_ms": warm,
             "frame_ms": spread(times), "fps_median": 1000.0 / spread(times)["median"]}
 
@@ -93,14 +95,16 @@ def run(args) -> dict:
     for target in _atom_counts(args.atoms):
         molecule = tiled(base, copies_for(target, base))
         for mode in modes:
-            if time.perf_counter() - started > args.budget:
-                result["skipped"].append({"atoms": molecule.n_atoms, "geometry": mode,
-                                          "why": f"total budget {args.budget:.0f} s spent"})
-                continue
-            case = measure_case(ctx, molecule, style, size, mode, args)
-            result["cases"].append(case)
-            print(f"{mode:9s} {case['atoms']:8d} atoms  {case['frame_ms']['median']:9.1f} ms/frame"
-                  f"  ({case['frames']} frames, setup {case['setup_s']:.1f} s)", file=sys.stderr)
+            for culling in (args.culling.split(",") if args.culling else [None]):
+                if time.perf_counter() - started > args.budget:
+                    result["skipped"].append({"atoms": molecule.n_atoms, "geometry": mode,
+                                              "why": f"total budget {args.budget:.0f} s spent"})
+                    continue
+                case = measure_case(ctx, molecule, style, size, mode, args, culling)
+                result["cases"].append(case)
+                print(f"{mode:9s} culling {case['culling']:3s} {case['atoms']:8d} atoms  "
+                      f"{case['frame_ms']['median']:9.1f} ms/frame"
+                      f"  ({case['frames']} frames, setup {case['setup_s']:.1f} s)", file=sys.stderr)
     return result
 
 
@@ -108,13 +112,18 @@ def _atom_counts(text):
     return [int(float(v)) for v in text.split(",")] if text else list(ATOMS)
 
 
+def _label(case: dict) -> str:
+    culling = case.get("culling", "on")
+    return case["geometry"] if culling == "on" else f"{case['geometry']}, no culling"
+
+
 def plot(result: dict, path: Path) -> None:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     figure, axis = plt.subplots(figsize=(6.4, 4.2))
-    for mode in dict.fromkeys(c["geometry"] for c in result["cases"]):
-        rows = [c for c in result["cases"] if c["geometry"] == mode]
+    for mode in dict.fromkeys(_label(c) for c in result["cases"]):
+        rows = [c for c in result["cases"] if _label(c) == mode]
         atoms = [c["atoms"] for c in rows]
         axis.plot(atoms, [c["frame_ms"]["median"] for c in rows], "o-", label=mode)
         axis.fill_between(atoms, [c["frame_ms"]["q1"] for c in rows],
@@ -140,6 +149,7 @@ def main(argv=None) -> int:
     parser.add_argument("--protein", default="1crn.pdb", help="the structure to tile (default 1crn.pdb)")
     parser.add_argument("--style", default="default")
     parser.add_argument("--size", default="1024x768")
+    parser.add_argument("--culling", default=None, help="on, off or on,off (both, in one run; default on)")
     parser.add_argument("--frames", type=int, default=30, help="at most this many frames per case")
     parser.add_argument("--min-frames", type=int, default=3, help="at least this many frames per case")
     parser.add_argument("--case-seconds", type=float, default=20.0, help="time per case, after warm-up")

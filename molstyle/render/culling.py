@@ -14,11 +14,13 @@ fragment that survives, so the image is the same with culling on or off
   every pixel is final; the shading pass keeps only fragments at that depth
   (scene_impostor.frag, DEPTH_TESTED). An instance whose nearest point lies behind
   the deepest pixel of its box by a margin has none, so the shading pass skips it.
-  The depth is read back once per view.
+  The depth is read back once per view. Off by default (SceneCulling.occlusion):
+  on llvmpipe it costs what it saves (docs/benchmark.md, "Culling").
 
 Kept instances stay in their original order (a masked copy), so ties in depth
 resolve as without culling. Work is done when the view, the projection or the
-target size changes; a frame with none of those changed only draws. The shadow
+target size changes (and not at all where it would not pay: SceneCulling); a
+frame with none of those changed only draws. The shadow
 and hull passes draw the full groups: the light sees other atoms than the
 camera, and a hull can poke out from behind the atom in front.
 """
@@ -217,27 +219,23 @@ def window_depth(depth, projection, orthographic: bool) -> np.ndarray:
     return (0.5 * ndc + 0.5).astype(np.float32)
 
 
-def occluded(boxes: ScreenBoxes, depth: np.ndarray) -> np.ndarray:
+def occluded(boxes: ScreenBoxes, pyramid: "DepthPyramid") -> np.ndarray:
     """(n,) bool: instances whose nearest point is behind every pixel of their box.
 
-    `depth`: the final window depth of the target, (H, W), row 0 at the bottom.
+    `pyramid`: over the final window depth of the target, (H, W), row 0 at the bottom.
     The box's pixels are bounded by the max over the at most 2x2 texels of the
     coarsest max-depth level where the box spans at most two texels a side."""
     result = np.zeros(len(boxes.near), bool)
     (c0, c1), (r0, r1) = boxes.columns, boxes.rows
-    todo = boxes.keep.copy()
-    level_image, level = depth, 0
-    while todo.any():
-        fits = todo & ((c1 >> level) - (c0 >> level) <= 1) & ((r1 >> level) - (r0 >> level) <= 1)
-        index = np.flatnonzero(fits)
+    span = np.maximum(np.maximum(c1 - c0, r1 - r0), 1)
+    # a span of at most 2^L pixels crosses at most two texels of level L
+    levels = np.ceil(np.log2(span.astype(np.float32))).astype(np.int32)
+    for level in range(int(levels.max(initial=0)) + 1):
+        index = np.flatnonzero(levels == level)
         if len(index):
-            deepest = _max_corners(level_image, c0[index] >> level, c1[index] >> level,
+            deepest = _max_corners(pyramid.level(level), c0[index] >> level, c1[index] >> level,
                                    r0[index] >> level, r1[index] >> level)
             result[index] = boxes.near[index] > deepest + DEPTH_MARGIN
-            todo[index] = False
-        if level_image.shape[0] == 1 and level_image.shape[1] == 1:
-            break
-        level_image, level = _max_level(level_image), level + 1
     return result
 
 
@@ -245,12 +243,28 @@ def _max_corners(image, c0, c1, r0, r1):
     return np.maximum(np.maximum(image[r0, c0], image[r0, c1]), np.maximum(image[r1, c0], image[r1, c1]))
 
 
+class DepthPyramid:
+    """Max-depth levels of a depth image, made as far as asked: level L texel (i, j)
+    bounds the pixels [i 2^L, (i + 1) 2^L) x [j 2^L, (j + 1) 2^L)."""
+
+    def __init__(self, depth: np.ndarray):
+        self.levels = [depth]
+
+    def level(self, level: int) -> np.ndarray:
+        while len(self.levels) <= level:
+            self.levels.append(_max_level(self.levels[-1]))
+        return self.levels[level]
+
+
 def _max_level(image: np.ndarray) -> np.ndarray:
     """The next coarser level: max over 2x2 texels (an odd edge padded with far depth 1)."""
     h, w = image.shape
-    padded = np.ones(((h + 1) // 2 * 2, (w + 1) // 2 * 2), np.float32)
-    padded[:h, :w] = image
-    return padded.reshape(padded.shape[0] // 2, 2, padded.shape[1] // 2, 2).max(axis=(1, 3))
+    if h % 2 or w % 2:
+        padded = np.ones((h + h % 2, w + w % 2), np.float32)
+        padded[:h, :w] = image
+        image = padded
+    return np.maximum(np.maximum(image[0::2, 0::2], image[0::2, 1::2]),
+                      np.maximum(image[1::2, 0::2], image[1::2, 1::2]))
 
 
 # -- GL: compacted instance buffers -------------------------------------------------------
@@ -271,12 +285,17 @@ class CulledGroup:
         self.buffer = ctx.buffer(reserve=4)
         self.shade_buffer = ctx.buffer(reserve=4)
         self.vao = _vertex_array(ctx, group.program, mesh, self.buffer, layout)
-        self.depth_vao = self.shade_vao = None
+        self.depth_vao = self.shade_vao = self.kept_shade_vao = None
+        # the uncut draws, for frames where culling does not pay: single, depth, shade
+        self.full = {"single": group.vao}
         if self.impostor:
             passes = drawables.two_pass[index]
+            self.full.update(depth=passes.depth_vao, shade=passes.shade_vao)
             self.depth_vao = _vertex_array(ctx, passes.depth_program, mesh, self.buffer,
                                            DEPTH_LAYOUTS[group.connector])
             self.shade_vao = _vertex_array(ctx, passes.shade_program, mesh, self.shade_buffer, layout)
+            # without the occlusion test the shading pass draws what the pre-pass drew
+            self.kept_shade_vao = _vertex_array(ctx, passes.shade_program, mesh, self.buffer, layout)
         self.count = self.shade_count = 0
         self.kept = np.zeros(0, np.int64)           # indices into data of the drawn instances
         self.boxes: Optional[ScreenBoxes] = None    # their screen boxes (for occlusion)
@@ -289,12 +308,13 @@ class CulledGroup:
         self.boxes = boxes.subset(self.kept)
         self.count = self.shade_count = _fill(self.buffer, self.data, self.kept)
 
-    def occlude(self, depth: np.ndarray) -> None:
-        shaded = self.kept[~occluded(self.boxes, depth)]
+    def occlude(self, pyramid: DepthPyramid) -> None:
+        shaded = self.kept[~occluded(self.boxes, pyramid)]
         self.shade_count = _fill(self.shade_buffer, self.data, shaded)
 
     def release(self) -> None:
-        for obj in (self.vao, self.depth_vao, self.shade_vao, self.buffer, self.shade_buffer):
+        for obj in (self.vao, self.depth_vao, self.shade_vao, self.kept_shade_vao, self.buffer,
+                    self.shade_buffer):
             if obj is not None:
                 obj.release()
 
@@ -313,53 +333,98 @@ def _vertex_array(ctx, program, mesh, instances, layout) -> moderngl.VertexArray
                             index_buffer=mesh.indices, index_element_size=4)
 
 
+# Measured (docs/benchmark.md, "Culling"): the per-instance test costs about as
+# much as drawing a fifth of the instances it tests (1M atoms, llvmpipe). Where
+# the one-pass scene would keep more than this fraction, it draws everything.
+WORTH_KEEPING_AT_MOST = 0.6
+
+
 class SceneCulling:
     """Culled draws of a drawables' groups, redone when the view, projection or size change.
 
     `single(i)`, `depth(i)`, `shade(i)`: (vertex array, instance count) for group i in
-    the one-pass scene, the depth pre-pass and the shading pass after it."""
+    the one-pass scene, the depth pre-pass and the shading pass after it. Culling is
+    skipped (the full groups drawn: the same pixels) while it does not pay: once a
+    test at a projection and size kept more than WORTH_KEEPING_AT_MOST, turning the
+    view alone does not test again; zoom, pan or a new size test again. With
+    `occlusion` on, every view is tested (the occlusion test needs the boxes)."""
 
     def __init__(self, ctx: moderngl.Context, drawables):
         self.groups: List[CulledGroup] = [CulledGroup(ctx, drawables, i)
                                           for i in range(len(drawables.groups))]
-        self._key = None
-        self._occlusion_key = None
-        self.occlusion = True            # False: the shading pass draws what the pre-pass drew
+        self._key = self._culled_key = self._occlusion_key = None
+        self._camera = None
+        self._kept_share = {}            # (projection, size) -> share the last test kept
+        self._skipped = False            # the last one-pass scene drew the full groups
+        # the occlusion test after the pre-pass: exact, but on llvmpipe it costs what it
+        # saves (docs/benchmark.md, "Culling"), so it is off unless asked for
+        self.occlusion = False
 
     def update(self, camera, size) -> "SceneCulling":
-        key = (camera.view.tobytes(), camera.projection.tobytes(), tuple(size))
-        if key != self._key:
-            view, projection = np.asarray(camera.view), np.asarray(camera.projection)
-            for group in self.groups:
-                group.cull(view, projection, camera.orthographic, size)
-            self._key, self._occlusion_key = key, None
+        """The frame's camera and target size; the tests run when a pass asks for draws."""
+        self._key = (camera.view.tobytes(), camera.projection.tobytes(), tuple(size))
+        self._camera = camera
         return self
+
+    def _cull(self) -> None:
+        if self._culled_key == self._key:
+            return
+        camera, size = self._camera, self._key[2]
+        view, projection = np.asarray(camera.view), np.asarray(camera.projection)
+        for group in self.groups:
+            group.cull(view, projection, camera.orthographic, size)
+        self._culled_key, self._occlusion_key = self._key, None
+        if len(self._kept_share) > 16:
+            self._kept_share.clear()
+        total = sum(len(g.data) for g in self.groups)
+        self._kept_share[self._key[1:]] = sum(g.count for g in self.groups) / max(total, 1)
+
+    def _pays(self) -> bool:
+        """Cull this frame? Skipping draws the same pixels (see the class docstring)."""
+        if self._culled_key == self._key or self.occlusion:
+            return True
+        share = self._kept_share.get(self._key[1:])
+        return share is None or share <= WORTH_KEEPING_AT_MOST
 
     def occlude(self, depth_texture: moderngl.Texture) -> None:
         """After the pre-pass: the shading pass's instances, from the final depth (once a view)."""
+        if self._skipped:
+            return
+        self._cull()
         if self._occlusion_key == self._key:
             return
         if self.occlusion:
             width, height = depth_texture.size
-            depth = np.frombuffer(depth_texture.read(), np.float32).reshape(height, width)
+            pyramid = DepthPyramid(np.frombuffer(depth_texture.read(), np.float32).reshape(height, width))
             for group in self.groups:
-                group.occlude(depth)
-        else:
-            for group in self.groups:
-                group.shade_count = _fill(group.shade_buffer, group.data, group.kept)
+                group.occlude(pyramid)
         self._occlusion_key = self._key
 
+    def _draw(self, i: int, kind: str):
+        group = self.groups[i]
+        if kind != "shade":            # the shading pass follows the pre-pass's choice
+            self._skipped = not self._pays()
+        if self._skipped:
+            return group.full[kind], len(group.data)
+        self._cull()
+        if kind == "shade":
+            return (group.shade_vao, group.shade_count) if self.occlusion else (group.kept_shade_vao, group.count)
+        return {"single": group.vao, "depth": group.depth_vao}[kind], group.count
+
     def single(self, i: int):
-        return self.groups[i].vao, self.groups[i].count
+        return self._draw(i, "single")
 
     def depth(self, i: int):
-        return self.groups[i].depth_vao, self.groups[i].count
+        return self._draw(i, "depth")
 
     def shade(self, i: int):
-        return self.groups[i].shade_vao, self.groups[i].shade_count
+        return self._draw(i, "shade")
 
     def drawn(self) -> Tuple[int, int, int]:
         """(all instances, drawn, shaded after occlusion) over the groups: for the benchmarks."""
+        if self._skipped:
+            total = sum(len(g.data) for g in self.groups)
+            return total, total, total
         return (sum(len(g.data) for g in self.groups), sum(g.count for g in self.groups),
                 sum(g.shade_count for g in self.groups))
 
