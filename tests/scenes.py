@@ -40,3 +40,20 @@ def light(position, movable=True, **settings):
 def foreground(image, bgcolor=(255, 255, 255)):
     """Boolean mask of the pixels that are not background."""
     return np.any(image != np.array(bgcolor, np.uint8), axis=2)
+
+
+def dilate(mask, steps):
+    """Grow a boolean mask by `steps` pixels (4-neighbourhood)."""
+    out = mask.copy()
+    for _ in range(steps):
+        grown = out.copy()
+        grown[1:] |= out[:-1]
+        grown[:-1] |= out[1:]
+        grown[:, 1:] |= out[:, :-1]
+        grown[:, :-1] |= out[:, 1:]
+        out = grown
+    return out
+
+
+def erode(mask, steps):
+    return ~dilate(~mask, steps)

@@ -22,7 +22,7 @@ import numpy as np
 from molstyle.providers.shaders import ResolvedShader
 from molstyle.render.instances import SceneGeometry
 from molstyle.render.programs import ProgramCache, set_uniforms
-from molstyle.render.scene import CYLINDER_LAYOUT, SPHERE_LAYOUT, Group, Mesh, scene_defines
+from molstyle.render.scene import CYLINDER_LAYOUT, SPHERE_LAYOUT, Drawables, Group, Mesh, scene_defines
 
 SPHERE_IMPOSTOR_VERTEX = "geometry/sphere_impostor.vert"
 CYLINDER_IMPOSTOR_VERTEX = "geometry/cylinder_impostor.vert"
@@ -43,11 +43,12 @@ IMPOSTOR_SHADOW_PROGRAMS = (
     (CYLINDER_IMPOSTOR_VERTEX, IMPOSTOR_DEPTH_FRAGMENT, {"FAR_SIDE": True, "CONNECTOR": True}))
 
 
-# `auto` draws impostors from this many atoms on. bench/scaling.py (llvmpipe,
-# 1024x768, docs/benchmark.md "Scaling"): impostors 4x faster at 1k atoms, 2.5x at
-# 5k to 10k; below 1k (small molecules, big atoms on screen) meshes stay, which
-# also keeps their golden images.
-AUTO_IMPOSTOR_ATOMS = 1_000
+# `auto` draws impostors from this many atoms on. Measured on llvmpipe at 1024x768
+# (bench/scaling.py and bench/fps.py --geometry, docs/benchmark.md): impostors win at
+# every size, from water (scene pass 9 vs 15 ms) and C60 (28 vs 60 ms) to 1k atoms
+# (4x) and 1M (5x), so `auto` means impostors; `mesh` stays for comparison and for
+# drivers where fragment depth writes are slow.
+AUTO_IMPOSTOR_ATOMS = 0
 GEOMETRY_MODES = ("auto", "mesh", "impostor")
 
 
@@ -88,7 +89,7 @@ def quad():
     return vertices, np.array([(0, 1, 2), (2, 1, 3)], np.int32)
 
 
-class ImpostorDrawables:
+class ImpostorDrawables(Drawables):
     """Instance buffers and vertex arrays for impostors, one Group per shader instance."""
 
     geometry = "impostor"
@@ -182,19 +183,11 @@ class ImpostorDrawables:
             targets.release()
         self._targets.clear()
 
-    def update_shaders(self, shaders: Dict[str, ResolvedShader]) -> None:
-        """New property values for the same shader instances (uniforms only)."""
-        for group in self.groups:
-            group.shader = shaders[group.shader.instance]
-
     def release(self) -> None:
-        for group in self.groups:
-            group.vao.release()
-            group.instances.release()
+        self.release_groups()
         for passes in self.two_pass:
             passes.depth_vao.release()
             passes.shade_vao.release()
-        self.groups.clear()
         self.two_pass.clear()
         self._release_targets()
         self.sphere.release()

@@ -53,7 +53,24 @@ class Mesh:
         self.indices.release()
 
 
-class SceneDrawables:
+class Drawables:
+    """What both geometry modes (meshes here, impostors.py) share: their groups."""
+
+    groups: List[Group]
+
+    def update_shaders(self, shaders: Dict[str, ResolvedShader]) -> None:
+        """New property values for the same shader instances (uniforms only)."""
+        for group in self.groups:
+            group.shader = shaders[group.shader.instance]
+
+    def release_groups(self) -> None:
+        for group in self.groups:
+            group.vao.release()
+            group.instances.release()
+        self.groups.clear()
+
+
+class SceneDrawables(Drawables):
     def __init__(self, ctx: moderngl.Context, programs: ProgramCache, geometry: SceneGeometry,
                  shaders: Dict[str, ResolvedShader], sphere_level: int):
         self.ctx = ctx
@@ -79,15 +96,7 @@ class SceneDrawables:
                                     index_buffer=mesh.indices, index_element_size=4)
         self.groups.append(Group(shader, connector, len(data), instances, vao, program, outline, data))
 
-    def update_shaders(self, shaders: Dict[str, ResolvedShader]) -> None:
-        """New property values for the same shader instances (uniforms only)."""
-        for group in self.groups:
-            group.shader = shaders[group.shader.instance]
-
     def release(self) -> None:
-        for group in self.groups:
-            group.vao.release()
-            group.instances.release()
-        self.groups.clear()
+        self.release_groups()
         self.sphere.release()
         self.cylinder.release()

@@ -170,8 +170,8 @@ class RepresentationSection(Section):
     element_colors = ColorMap(help='colours by element symbol, e.g. {"C": [80, 80, 80]}, over the CPK palette')
     element_radii = NumberMap(min=0.05, max=5.0, help='radii in angstrom by element symbol, before atom_scale')
     geometry = Choice(_REPR["geometry"], ("auto", "mesh", "impostor"),
-                      help="mesh: triangle spheres and cylinders; impostor: ray-cast, exact, "
-                           "for large molecules; auto: picked from the atom count")
+                      help="impostor: ray-cast spheres and cylinders, exact and the fastest on "
+                           "every size measured; mesh: triangle meshes; auto: impostors")
 
 
 class RuleSection(Section):

@@ -190,8 +190,8 @@ def test_impostors_cast_the_same_shadows(gl_ctx):
 # -- choosing the geometry ------------------------------------------------------------
 
 def test_auto_picks_impostors_for_large_molecules_only():
-    assert choose_geometry("auto", AUTO_IMPOSTOR_ATOMS - 1) == "mesh"
-    assert choose_geometry("auto", AUTO_IMPOSTOR_ATOMS) == "impostor"
+    assert choose_geometry("auto", max(AUTO_IMPOSTOR_ATOMS, 1)) == "impostor"
+    assert choose_geometry("auto", 10 ** 6) == "impostor"
     assert choose_geometry("mesh", 10 ** 7) == "mesh"
     assert choose_geometry("impostor", 1) == "impostor"
     with pytest.raises(ValueError):
@@ -201,9 +201,9 @@ def test_auto_picks_impostors_for_large_molecules_only():
 def test_the_stylesheet_and_the_override_pick_the_drawables(gl_ctx):
     sty = style(lights=FRONT)
     by_style = dataclasses.replace(sty, representation=dataclasses.replace(
-        sty.representation, geometry="impostor"))
-    for chosen, override, kind in ((sty, None, SceneDrawables), (by_style, None, ImpostorDrawables),
-                                   (by_style, "mesh", SceneDrawables)):
+        sty.representation, geometry="mesh"))
+    for chosen, override, kind in ((sty, None, ImpostorDrawables), (by_style, None, SceneDrawables),
+                                   (by_style, "impostor", ImpostorDrawables)):
         renderer = Renderer(gl_ctx, SPHERE, chosen, size=(32, 24), geometry=override)
         try:
             assert isinstance(renderer._drawables, kind)

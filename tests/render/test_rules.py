@@ -11,7 +11,7 @@ from molstyle.resources import molecules_dir
 from molstyle.style.model import (CameraSettings, LightSettings, Representation, Rule,
                                   ShaderInstance, ShaderMapping, Style)
 from molstyle.style.rules import freeze
-from tests.scenes import foreground, molecule
+from tests.scenes import dilate, foreground, molecule
 
 SIZE = (256, 192)
 WHITE = (255, 255, 255)
@@ -41,18 +41,6 @@ def render(ctx, mol, style):
     renderer.release()
     assert foreground(image).any(), "blank image"
     return image, groups
-
-
-def dilate(mask, steps):
-    out = mask.copy()
-    for _ in range(steps):
-        grown = out.copy()
-        grown[1:] |= out[:-1]
-        grown[:-1] |= out[1:]
-        grown[:, 1:] |= out[:, :-1]
-        grown[:, :-1] |= out[:, 1:]
-        out = grown
-    return out
 
 
 def heme_footprint(ctx, mol):

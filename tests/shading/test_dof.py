@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 from molstyle.render.renderer import Renderer
-from tests.scenes import foreground, light, molecule, style
+from tests.scenes import dilate, erode, foreground, light, molecule, style
 
 SIZE = (192, 144)
 DARK = (20, 20, 30)
@@ -43,7 +43,7 @@ def test_far_layer_loses_sharpness_focus_layer_keeps_it(gl_ctx):
     sharp = render(gl_ctx)
     blurred = render(gl_ctx, dof())
     far, focus = regions(sharp)
-    focus = _erode(focus, 4)  # the carbon's inside, clear of the near oxygen's soft edge
+    focus = erode(focus, 4)  # the carbon's inside, clear of the near oxygen's soft edge
     assert far.sum() > 200 and focus.sum() > 200, "scene regions not found"
     far_before, far_after = laplacian_variance(sharp, far), laplacian_variance(blurred, far)
     focus_before, focus_after = laplacian_variance(sharp, focus), laplacian_variance(blurred, focus)
@@ -67,7 +67,7 @@ def test_soft_edges_remove_the_glow_of_focus_atoms(gl_ctx):
     sharp = render(gl_ctx)
     background = ~foreground(sharp, DARK)
     _, focus = regions(sharp)
-    ring = _dilate(focus, 3) & background & ~_dilate(~background & ~focus, 6)
+    ring = dilate(focus, 3) & background & ~dilate(~background & ~focus, 6)
     assert ring.sum() > 20, "no background next to the focus atom"
     glow = {soft: np.abs(render(gl_ctx, dof(soft_edges=soft)).astype(int) - np.array(DARK))[ring].mean()
             for soft in (False, True)}
@@ -80,7 +80,7 @@ def test_soft_edges_blur_the_near_atoms_outline(gl_ctx):
     sharp = render(gl_ctx)
     red = (sharp[..., 0].astype(int) > sharp[..., 1].astype(int) + 100)
     _, grey = regions(sharp)
-    edge = _dilate(red, 1) & _dilate(grey, 1)
+    edge = dilate(red, 1) & dilate(grey, 1)
     assert edge.sum() > 10, "the oxygen does not overlap the carbon"
     steps = {}
     for soft in (False, True):
@@ -88,22 +88,6 @@ def test_soft_edges_blur_the_near_atoms_outline(gl_ctx):
         gy, gx = np.gradient(image)
         steps[soft] = float(np.hypot(gx, gy)[edge].mean())
     assert steps[True] < 0.6 * steps[False], steps
-
-
-def _dilate(mask, n):
-    out = mask.copy()
-    for _ in range(n):
-        grown = out.copy()
-        grown[1:] |= out[:-1]
-        grown[:-1] |= out[1:]
-        grown[:, 1:] |= out[:, :-1]
-        grown[:, :-1] |= out[:, 1:]
-        out = grown
-    return out
-
-
-def _erode(mask, n):
-    return ~_dilate(~mask, n)
 
 
 def test_layers_out_of_order_are_reported_with_their_path(tmp_path):

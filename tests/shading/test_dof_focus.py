@@ -6,8 +6,8 @@ import molstyle.render.renderer as renderer_module
 from molstyle.providers.camera import View, rotation_matrix
 from molstyle.render.renderer import Renderer
 from molstyle.shading.dof import focus_depth_range
-from tests.scenes import foreground, light, style
-from tests.shading.test_dof import DARK, LAYERS, SCENE, SIZE, _dilate, _erode, laplacian_variance
+from tests.scenes import dilate, erode, foreground, light, style
+from tests.shading.test_dof import DARK, LAYERS, SCENE, SIZE, laplacian_variance
 
 SULFUR = {"element": ["S"]}            # far behind the carbon in the initial view
 
@@ -34,8 +34,8 @@ def outlines(image):
     covered = foreground(image, DARK)
     rings = {}
     for name, mask in atoms.items():
-        others = _dilate(covered & ~_dilate(mask, 1), 2)
-        rings[name] = _dilate(mask, 2) & ~_erode(mask, 2) & ~others
+        others = dilate(covered & ~dilate(mask, 1), 2)
+        rings[name] = dilate(mask, 2) & ~erode(mask, 2) & ~others
     return rings
 
 
