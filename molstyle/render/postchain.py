@@ -12,6 +12,7 @@ import numpy as np
 from molstyle.providers.camera import Camera
 from molstyle.providers.shaders import ResolvedShader
 from molstyle.render.programs import ProgramCache, set_uniforms
+from molstyle.render.region import Rect, grown, scaled
 from molstyle.render.targets import GBuffer
 
 FULLSCREEN = "post/fullscreen.vert"
@@ -76,6 +77,9 @@ class PostFrame:
     # selection -> (front, back) view distances of the atoms it picks, or None if none;
     # the renderer computes it once per view (an effect may focus on a selection)
     selection_depth_range: Optional[Callable[[Mapping], Optional[Tuple[float, float]]]] = None
+    # where the pass that writes `output` runs (None: everywhere); the chain has
+    # already copied the input there, so pixels outside keep it (render/region.py)
+    region: Optional[Rect] = None
 
     @property
     def size(self) -> Tuple[int, int]:
@@ -100,14 +104,34 @@ class PostFrame:
                 "u_projection": tuple(c.projection.T.astype("f4").ravel())}
 
     def draw(self, program: moderngl.Program, target: moderngl.Framebuffer,
-             textures: Mapping[str, moderngl.Texture], uniforms: Mapping[str, object] = None) -> None:
-        """One full-screen pass: bind `t_<name>` samplers, set uniforms, draw into target."""
+             textures: Mapping[str, moderngl.Texture], uniforms: Mapping[str, object] = None,
+             grow: Optional[float] = None) -> None:
+        """One full-screen pass: bind `t_<name>` samplers, set uniforms, draw into target.
+
+        The pass into `output` runs inside `region`. An intermediate pass runs
+        everywhere unless it gives `grow`: then inside the region grown by that
+        many (full-resolution) pixels, which must cover what later passes read."""
         for unit, (name, texture) in enumerate(textures.items()):
             texture.use(location=unit)
             set_uniforms(program, {f"t_{name}": unit})
         set_uniforms(program, {**self.common_uniforms(target.size), **dict(uniforms or {})})
+        scissor = self._scissor(target, grow)
+        if scissor is not None:
+            target.scissor = scissor
         target.use()
         self._vao(program).render(moderngl.TRIANGLES, vertices=3)
+        if scissor is not None:
+            target.scissor = None   # the framebuffer's other users (clears) want all of it
+
+    def _scissor(self, target, grow) -> Optional[Rect]:
+        if self.region is None:
+            return None
+        if target is self.output:
+            return self.region
+        if grow is None:
+            return None
+        area = grown(self.region, grow, self.size)
+        return None if area is None else scaled(area, self.size, target.size)
 
     def _vao(self, program):
         key = program.glo
@@ -134,14 +158,22 @@ class PostChain:
         self.resolved = tuple(effects)
 
     def run(self, programs, gbuffer: GBuffer, camera: Camera, depth_range, timer,
-            pixel_ratio=1.0, selection_depth_range=None) -> moderngl.Texture:
-        """Runs every effect; returns the colour texture that holds the result."""
+            pixel_ratio=1.0, selection_depth_range=None, region: Optional[Rect] = None) -> moderngl.Texture:
+        """Runs every effect; returns the colour texture that holds the result.
+
+        `region`: where the scene drew (None: anywhere). Each effect's output pass
+        then runs only there, grown by the effect's reach; what lies outside is
+        the input, copied."""
         current = gbuffer.color
         for resolved, effect in zip(self.resolved, self.effects):
             frame = PostFrame(self.ctx, programs, self.scratch, gbuffer, camera, current,
                               gbuffer.target_for(gbuffer.other(current)), depth_range,
                               pixel_ratio, self.vaos, selection_depth_range)
             with timer.measure(resolved.instance):
+                region = grown(region, effect.reach(frame, resolved.properties), frame.size)
+                if region is not None:
+                    self.ctx.copy_framebuffer(frame.output, gbuffer.target_for(current))
+                frame.region = region
                 effect.run(frame, resolved.properties)
             current = gbuffer.other(current)
         return current

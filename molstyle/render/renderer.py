@@ -20,6 +20,7 @@ from molstyle.render.impostors import ImpostorDrawables, choose_geometry
 from molstyle.render.instances import build_geometry, style_atoms
 from molstyle.render.postchain import FULLSCREEN, PostChain
 from molstyle.render.profiler import PassTimer
+from molstyle.render.region import molecule_rect
 from molstyle.render.programs import ProgramCache, set_uniforms
 from molstyle.render.scene import SceneDrawables
 from molstyle.render.shadows import ShadowPass
@@ -66,6 +67,8 @@ class Renderer:
         self.hull: Optional[HullPass] = None
         self.shadows = ShadowPass(ctx, self.programs)
         self._depth_range_key = None
+        self.post_regions = True    # effects only where the molecule is (render/region.py)
+        self._region_key = None
         self._styling_key = self._styling = None
         self._selection_masks: dict = {}
         self._selection_ranges: dict = {}
@@ -86,7 +89,8 @@ class Renderer:
         self._gl_state(depth=False)
         return self._chain.run(self.programs, self.gbuffer, camera, self.depth_range(camera),
                                self.timer, self.pixel_ratio * self.render_scale,
-                               lambda selection: self.selection_depth_range(selection, camera))
+                               lambda selection: self.selection_depth_range(selection, camera),
+                               self.screen_region(camera))
 
     def scene_pass(self, camera: Camera) -> None:
         self.gbuffer.clear(camera.bgcolor)
@@ -123,6 +127,19 @@ class Renderer:
             self._depth_range = (float(distance.min() - reach), float(distance.max() + reach))
             self._depth_range_key = key
         return self._depth_range
+
+    def screen_region(self, camera: Camera):
+        """Where the molecule (hull outlines included) lies on the render target, for
+        the post effects (None: anywhere, or `post_regions` off). Once per view."""
+        if not self.post_regions:
+            return None
+        key = (camera.view.tobytes(), camera.projection.tobytes(), self.frame_index, self.gbuffer.size)
+        if key != self._region_key:
+            # 1.3: the hull outline is at most 0.3 of an atom's radius (render/hull.py)
+            self._region = molecule_rect(self.molecule.positions(self.frame_index),
+                                         1.3 * self._max_radius + 0.01, camera, self.gbuffer.size)
+            self._region_key = key
+        return self._region
 
     def selection_depth_range(self, selection, camera: Camera) -> Optional[Tuple[float, float]]:
         """Front and back view distances of the visible atoms a selection picks (None: none).

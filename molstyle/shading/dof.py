@@ -52,6 +52,11 @@ class DOFPost(PostEffect):
     soft_edges = Bool(True, help="blur each layer from its own pixels and the near layer's coverage with it: soft near edges, no glow (false: the plain method)")
     focus = Selection(help="atoms to keep sharp: the focus layer is centred on their depth range and `layers` count from there (none: the molecule's own depth)")
 
+    def reach(self, frame, properties):
+        # the blur spreads a layer by its radius; half-resolution texels and the
+        # bilinear upsample add a few pixels
+        return float(properties["blur_size"]) * frame.pixel_ratio + 6
+
     def run(self, frame, properties) -> None:
         radius = float(properties["blur_size"]) * frame.pixel_ratio
         if radius <= 0.0:   # nothing to blur: the image as it is
@@ -69,14 +74,16 @@ class DOFPost(PostEffect):
         size = half_size(frame.size)
         split, split_fbo = frame.scratch.get_many("dof-layers", size, LAYER_COUNT)
         across, across_fbo = frame.scratch.get_many("dof-across", size, LAYER_COUNT)
+        # inside the output's region, each pass covers what the next one reads:
+        # the y blur reads the x blur +-radius, which reads the split +-radius
         frame.draw(frame.program("post/dof_split.frag"), split_fbo,
-                   {"color": frame.color, "depth": frame.depth}, layers)
+                   {"color": frame.color, "depth": frame.depth}, layers, grow=2 * radius + 8)
         blur = frame.program("post/dof_blur.frag")
         half_radius = radius * size[1] / frame.size[1]
-        for direction, source, target in (((1.0, 0.0), split, across_fbo),
-                                          ((0.0, 1.0), across, split_fbo)):
+        for direction, source, target, grow in (((1.0, 0.0), split, across_fbo, radius + 6),
+                                                ((0.0, 1.0), across, split_fbo, 4)):
             frame.draw(blur, target, dict(zip(("near", "far", "behind"), source)),
-                       {"u_direction": direction, "u_blur_radius": half_radius})
+                       {"u_direction": direction, "u_blur_radius": half_radius}, grow=grow)
         return split
 
     @staticmethod

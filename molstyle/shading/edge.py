@@ -31,6 +31,10 @@ class EdgePost(PostEffect):
         "an edge where the depth changes by more than this fraction of the local depth across the window"))
     edge_color = Color((0, 0, 0), help="colour of the edge lines")
 
+    def reach(self, frame, properties):
+        # ink lies at most one stride outside a silhouette
+        return stride_pixels(properties["sample_distance"], frame.pixel_ratio) + 2
+
     def run(self, frame, properties) -> None:
         uniforms = {**self.uniforms(properties),
                     "u_stride": stride_pixels(properties["sample_distance"], frame.pixel_ratio)}

@@ -67,6 +67,12 @@ class PostEffect(Shader):
     def run(self, frame, properties) -> None:
         raise NotImplementedError(f"post effect {self.name!r} has no renderer")
 
+    def reach(self, frame, properties):
+        """How many pixels beyond the pixels it is given changed (the scene's
+        molecule, or the effects' before it) this effect can change, or None
+        for anywhere: it then runs on the whole screen (render/region.py)."""
+        return None
+
     def release(self) -> None:
         """Free GL objects this effect created itself (scratch targets are the frame's)."""
 

@@ -63,17 +63,21 @@ class SSAOPost(PostEffect):
         self._noise = None
         self._kernels = {}
 
+    def reach(self, frame, properties):
+        return 2   # the blend darkens covered pixels only; 2 for the upsample's rounding
+
     def run(self, frame, properties) -> None:
         ao = frame.color  # unused by the blend when ssao_factor is 0
         if properties["ssao_factor"] > 0.0:
-            ao = self._occlusion(frame, properties)
-            ao = self._blur(frame, ao, round(properties["blur_size"] * frame.pixel_ratio))
+            blur = round(properties["blur_size"] * frame.pixel_ratio)
+            ao = self._occlusion(frame, properties, grow=2 * blur + 8)
+            ao = self._blur(frame, ao, blur)
         blend = frame.program("post/ssao_blend.frag")
         frame.draw(blend, frame.output, {"color": frame.color, "ao": ao, "normal": frame.normal,
                                          "depth": frame.depth},
                    {"u_ssao_factor": float(properties["ssao_factor"])})
 
-    def _occlusion(self, frame, properties):
+    def _occlusion(self, frame, properties, grow):
         program = frame.program("post/ssao.frag")
         samples = int(np.clip(properties["samples"], 1, MAX_SAMPLES))
         if samples not in self._kernels:
@@ -84,20 +88,22 @@ class SSAOPost(PostEffect):
         frame.draw(program, fbo, {"depth": frame.depth, "normal": frame.normal,
                                   "noise": self._noise_texture(frame.ctx)},
                    {**self.uniforms(properties), "u_samples": samples,
-                    "u_inverse_projection": tuple(inverse.T.astype("f4").ravel())})
+                    "u_inverse_projection": tuple(inverse.T.astype("f4").ravel())}, grow=grow)
         return texture
 
-    def _blur(self, frame, ao, radius: int):
-        radius = (radius + 1) // 2 if radius > 0 else 0     # in half-resolution texels
+    def _blur(self, frame, ao, full_radius: int):
+        radius = (full_radius + 1) // 2 if full_radius > 0 else 0     # in half-resolution texels
         if radius <= 0:
             return ao
         program = frame.program("post/blur_bilateral.frag")
         size = half_size(frame.size)
         across, across_fbo = frame.scratch.get("ssao-blur", size, components=1)
         _, back_fbo = frame.scratch.get("ssao", size, components=1)
-        for direction, source, target in (((1, 0), ao, across_fbo), ((0, 1), across, back_fbo)):
+        # inside the region, each pass covers what the next reads (+-radius, then the blend)
+        for direction, source, target, grow in (((1, 0), ao, across_fbo, full_radius + 6),
+                                                ((0, 1), across, back_fbo, 4)):
             frame.draw(program, target, {"ao": source, "depth": frame.depth, "normal": frame.normal},
-                       {"u_direction": direction, "u_blur_radius": radius})
+                       {"u_direction": direction, "u_blur_radius": radius}, grow=grow)
         return ao
 
     def _noise_texture(self, ctx):
