@@ -9,6 +9,7 @@ import importlib
 import os
 import pkgutil
 import sys
+import warnings
 
 from molstyle import __version__
 from molstyle.errors import MolstyleError
@@ -40,7 +41,13 @@ def build_parser(modules) -> argparse.ArgumentParser:
     return parser
 
 
+def _one_line_warning(message, category, filename, lineno, file=None, line=None):
+    """Library warnings (a point light inside the molecule, say) as molview's own lines."""
+    print(f"molview: warning: {' '.join(str(message).split())}", file=sys.stderr)
+
+
 def main(argv=None) -> int:
+    warnings.showwarning = _one_line_warning
     argv = list(sys.argv[1:] if argv is None else argv)
     modules = _command_modules()
     first = next((a for a in argv if not a.startswith("-")), None)

@@ -48,3 +48,14 @@ def test_unreadable_molecule_in_a_real_process(tmp_path):
 def test_supersample_out_of_range(tmp_path, capsys):
     assert main(["render", "--supersample", "0", "-o", str(tmp_path / "x.png"), WATER]) == 2
     assert "--supersample 0" in capsys.readouterr().err
+
+
+def test_library_warnings_are_one_molview_line(tmp_path):
+    style = tmp_path / "inside.json"
+    style.write_text('{"lights": [{"type": "point", "position": [0, 0, 0], "shadow": "hard"}]}')
+    result = subprocess.run([sys.executable, "-m", "molstyle", "render", "--size", "64x48", "--style",
+                             str(style), "-o", str(tmp_path / "x.png"), WATER],
+                            capture_output=True, text=True)
+    assert result.returncode == 0
+    lines = result.stderr.splitlines()
+    assert len(lines) == 1 and lines[0].startswith("molview: warning: point light")
