@@ -20,6 +20,7 @@ from molstyle.render.renderer import Renderer
 from molstyle.window import controls
 from molstyle.window.adaptive import AdaptiveResolution
 from molstyle.window.controls import Controls
+from molstyle.window.banner import ErrorBanner
 from molstyle.window.display import open_window, suspend_egl_context
 from molstyle.window.fpsmeter import FpsCounter, FpsOverlay
 from molstyle.window.styles import BROKEN, StyleSet
@@ -63,6 +64,7 @@ class Window:
         self.fps = FpsCounter()
         self.adaptive = AdaptiveResolution()   # reduced render scale while the view moves
         self.overlay = FpsOverlay(self.ctx)
+        self.banner = ErrorBanner(self.ctx)
         self.show_fps = False
         self.playing = False
         self._next_frame_at = 0.0
@@ -126,6 +128,10 @@ class Window:
         self.renderer.present(self._texture, self.ctx.screen)
         if self.show_fps:
             self.overlay.draw(self.renderer, self.ctx.screen, self.fb_size, self.fps.fps, self.pixel_ratio)
+        error = self.styles.current.error
+        if error:
+            self.banner.draw(self.renderer, self.ctx.screen, self.fb_size,
+                             f"STYLE ERROR: {error} (showing the last good style)", self.pixel_ratio)
         pixels = self._read_screen() if capture else None
         self.glfw.swap_buffers(self.handle)
         self.fps.frame(start, self.clock())
@@ -152,6 +158,7 @@ class Window:
             if event == BROKEN:
                 print(f"molview: error: {live.error} (showing the last good style until the next save)",
                       file=self.err, flush=True)
+                self.dirty = self.dirty or index == self.styles.index   # the banner shows it
                 continue
             print(f"molview: {live.spec}: reloaded", file=self.err, flush=True)
             if index == self.styles.index:
@@ -331,6 +338,7 @@ class Window:
             return
         self.glfw.make_context_current(self.handle)
         self.overlay.release()
+        self.banner.release()
         self.renderer.release()
         self.ctx.release()
         self.glfw.destroy_window(self.handle)

@@ -296,7 +296,7 @@ def test_a_thousand_reloads_hold_no_gl_objects_or_memory(xvfb, tmp_path):
             for i in range(times):
                 version = i % len(versions)
                 save(sheet, versions[version])
-                assert win.step() == (version != len(versions) - 1), "a good save draws, a broken one not"
+                assert win.step(), "a good save draws its style, a broken one its error banner"
         with GLObjectCounter(win.ctx) as counter:
             tracemalloc.start()
             reload(20 * len(versions))   # every kind of change, 20 times: caches full, steady state
@@ -370,3 +370,25 @@ def test_a_minimised_window_neither_draws_nor_spins(window, monkeypatch):
     registered(window, window.glfw.set_framebuffer_size_callback)(window.handle, 0, 0)
     assert not window.step() and window.wait_time() > 0.0
     assert window.renderer.size == SIZE, "the targets stay for the window's return"
+
+
+def test_a_broken_save_shows_its_error_on_screen_until_fixed(window, sheets):
+    from molstyle.window.banner import PAPER
+    def banner_pixels(image):
+        return int((np.abs(image[-12:].astype(int) - PAPER).max(axis=2) < 8).sum())
+    assert banner_pixels(shown(window)) == 0
+    save(sheets[0], '{"camera": {"bgcolor": [1, 2, 3]},')
+    time.sleep(POLL_INTERVAL)
+    window.step()
+    assert banner_pixels(shown(window)) > 100, "the error strip along the bottom"
+    save(sheets[0], stylesheet(AMBER))
+    time.sleep(POLL_INTERVAL)
+    window.step()
+    assert banner_pixels(shown(window)) == 0
+
+
+def test_the_banner_text_is_drawn():
+    from molstyle.window.banner import banner_image
+    image = banner_image("STYLE ERROR: comic.json:1:2: bad", 320, 1)
+    light = (image.astype(int).min(axis=2) > 180).sum()   # the text, however the font smooths it
+    assert image.shape[1] == 320 and light > 50
