@@ -77,6 +77,7 @@ class HullGroup:
     program: moderngl.Program
     count: int
     buffer: moderngl.Buffer = None      # owned here (whole bonds); None: the scene's buffer
+    atom_radius: float = 0.5            # typical radius of the group's atoms: caps the width
 
 
 class HullPass:
@@ -88,6 +89,10 @@ class HullPass:
         self.groups: List[HullGroup] = []
         radii = atom_radii(molecule, rep)
         self.atom_radius = float(np.median(radii)) if len(radii) else 0.5
+        # per shader instance: enlarged atoms (a rule's radius_scale) get a wider line
+        self.group_radius = {g.shader.instance: float(np.median(g.data[:, 3]))
+                             for g in drawables.groups
+                             if not g.connector and g.data is not None and len(g.data)}
         for group in drawables.groups:
             if "hull_size" not in group.shader.shader.properties():
                 continue
@@ -100,7 +105,7 @@ class HullPass:
     def _add_atoms(self, programs, drawables, group) -> None:
         program = programs.get(*hull_programs(drawables)[0])
         vao = self._vertex_array(program, drawables.sphere, group.instances, ATOM_LAYOUT)
-        self.groups.append(HullGroup(group, vao, program, group.count))
+        self.groups.append(HullGroup(group, vao, program, group.count, None, self._radius(group)))
 
     def _add_bonds(self, programs, drawables, group, bonds) -> None:
         if len(bonds) == 0:
@@ -108,7 +113,10 @@ class HullPass:
         program = programs.get(*hull_programs(drawables)[1])
         buffer = self.ctx.buffer(bonds.tobytes())
         vao = self._vertex_array(program, drawables.cylinder, buffer, BOND_LAYOUT)
-        self.groups.append(HullGroup(group, vao, program, len(bonds), buffer))
+        self.groups.append(HullGroup(group, vao, program, len(bonds), buffer, self._radius(group)))
+
+    def _radius(self, group) -> float:
+        return self.group_radius.get(group.shader.instance, self.atom_radius)
 
     def _vertex_array(self, program, mesh, instances, layout) -> moderngl.VertexArray:
         return self.ctx.vertex_array(program, [(mesh.vertices, "3f", "a_position"),
@@ -128,7 +136,7 @@ class HullPass:
         projection = np.asarray(camera.projection, "f4").T.tobytes()
         for group in active:
             set_uniforms(group.program, {
-                **hull_uniforms(camera, hull_size(group.source), self.atom_radius),
+                **hull_uniforms(camera, hull_size(group.source), group.atom_radius),
                 "u_outline_color": group.source.shader.uniforms["u_outline_color"]})
             group.program["u_view"].write(view)
             group.program["u_projection"].write(projection)

@@ -96,3 +96,25 @@ def test_line_stays_thinner_than_small_atoms(render):
     assert radius_px > 3
     assert 0 < ring <= 0.3 * radius_px + 1
     assert ring < 0.1 * h / 2          # thinner than hull_size alone would make it
+
+
+def test_enlarged_atoms_get_a_wider_hull(gl_ctx):
+    """The width cap follows each group's own atoms: a rule's radius_scale 2 gives its
+    atoms twice the line, so the ring's area grows about 4x (2x perimeter, 2x width)."""
+    import dataclasses
+    from molstyle.style.model import Rule, ShaderInstance
+    from molstyle.style.rules import freeze
+    from tests.scenes import molecule, style
+    hull = {"hull_size": 0.2, "outline_color": (255, 0, 255), "ambient": 1.0}
+    base = style("toon", hull, lights=[])
+    shaders = dict(base.shaders, big=ShaderInstance("big", "toon", dict(hull)))
+    two = dataclasses.replace(base, shaders=shaders, rules=(
+        Rule(select=freeze({"index": [0]}), atom="big", radius_scale=2.0),))
+    mol = molecule(["C", "C"], [[-4, 0, 0], [4, 0, 0]])
+    renderer = Renderer(gl_ctx, mol, two, size=(240, 120))
+    image = renderer.render_image().astype(int)
+    renderer.release()
+    ring = (image[:, :, 0] > 200) & (image[:, :, 1] < 60) & (image[:, :, 2] > 200)
+    left, right = ring[:, :120].sum(), ring[:, 120:].sum()
+    assert right > 20, "the plain atom has its ring"
+    assert left > 3 * right, (left, right)
