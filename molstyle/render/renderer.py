@@ -295,14 +295,21 @@ class Renderer:
         data = np.frombuffer(texture.read(), np.uint8).reshape(texture.height, texture.width, 4)
         return np.ascontiguousarray(data[::-1, :, :3])
 
-    def present(self, texture: moderngl.Texture, target: moderngl.Framebuffer) -> None:
+    def present(self, texture: moderngl.Texture, target: moderngl.Framebuffer,
+                viewport: Optional[Tuple[int, int, int, int]] = None) -> None:
+        """Draw `texture` onto `target`, filling it or only `viewport` (x, y, w, h),
+        as the window's overlays (FPS meter, error strip) do."""
         program = self.programs.get(FULLSCREEN, "post/copy.frag")
         if self._present_vao is None:
             self._present_vao = self.ctx.vertex_array(program, [])
+        full = target.viewport
+        if viewport is not None:
+            target.viewport = viewport
         target.use()
         texture.use(location=0)
         set_uniforms(program, {"t_color": 0})
         self._present_vao.render(moderngl.TRIANGLES, vertices=3)
+        target.viewport = full
 
     def render_image(self) -> np.ndarray:
         return self.read_pixels(self.render_frame())

@@ -47,11 +47,7 @@ class ErrorBanner:
                                              np.ascontiguousarray(image[::-1]).tobytes())
             self._texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
             self._key = key
-        width, height = self._texture.size
-        full = screen.viewport
-        screen.viewport = (0, 0, width, height)
-        renderer.present(self._texture, screen)
-        screen.viewport = full
+        renderer.present(self._texture, screen, viewport=(0, 0, *self._texture.size))
 
     def release(self) -> None:
         if self._texture is not None:

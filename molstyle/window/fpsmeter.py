@@ -89,10 +89,7 @@ class FpsOverlay:
             self._text = text
         width, height = self._texture.size
         margin = int(MARGIN * pixel_ratio)
-        full = screen.viewport
-        screen.viewport = (margin, fb_size[1] - margin - height, width, height)
-        renderer.present(self._texture, screen)
-        screen.viewport = full
+        renderer.present(self._texture, screen, viewport=(margin, fb_size[1] - margin - height, width, height))
 
     def release(self) -> None:
         if self._texture is not None:

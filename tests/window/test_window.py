@@ -73,6 +73,16 @@ def background(image) -> tuple:
     return tuple(int(v) for v in image[0, 0])
 
 
+def drag(win, start, end):
+    """A left-button drag through the handlers the window registered with glfw."""
+    on_button = registered(win, win.glfw.set_mouse_button_callback)
+    on_move = registered(win, win.glfw.set_cursor_pos_callback)
+    on_move(win.handle, *start)
+    on_button(win.handle, win.glfw.MOUSE_BUTTON_LEFT, win.glfw.PRESS, 0)
+    on_move(win.handle, *end)
+    on_button(win.handle, win.glfw.MOUSE_BUTTON_LEFT, win.glfw.RELEASE, 0)
+
+
 def registered(win, setter):
     """The handler the window registered with glfw for this kind of event."""
     handler = setter(win.handle, None)
@@ -130,12 +140,7 @@ def test_the_window_shows_the_pixels_of_the_headless_render(window, gl_ctx):
 
 def test_after_turning_zooming_and_o_the_pixels_still_match(window, gl_ctx):
     first = shown(window)
-    on_button = registered(window, window.glfw.set_mouse_button_callback)
-    on_move = registered(window, window.glfw.set_cursor_pos_callback)
-    on_move(window.handle, 80, 60)
-    on_button(window.handle, window.glfw.MOUSE_BUTTON_LEFT, window.glfw.PRESS, 0)
-    on_move(window.handle, 110, 40)
-    on_button(window.handle, window.glfw.MOUSE_BUTTON_LEFT, window.glfw.RELEASE, 0)
+    drag(window, (80, 60), (110, 40))
     registered(window, window.glfw.set_scroll_callback)(window.handle, 0, 2)
     press(window, window.glfw.KEY_O)
     image, view, style = shown(window), window.controls.view, window.renderer.style
@@ -242,12 +247,7 @@ def test_space_plays_and_the_arrows_step_frames(xvfb, sheets, tmp_path):
 # -- live reload ----------------------------------------------------------------------
 
 def turn(win):
-    on_button = registered(win, win.glfw.set_mouse_button_callback)
-    on_move = registered(win, win.glfw.set_cursor_pos_callback)
-    on_move(win.handle, 60, 60)
-    on_button(win.handle, win.glfw.MOUSE_BUTTON_LEFT, win.glfw.PRESS, 0)
-    on_move(win.handle, 90, 70)
-    on_button(win.handle, win.glfw.MOUSE_BUTTON_LEFT, win.glfw.RELEASE, 0)
+    drag(win, (60, 60), (90, 70))
     return win.controls.view
 
 
