@@ -18,9 +18,9 @@ import gemmi
 
 from molstyle.molecule import read_molecule
 from molstyle.molecule.bonds import perceive_bonds
+from molstyle.resources import molecules_dir
 
-SHARED = Path(__file__).resolve().parent.parent.parent / "shared" / "molecules"
-DEFAULT_FILES = [SHARED / "4hhb.pdb", SHARED / "9bhh.cif.gz"]
+DEFAULT_FILES = [molecules_dir() / "4hhb.pdb", molecules_dir() / "9bhh.cif.gz"]
 
 
 def median_seconds(action, runs: int) -> float:

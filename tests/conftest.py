@@ -4,7 +4,6 @@ from pathlib import Path
 import pytest
 
 REPO = Path(__file__).resolve().parent.parent
-SHARED_MOLECULES = REPO.parent / "shared" / "molecules"
 BUNDLED_MOLECULES = REPO / "molecules"
 
 

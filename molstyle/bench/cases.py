@@ -1,7 +1,6 @@
 """What the benchmark renders: the reference molecule set and the styles to compare.
 
-Molecules are found among the bundled samples first, then in the shared folder
-beside the repository (the large structure lives only there).
+Molecules are the bundled samples (molecules/, shipped with the package).
 """
 from dataclasses import dataclass
 from pathlib import Path
@@ -10,8 +9,6 @@ from typing import List, Sequence
 from molstyle.errors import MolstyleError
 from molstyle.resources import molecules_dir
 
-REPO = Path(__file__).resolve().parent.parent.parent
-SHARED_MOLECULES = REPO.parent / "shared" / "molecules"
 
 REFERENCE_STYLE = "default"
 STYLES = ("default", "education", "scientific", "advertisement")
@@ -41,13 +38,12 @@ def find_molecule(name_or_path: str) -> MoleculeCase:
     if given.is_file():
         return MoleculeCase(_stem(given.name), given)
     file_name = MOLECULES.get(str(name_or_path).lower(), str(name_or_path))
-    for folder in (molecules_dir(), SHARED_MOLECULES):
-        candidate = folder / file_name
-        if candidate.is_file():
-            return MoleculeCase(_stem(file_name), candidate)
+    candidate = molecules_dir() / file_name
+    if candidate.is_file():
+        return MoleculeCase(_stem(file_name), candidate)
     known = ", ".join(MOLECULES)
     raise MolstyleError(f"molecule {name_or_path!r}: no such file, and not one of the reference "
-                        f"set ({known}) in {molecules_dir()} or {SHARED_MOLECULES}")
+                        f"set ({known}) in {molecules_dir()}")
 
 
 def molecule_cases(names: Sequence[str]) -> List[MoleculeCase]:

@@ -27,7 +27,7 @@ def test_json_has_the_keys_scripts_rely_on(bundled, capsys):
 
 
 def test_json_for_a_trajectory_and_a_crystal(shared, capsys):
-    trajectory = json.loads(info(capsys, "--json", shared / "water_trajectory.xyz")[1])
+    trajectory = json.loads(info(capsys, "--json", shared / "water_trajectory.xyz.gz")[1])
     assert (trajectory["atoms"], trajectory["frames"], trajectory["elements"]) == (297, 100, {"H": 198, "O": 99})
     crystal = json.loads(info(capsys, "--json", shared / "nacl_rocksalt_3x3x3.extxyz")[1])
     assert crystal["format"] == "extxyz" and crystal["cell"][0] == pytest.approx([16.92, 0, 0])

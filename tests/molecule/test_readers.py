@@ -6,13 +6,13 @@ import pytest
 from molstyle.molecule import Molecule, read_molecule
 from molstyle.molecule.readers import sniff
 
-# Every file of ../shared/molecules: format, atoms per frame, frames, bonds.
+# Every file of molecules/ (the shared sample set, the largest gzip-compressed): format, atoms per frame, frames, bonds.
 # (SOURCES.md gives RDKit/OpenBabel counts as guides: 4HHB 4636, 1CRN 337, 2JUY 401.)
 SHARED_FILES = {
     "1crn.cif": ("mmcif", 327, 1, 337),
     "1crn.pdb": ("pdb", 327, 1, 337),
-    "2juy_nmr_ensemble.pdb": ("pdb", 392, 24, 401),
-    "4hhb.cif": ("mmcif", 4779, 1, 4631),  # no CONECT in mmCIF: 5 stretched heme bonds fewer
+    "2juy_nmr_ensemble.pdb.gz": ("pdb", 392, 24, 401),
+    "4hhb.cif.gz": ("mmcif", 4779, 1, 4631),  # no CONECT in mmCIF: 5 stretched heme bonds fewer
     "4hhb.pdb": ("pdb", 4779, 1, 4636),
     "9bhh.cif.gz": ("mmcif", 92756, 1, 93904),
     "anthracene.sdf": ("sdf", 24, 1, 26),
@@ -27,7 +27,7 @@ SHARED_FILES = {
     "nacl_rocksalt_3x3x3.cif": ("cif", 216, 1, 540),
     "nacl_rocksalt_3x3x3.extxyz": ("extxyz", 216, 1, 540),
     "water.xyz": ("xyz", 3, 1, 2),
-    "water_trajectory.xyz": ("xyz", 297, 100, 186),
+    "water_trajectory.xyz.gz": ("xyz", 297, 100, 186),
 }
 BUNDLED_FILES = ["water.xyz", "caffeine.xyz", "caffeine.sdf", "anthracene.xyz", "anthracene.sdf",
                  "c60.xyz", "nacl_rocksalt_3x3x3.extxyz", "as4o6_constructed.xyz",
@@ -35,7 +35,7 @@ BUNDLED_FILES = ["water.xyz", "caffeine.xyz", "caffeine.sdf", "anthracene.xyz", 
 
 
 def test_the_table_covers_every_shared_file(shared):
-    assert {p.name for p in shared.iterdir()} - {"SOURCES.md"} == set(SHARED_FILES)
+    assert {p.name for p in shared.iterdir() if p.is_file()} - {"SOURCES.md", "__init__.py"} == set(SHARED_FILES)
 
 
 @pytest.mark.parametrize("name", sorted(SHARED_FILES))
@@ -130,12 +130,12 @@ def test_xyz_frames_with_other_atoms_keep_the_first_frame_and_warn(tmp_path):
 
 
 def test_frame_policy_first(shared):
-    assert read_molecule(shared / "water_trajectory.xyz", frame_policy="first").n_frames == 1
-    assert read_molecule(shared / "2juy_nmr_ensemble.pdb", frame_policy="first").n_frames == 1
+    assert read_molecule(shared / "water_trajectory.xyz.gz", frame_policy="first").n_frames == 1
+    assert read_molecule(shared / "2juy_nmr_ensemble.pdb.gz", frame_policy="first").n_frames == 1
 
 
 def test_nmr_models_are_frames_that_move(shared):
-    ensemble = read_molecule(shared / "2juy_nmr_ensemble.pdb")
+    ensemble = read_molecule(shared / "2juy_nmr_ensemble.pdb.gz")
     assert ensemble.frames.shape == (24, 392, 3)
     assert np.abs(ensemble.frames[1] - ensemble.frames[0]).max() > 0.5
 
@@ -254,7 +254,7 @@ def test_gzip_is_read_transparently_with_or_without_the_suffix(bundled, tmp_path
 @pytest.mark.parametrize("name, kind", [("caffeine.xyz", "xyz"), ("caffeine.sdf", "sdf"),
                                         ("1crn.pdb", "pdb"), ("1crn.cif", "cif")])
 def test_content_decides_when_the_extension_says_nothing(shared, tmp_path, name, kind):
-    text = (shared / name).read_text()
+    text = (shared / name).read_text()  # plain-text files only (the .gz ones are tested above)
     assert sniff(text) == kind
     path = tmp_path / "molecule.dat"
     path.write_text(text)

@@ -20,12 +20,10 @@ from tests.conftest import BUNDLED_MOLECULES
 from tests.scenes import foreground
 
 SIZE = (256, 192)
-SHARED = BUNDLED_MOLECULES.parent.parent / "shared" / "molecules"
 
 
 def molecule_file(name):
-    path = BUNDLED_MOLECULES / name
-    return path if path.exists() else SHARED / name
+    return BUNDLED_MOLECULES / name
 
 
 def renderers(ctx, molecule, style, size=SIZE, occlusion=False, **options):
@@ -136,7 +134,7 @@ def test_orthographic_and_mesh_geometry(gl_ctx, hemoglobin):
 
 
 def test_9bhh_views(gl_ctx):
-    molecule = read_molecule(SHARED / "9bhh.cif.gz")
+    molecule = read_molecule(BUNDLED_MOLECULES / "9bhh.cif.gz")
     pair = renderers(gl_ctx, molecule, "default", size=(192, 144), occlusion=True)
     try:
         for view, scale in ((View(rotation=rotation_matrix(0, 30, 0)), 1.0),

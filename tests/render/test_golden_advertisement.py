@@ -4,7 +4,7 @@ import pytest
 from molstyle.molecule import read_molecule
 from molstyle.render.renderer import Renderer
 from molstyle.style.loader import load_style
-from tests.conftest import BUNDLED_MOLECULES, SHARED_MOLECULES
+from tests.conftest import BUNDLED_MOLECULES
 from tests.golden import check_golden
 from tests.scenes import foreground
 
@@ -12,10 +12,9 @@ SIZE = (256, 192)
 
 
 def molecule_path(name):
-    for folder in (BUNDLED_MOLECULES, SHARED_MOLECULES):
-        if (folder / name).exists():
-            return folder / name
-    pytest.fail(f"sample molecule {name} not found in {BUNDLED_MOLECULES} or {SHARED_MOLECULES}")
+    if not (BUNDLED_MOLECULES / name).exists():
+        pytest.fail(f"sample molecule {name} not found in {BUNDLED_MOLECULES}")
+    return BUNDLED_MOLECULES / name
 
 
 @pytest.mark.parametrize("golden,filename", [("mg_advertisement", "mg_hcp_4x4x3.extxyz"),

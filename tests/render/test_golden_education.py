@@ -4,7 +4,7 @@ import pytest
 from molstyle.molecule import read_molecule
 from molstyle.render.headless import render_array
 from molstyle.style.loader import load_style
-from tests.conftest import BUNDLED_MOLECULES, SHARED_MOLECULES
+from tests.conftest import BUNDLED_MOLECULES
 from tests.golden import check_golden
 from tests.scenes import foreground
 
@@ -14,9 +14,7 @@ CASES = [(m, s) for m in ("c60.xyz", "anthracene.xyz") for s in STYLES]
 
 
 def molecule_path(name):
-    """The bundled copy; the shared original until the molecule files are bundled."""
-    bundled = BUNDLED_MOLECULES / name
-    return bundled if bundled.exists() else SHARED_MOLECULES / name
+    return BUNDLED_MOLECULES / name
 
 
 @pytest.mark.parametrize("molecule,style", CASES)
