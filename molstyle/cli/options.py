@@ -3,8 +3,7 @@ import re
 from typing import Tuple
 
 from molstyle.errors import MolstyleError
-
-MIN_SIDE, MAX_SIDE = 16, 8192
+from molstyle.render.limits import MAX_SIDE, MIN_SIDE
 
 
 def parse_size(text: str) -> Tuple[int, int]:

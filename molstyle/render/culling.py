@@ -1,21 +1,15 @@
 """Culling: the scene pass draws only the instances that can change a pixel.
 
 Exact by construction: an instance is dropped only where it provably writes no
-fragment that survives, so the image is the same with culling on or off
-(tests/render/test_culling.py). Two tests, both per instance, in numpy:
-
-- Frustum and pixel centres. From the view, the projection and the target size,
-  each instance's proxy (the impostor's quad exactly as its vertex shader lays it
-  out, or a ball around the mesh) gets a screen box. GL rasterises a fragment
-  only at a pixel centre inside a triangle, so a box holding no pixel centre of
-  the target (outside the frustum, or between centres: a small or distant atom,
-  most half-bonds at a reduced render scale) draws nothing.
-- Occlusion (impostors with the depth pre-pass). After the pre-pass the depth of
-  every pixel is final; the shading pass keeps only fragments at that depth
-  (scene_impostor.frag, DEPTH_TESTED). An instance whose nearest point lies behind
-  the deepest pixel of its box by a margin has none, so the shading pass skips it.
-  The depth is read back once per view. Off by default (SceneCulling.occlusion):
-  on llvmpipe it costs what it saves (docs/benchmark.md, "Culling").
+fragment, so the image is the same with culling on or off
+(tests/render/test_culling.py). The test is per instance, in numpy: from the
+view, the projection and the target size, each instance's proxy (the impostor's
+quad exactly as its vertex shader lays it out, or a ball around the mesh) gets a
+screen box. GL rasterises a fragment only at a pixel centre inside a triangle,
+so a box holding no pixel centre of the target (outside the frustum, or between
+centres: a small or distant atom, most half-bonds at a reduced render scale)
+draws nothing. (An occlusion test after the depth pre-pass was tried and
+removed: on llvmpipe it cost what it saved; docs/benchmark.md, history.)
 
 Kept instances stay in their original order (a masked copy), so ties in depth
 resolve as without culling. Work is done when the view, the projection or the
@@ -25,28 +19,15 @@ and hull passes draw the full groups: the light sees other atoms than the
 camera, and a hull can poke out from behind the atom in front.
 """
 from dataclasses import dataclass
-from typing import List, Optional, Tuple
+from typing import List, Tuple
 
 import moderngl
 import numpy as np
 
+from molstyle.render.scene import vertex_array
+
 PIXEL_MARGIN = 0.05        # pixels: float rounding and llvmpipe's 1/256 px vertex snapping
-DEPTH_MARGIN = 1e-4        # window depth: 5x scene_impostor.frag's DEPTH_EPSILON
 EYE_MARGIN = 1e-4          # fraction of the depth: a proxy this close to the eye is always kept
-
-
-
-@dataclass
-class ScreenBoxes:
-    """Per instance: drawn at all, the pixel-centre range of its box, its nearest window depth."""
-    keep: np.ndarray                          # (n,) bool
-    columns: Tuple[np.ndarray, np.ndarray]    # first and last pixel-centre column (int32)
-    rows: Tuple[np.ndarray, np.ndarray]       # first and last row
-    near: np.ndarray                          # (n,) window depth of the object's nearest point
-
-    def subset(self, index: np.ndarray) -> "ScreenBoxes":
-        return ScreenBoxes(self.keep[index], (self.columns[0][index], self.columns[1][index]),
-                           (self.rows[0][index], self.rows[1][index]), self.near[index])
 
 
 @dataclass
@@ -56,7 +37,6 @@ class Proxies:
     undecided: np.ndarray      # (n,) bool: reaches the eye plane, no box: always kept
     depth_range: Tuple[np.ndarray, np.ndarray]   # nearest and farthest proxy vertex (view distance)
     gone: np.ndarray           # (n,) bool: the shader puts it out of clip space itself
-    nearest: np.ndarray        # (n,) view distance of the object's own nearest point
 
 
 # -- proxies, one function per shape -----------------------------------------------------
@@ -76,12 +56,12 @@ def sphere_proxies(data: np.ndarray, view, orthographic: bool, impostor: bool) -
     if orthographic:   # the quad faces +z: a square of half side r, at depth (depth - r in front)
         box = (c[:, 0] - r, c[:, 0] + r, c[:, 1] - r, c[:, 1] + r)
         span = (depth - r, depth + (0.0 if impostor else r))
-        return Proxies(box, nothing, span, nothing, depth - r)
+        return Proxies(box, nothing, span, nothing)
     if impostor:
         box, undecided, span = _quad_box(c, r, depth)
-        return Proxies(box, undecided, span, nothing, depth - r)
+        return Proxies(box, undecided, span, nothing)
     box, undecided = _ball_box(c, r, depth)
-    return Proxies(box, undecided, (depth - r, depth + r), nothing, depth - r)
+    return Proxies(box, undecided, (depth - r, depth + r), nothing)
 
 
 def bond_proxies(data: np.ndarray, view, orthographic: bool, impostor: bool) -> Proxies:
@@ -97,9 +77,9 @@ def bond_proxies(data: np.ndarray, view, orthographic: bool, impostor: bool) -> 
         if orthographic:
             box = (middle[:, 0] - reach, middle[:, 0] + reach, middle[:, 1] - reach, middle[:, 1] + reach)
             nothing = np.zeros(len(r), bool)
-            return Proxies(box, nothing, (depth - reach, depth + reach), nothing, nearest)
+            return Proxies(box, nothing, (depth - reach, depth + reach), nothing)
         box, undecided = _ball_box(middle, reach, depth)
-        return Proxies(box, undecided, (depth - reach, depth + reach), np.zeros(len(r), bool), nearest)
+        return Proxies(box, undecided, (depth - reach, depth + reach), np.zeros(len(r), bool))
     near_end = np.minimum(-start[:, 2], -end[:, 2])
     if orthographic:
         ax, ay, bx, by, reach = start[:, 0], start[:, 1], end[:, 0], end[:, 1], r
@@ -118,7 +98,7 @@ def bond_proxies(data: np.ndarray, view, orthographic: bool, impostor: bool) -> 
     mean = -(start[:, 2] + end[:, 2]) * np.float32(0.5)
     # the shader moves a half-bond with an end at or behind the eye out of clip space
     gone = np.zeros(len(r), bool) if orthographic else ~(near_end > r)
-    return Proxies(box, np.zeros(len(r), bool), (nearest, mean), gone, nearest)
+    return Proxies(box, np.zeros(len(r), bool), (nearest, mean), gone)
 
 
 def _image(p, r):
@@ -173,8 +153,8 @@ def _ball_box(c, r, depth):
 
 # -- from proxies to kept instances -------------------------------------------------------
 
-def pixel_ranges(proxies: Proxies, projection, orthographic: bool, size) -> ScreenBoxes:
-    """Which instances can draw a fragment in a target of `size`, and where."""
+def drawn_at_all(proxies: Proxies, projection, orthographic: bool, size) -> np.ndarray:
+    """(n,) bool: the instances that can draw a fragment in a target of `size`."""
     projection = np.asarray(projection, np.float32)
     x0, x1, y0, y1 = proxies.box
     undecided = proxies.undecided | ~np.isfinite(x0 + x1 + y0 + y1)
@@ -186,13 +166,7 @@ def pixel_ranges(proxies: Proxies, projection, orthographic: bool, size) -> Scre
     nearest_vertex, farthest_vertex = proxies.depth_range
     clipped = (farthest_vertex < near_plane) | (nearest_vertex > far_plane) | proxies.gone
     hits = (columns[0] <= columns[1]) & (rows[0] <= rows[1])
-    keep = ~clipped & (hits | undecided)
-    near = window_depth(np.maximum(proxies.nearest, near_plane), projection, orthographic)
-    # an undecided proxy's box means nothing: it covers the whole target
-    for first, last, side in ((columns[0], columns[1], size[0]), (rows[0], rows[1], size[1])):
-        first[undecided] = 0
-        last[undecided] = side - 1
-    return ScreenBoxes(keep, columns, rows, near)
+    return ~clipped & (hits | undecided)
 
 
 def _centres(low_ndc, high_ndc, side):
@@ -212,111 +186,35 @@ def _clip_planes(projection, orthographic):
     return b / (a - 1.0), b / (a + 1.0)
 
 
-def window_depth(depth, projection, orthographic: bool) -> np.ndarray:
-    """Window depth (0..1) of points at view distance `depth` (down -z)."""
-    a, b = projection[2, 2], projection[2, 3]
-    ndc = (-a * depth + b) if orthographic else (-a * depth + b) / np.maximum(depth, 1e-30)
-    return (0.5 * ndc + 0.5).astype(np.float32)
-
-
-def occluded(boxes: ScreenBoxes, pyramid: "DepthPyramid") -> np.ndarray:
-    """(n,) bool: instances whose nearest point is behind every pixel of their box.
-
-    `pyramid`: over the final window depth of the target, (H, W), row 0 at the bottom.
-    The box's pixels are bounded by the max over the at most 2x2 texels of the
-    coarsest max-depth level where the box spans at most two texels a side."""
-    result = np.zeros(len(boxes.near), bool)
-    (c0, c1), (r0, r1) = boxes.columns, boxes.rows
-    span = np.maximum(np.maximum(c1 - c0, r1 - r0), 1)
-    # a span of at most 2^L pixels crosses at most two texels of level L
-    levels = np.ceil(np.log2(span.astype(np.float32))).astype(np.int32)
-    for level in range(int(levels.max(initial=0)) + 1):
-        index = np.flatnonzero(levels == level)
-        if len(index):
-            deepest = _max_corners(pyramid.level(level), c0[index] >> level, c1[index] >> level,
-                                   r0[index] >> level, r1[index] >> level)
-            result[index] = boxes.near[index] > deepest + DEPTH_MARGIN
-    return result
-
-
-def _max_corners(image, c0, c1, r0, r1):
-    return np.maximum(np.maximum(image[r0, c0], image[r0, c1]), np.maximum(image[r1, c0], image[r1, c1]))
-
-
-class DepthPyramid:
-    """Max-depth levels of a depth image, made as far as asked: level L texel (i, j)
-    bounds the pixels [i 2^L, (i + 1) 2^L) x [j 2^L, (j + 1) 2^L)."""
-
-    def __init__(self, depth: np.ndarray):
-        self.levels = [depth]
-
-    def level(self, level: int) -> np.ndarray:
-        while len(self.levels) <= level:
-            self.levels.append(_max_level(self.levels[-1]))
-        return self.levels[level]
-
-
-def _max_level(image: np.ndarray) -> np.ndarray:
-    """The next coarser level: max over 2x2 texels (an odd edge padded with far depth 1)."""
-    h, w = image.shape
-    if h % 2 or w % 2:
-        padded = np.ones((h + h % 2, w + w % 2), np.float32)
-        padded[:h, :w] = image
-        image = padded
-    return np.maximum(np.maximum(image[0::2, 0::2], image[0::2, 1::2]),
-                      np.maximum(image[1::2, 0::2], image[1::2, 1::2]))
-
-
 # -- GL: compacted instance buffers -------------------------------------------------------
 
 class CulledGroup:
-    """One scene group's kept instances: a buffer for the drawing passes and, with the
-    pre-pass, a second for the shading pass (kept and not occluded)."""
+    """One scene group's kept instances: a buffer of them, and a vertex array over it
+    for each of the group's draws (scene.Draw: the same program and layout)."""
 
     def __init__(self, ctx: moderngl.Context, drawables, index: int):
-        from molstyle.render.impostors import DEPTH_LAYOUTS   # impostors imports nothing from here
-        from molstyle.render.scene import CYLINDER_LAYOUT, SPHERE_LAYOUT
         group = drawables.groups[index]
         self.group = group
         self.data = group.data
-        self.impostor = getattr(drawables, "geometry", "mesh") == "impostor"
+        self.impostor = drawables.geometry == "impostor"
         mesh = drawables.cylinder if group.connector else drawables.sphere
-        layout = CYLINDER_LAYOUT if group.connector else SPHERE_LAYOUT
         self.buffer = ctx.buffer(reserve=4)
-        self.shade_buffer = ctx.buffer(reserve=4)
-        self.vao = _vertex_array(ctx, group.program, mesh, self.buffer, layout)
-        self.depth_vao = self.shade_vao = self.kept_shade_vao = None
-        # the uncut draws, for frames where culling does not pay: single, depth, shade
-        self.full = {"single": group.vao}
-        if self.impostor:
-            passes = drawables.two_pass[index]
-            self.full.update(depth=passes.depth_vao, shade=passes.shade_vao)
-            self.depth_vao = _vertex_array(ctx, passes.depth_program, mesh, self.buffer,
-                                           DEPTH_LAYOUTS[group.connector])
-            self.shade_vao = _vertex_array(ctx, passes.shade_program, mesh, self.shade_buffer, layout)
-            # without the occlusion test the shading pass draws what the pre-pass drew
-            self.kept_shade_vao = _vertex_array(ctx, passes.shade_program, mesh, self.buffer, layout)
-        self.count = self.shade_count = 0
+        self.vaos = {kind: vertex_array(ctx, draw.program, mesh, self.buffer, group.connector, draw.colour)
+                     for kind, draw in group.draws.items()}
+        self.count = 0
         self.kept = np.zeros(0, np.int64)           # indices into data of the drawn instances
-        self.boxes: Optional[ScreenBoxes] = None    # their screen boxes (for occlusion)
 
     def cull(self, view, projection, orthographic, size) -> None:
         shape = bond_proxies if self.group.connector else sphere_proxies
-        boxes = pixel_ranges(shape(self.data, view, orthographic, self.impostor), projection,
-                             orthographic, size)
-        self.kept = np.flatnonzero(boxes.keep)
-        self.boxes = boxes.subset(self.kept)
-        self.count = self.shade_count = _fill(self.buffer, self.data, self.kept)
-
-    def occlude(self, pyramid: DepthPyramid) -> None:
-        shaded = self.kept[~occluded(self.boxes, pyramid)]
-        self.shade_count = _fill(self.shade_buffer, self.data, shaded)
+        keep = drawn_at_all(shape(self.data, view, orthographic, self.impostor), projection,
+                            orthographic, size)
+        self.kept = np.flatnonzero(keep)
+        self.count = _fill(self.buffer, self.data, self.kept)
 
     def release(self) -> None:
-        for obj in (self.vao, self.depth_vao, self.shade_vao, self.kept_shade_vao, self.buffer,
-                    self.shade_buffer):
-            if obj is not None:
-                obj.release()
+        for vao in self.vaos.values():
+            vao.release()
+        self.buffer.release()
 
 
 def _fill(buffer: moderngl.Buffer, data: np.ndarray, index: np.ndarray) -> int:
@@ -328,11 +226,6 @@ def _fill(buffer: moderngl.Buffer, data: np.ndarray, index: np.ndarray) -> int:
     return len(rows)
 
 
-def _vertex_array(ctx, program, mesh, instances, layout) -> moderngl.VertexArray:
-    return ctx.vertex_array(program, [(mesh.vertices, "3f", "a_position"), (instances, *layout)],
-                            index_buffer=mesh.indices, index_element_size=4)
-
-
 # Measured (docs/benchmark.md, "Culling"): the per-instance test costs about as
 # much as drawing a fifth of the instances it tests (1M atoms, llvmpipe). Where
 # the one-pass scene would keep more than this fraction, it draws everything.
@@ -342,26 +235,22 @@ WORTH_KEEPING_AT_MOST = 0.6
 class SceneCulling:
     """Culled draws of a drawables' groups, redone when the view, projection or size change.
 
-    `single(i)`, `depth(i)`, `shade(i)`: (vertex array, instance count) for group i in
-    the one-pass scene, the depth pre-pass and the shading pass after it. Culling is
-    skipped (the full groups drawn: the same pixels) while it does not pay: once a
-    test at a projection and size kept more than WORTH_KEEPING_AT_MOST, turning the
-    view alone does not test again; zoom, pan or a new size test again. With
-    `occlusion` on, every view is tested (the occlusion test needs the boxes)."""
+    `draw(i, kind)`: (vertex array, instance count) for group i's draw `kind`
+    ("single", or the pre-pass's "depth" and "shade"). Culling is skipped (the full
+    groups drawn: the same pixels) while it does not pay: once a test at a
+    projection and size kept more than WORTH_KEEPING_AT_MOST, turning the view
+    alone does not test again; zoom, pan or a new size test again."""
 
     def __init__(self, ctx: moderngl.Context, drawables):
         self.groups: List[CulledGroup] = [CulledGroup(ctx, drawables, i)
                                           for i in range(len(drawables.groups))]
-        self._key = self._culled_key = self._occlusion_key = None
+        self._key = self._culled_key = None
         self._camera = None
         self._kept_share = {}            # (projection, size) -> share the last test kept
-        self._skipped = False            # the last one-pass scene drew the full groups
-        # the occlusion test after the pre-pass: exact, but on llvmpipe it costs what it
-        # saves (docs/benchmark.md, "Culling"), so it is off unless asked for
-        self.occlusion = False
+        self._skipped = False            # the last scene drew the full groups
 
     def update(self, camera, size) -> "SceneCulling":
-        """The frame's camera and target size; the tests run when a pass asks for draws."""
+        """The frame's camera and target size; the test runs when a pass asks for draws."""
         self._key = (camera.view.tobytes(), camera.projection.tobytes(), tuple(size))
         self._camera = camera
         return self
@@ -373,7 +262,7 @@ class SceneCulling:
         view, projection = np.asarray(camera.view), np.asarray(camera.projection)
         for group in self.groups:
             group.cull(view, projection, camera.orthographic, size)
-        self._culled_key, self._occlusion_key = self._key, None
+        self._culled_key = self._key
         if len(self._kept_share) > 16:
             self._kept_share.clear()
         total = sum(len(g.data) for g in self.groups)
@@ -381,52 +270,24 @@ class SceneCulling:
 
     def _pays(self) -> bool:
         """Cull this frame? Skipping draws the same pixels (see the class docstring)."""
-        if self._culled_key == self._key or self.occlusion:
+        if self._culled_key == self._key:
             return True
         share = self._kept_share.get(self._key[1:])
         return share is None or share <= WORTH_KEEPING_AT_MOST
 
-    def occlude(self, depth_texture: moderngl.Texture) -> None:
-        """After the pre-pass: the shading pass's instances, from the final depth (once a view)."""
-        if self._skipped:
-            return
-        self._cull()
-        if self._occlusion_key == self._key:
-            return
-        if self.occlusion:
-            width, height = depth_texture.size
-            pyramid = DepthPyramid(np.frombuffer(depth_texture.read(), np.float32).reshape(height, width))
-            for group in self.groups:
-                group.occlude(pyramid)
-        self._occlusion_key = self._key
-
-    def _draw(self, i: int, kind: str):
+    def draw(self, i: int, kind: str):
         group = self.groups[i]
         if kind != "shade":            # the shading pass follows the pre-pass's choice
             self._skipped = not self._pays()
         if self._skipped:
-            return group.full[kind], len(group.data)
+            return group.group.draws[kind].vao, len(group.data)
         self._cull()
-        if kind == "shade":
-            return (group.shade_vao, group.shade_count) if self.occlusion else (group.kept_shade_vao, group.count)
-        return {"single": group.vao, "depth": group.depth_vao}[kind], group.count
+        return group.vaos[kind], group.count
 
-    def single(self, i: int):
-        return self._draw(i, "single")
-
-    def depth(self, i: int):
-        return self._draw(i, "depth")
-
-    def shade(self, i: int):
-        return self._draw(i, "shade")
-
-    def drawn(self) -> Tuple[int, int, int]:
-        """(all instances, drawn, shaded after occlusion) over the groups: for the benchmarks."""
-        if self._skipped:
-            total = sum(len(g.data) for g in self.groups)
-            return total, total, total
-        return (sum(len(g.data) for g in self.groups), sum(g.count for g in self.groups),
-                sum(g.shade_count for g in self.groups))
+    def drawn(self) -> Tuple[int, int]:
+        """(all instances, drawn) over the groups: for the benchmarks and tests."""
+        total = sum(len(g.data) for g in self.groups)
+        return total, total if self._skipped else sum(g.count for g in self.groups)
 
     def release(self) -> None:
         for group in self.groups:

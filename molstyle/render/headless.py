@@ -1,17 +1,25 @@
 """Rendering without a window: a molecule and a style to pixels or a PNG file."""
 from pathlib import Path
-from typing import List, Tuple
+from typing import List
 
 import numpy as np
 from PIL import Image
 
-from molstyle.cli.options import MAX_SIDE
 from molstyle.errors import MolstyleError
 from molstyle.molecule import read_molecule
 from molstyle.providers.camera import View, rotation_matrix
 from molstyle.render.context import headless_context
+from molstyle.render.limits import MAX_SIDE
 from molstyle.render.renderer import Renderer
 from molstyle.style.loader import load_style
+
+
+class RenderValueError(MolstyleError):
+    """A rendering parameter out of range; front ends may name their own option for it."""
+
+    def __init__(self, name: str, value, problem: str):
+        super().__init__(f"{name} {value}: {problem}")
+        self.name, self.value, self.problem = name, value, problem
 
 
 def render_array(molecule, style, size=(1024, 768), angles=(0.0, 0.0, 0.0), frame=0,
@@ -22,10 +30,11 @@ def render_array(molecule, style, size=(1024, 768), angles=(0.0, 0.0, 0.0), fram
     and averages each N x N block: anti-aliased stills.
     """
     if not 0 <= frame < molecule.n_frames:
-        raise MolstyleError(f"--frame {frame}: {molecule.source} has frames 0 to {molecule.n_frames - 1}")
+        raise RenderValueError("frame", frame, f"{molecule.source} has frames 0 to {molecule.n_frames - 1}")
     n = int(supersample)
     if n < 1 or max(size) * n > MAX_SIDE:
-        raise MolstyleError(f"--supersample {supersample}: needs a whole number from 1 to {MAX_SIDE // max(size)} at {size[0]}x{size[1]}")
+        raise RenderValueError("supersample", supersample,
+                               f"needs a whole number from 1 to {MAX_SIDE // max(size)} at {size[0]}x{size[1]}")
     renderer = Renderer(ctx or headless_context(), molecule, style, size=(size[0] * n, size[1] * n),
                         pixel_ratio=float(n), geometry=geometry)
     try:

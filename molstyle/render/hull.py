@@ -23,24 +23,14 @@ import numpy as np
 
 from molstyle.molecule.model import Molecule
 from molstyle.providers.camera import Camera
-from molstyle.render.instances import atom_radii
+from molstyle.render.instances import atom_radii, hull_bond_rows
 from molstyle.render.programs import ProgramCache, set_uniforms
-from molstyle.render.scene import Group, SceneDrawables
+from molstyle.render.scene import Drawables, Group, vertex_array
 from molstyle.style.model import Representation
 
-HULL_FRAGMENT = "hull.frag"
-HULL_SPHERE_VERTEX = "geometry/hull_sphere.vert"
-HULL_CYLINDER_VERTEX = "geometry/hull_cylinder.vert"
-HULL_PROGRAMS = ((HULL_SPHERE_VERTEX, HULL_FRAGMENT, {}),
-                 (HULL_CYLINDER_VERTEX, HULL_FRAGMENT, {"CONNECTOR": True}))
-# the scene's atom instances are centre, radius, colour; the hull skips the colour
-ATOM_LAYOUT = ("3f 1f 12x/i", "a_center", "a_radius")
-BOND_LAYOUT = ("3f 3f 1f/i", "a_start", "a_end", "a_radius")
-
-
-def hull_programs(drawables):
-    """(atoms, bonds) programs: the meshes' here; impostors bring their own (inflated radius)."""
-    return getattr(drawables, "hull_programs", HULL_PROGRAMS)
+# Uniforms the hull pass sets (beside u_view, u_projection and the shader's outline_color).
+HULL_UNIFORMS = frozenset({"u_hull_size", "u_hull_aspect", "u_hull_limit", "u_outline_color",
+                           "u_view", "u_projection"})
 
 
 def hull_size(group: Group) -> float:
@@ -63,11 +53,10 @@ def hull_uniforms(camera: Camera, size: float, atom_radius: float) -> dict:
 
 
 def whole_bonds(molecule: Molecule, rep: Representation, frame: int) -> np.ndarray:
-    """One instance per bond, atom to atom: start (3), end (3), radius (1)."""
+    """One instance per bond, atom to atom (instances.hull_bond_rows)."""
     positions = molecule.positions(frame).astype(np.float32)
     a, b = molecule.bonds[:, 0], molecule.bonds[:, 1]
-    radius = np.full((len(a), 1), rep.bond_radius, np.float32)
-    return np.hstack([positions[a], positions[b], radius]).astype(np.float32)
+    return hull_bond_rows(positions[a], positions[b], np.full(len(a), rep.bond_radius, np.float32))
 
 
 @dataclass
@@ -83,7 +72,7 @@ class HullGroup:
 class HullPass:
     """Hull vertex arrays for the scene's groups whose shader declares `hull_size`."""
 
-    def __init__(self, ctx: moderngl.Context, programs: ProgramCache, drawables: SceneDrawables,
+    def __init__(self, ctx: moderngl.Context, programs: ProgramCache, drawables: Drawables,
                  molecule: Molecule, rep: Representation, frame: int):
         self.ctx = ctx
         self.groups: List[HullGroup] = []
@@ -92,7 +81,7 @@ class HullPass:
         # per shader instance: enlarged atoms (a rule's radius_scale) get a wider line
         self.group_radius = {g.shader.instance: float(np.median(g.data[:, 3]))
                              for g in drawables.groups
-                             if not g.connector and g.data is not None and len(g.data)}
+                             if not g.connector and len(g.data)}
         for group in drawables.groups:
             if "hull_size" not in group.shader.shader.properties():
                 continue
@@ -103,32 +92,28 @@ class HullPass:
                 self._add_atoms(programs, drawables, group)
 
     def _add_atoms(self, programs, drawables, group) -> None:
-        program = programs.get(*hull_programs(drawables)[0])
-        vao = self._vertex_array(program, drawables.sphere, group.instances, ATOM_LAYOUT)
+        program = programs.get(*drawables.hull_programs[0])
+        vao = vertex_array(self.ctx, program, drawables.sphere, group.instances, False, colour=False)
         self.groups.append(HullGroup(group, vao, program, group.count, None, self._radius(group)))
 
     def _add_bonds(self, programs, drawables, group, bonds) -> None:
         if len(bonds) == 0:
             return
-        program = programs.get(*hull_programs(drawables)[1])
+        program = programs.get(*drawables.hull_programs[1])
         buffer = self.ctx.buffer(bonds.tobytes())
-        vao = self._vertex_array(program, drawables.cylinder, buffer, BOND_LAYOUT)
+        vao = vertex_array(self.ctx, program, drawables.cylinder, buffer, True, colour=False)
         self.groups.append(HullGroup(group, vao, program, len(bonds), buffer, self._radius(group)))
 
     def _radius(self, group) -> float:
         return self.group_radius.get(group.shader.instance, self.atom_radius)
 
-    def _vertex_array(self, program, mesh, instances, layout) -> moderngl.VertexArray:
-        return self.ctx.vertex_array(program, [(mesh.vertices, "3f", "a_position"),
-                                               (instances, *layout)],
-                                     index_buffer=mesh.indices, index_element_size=4)
-
-    def draw(self, gbuffer, camera: Camera) -> None:
-        """Draw the hulls that are on into the G-buffer (after the scene pass)."""
+    def draw(self, frame) -> None:
+        """Draw the hulls that are on into frame.gbuffer (after the scene pass)."""
         active = [group for group in self.groups if hull_size(group.source) > 0.0]
         if not active:
             return
-        gbuffer.fbo.use()
+        camera = frame.camera
+        frame.gbuffer.fbo.use()
         self.ctx.enable(moderngl.DEPTH_TEST | moderngl.CULL_FACE)
         self.ctx.disable(moderngl.BLEND)
         self.ctx.cull_face = "front"

@@ -9,35 +9,30 @@ costs fill rate, which the adaptive resolution and culling can cut.
 
 The groups have the same shape as the mesh's (scene.Group), over the same
 instance arrays (instances.SceneGeometry), so the scene pass, the hull and the
-shadow pass draw either. The hull and shadow passes ask the drawables which
-programs to use (`hull_programs`, `shadow_programs`); the proxies stand where
-the meshes do (`sphere`, `cylinder`), with the same `a_position` attribute.
+shadow pass draw either (scene.Drawables); the proxies stand where the meshes do
+(`sphere`, `cylinder`), with the same `a_position` attribute.
 """
-from dataclasses import dataclass
-from typing import Dict, List
+from typing import Dict
 
 import moderngl
 import numpy as np
 
 from molstyle.providers.shaders import ResolvedShader
 from molstyle.render.instances import SceneGeometry
-from molstyle.render.programs import ProgramCache, set_uniforms
-from molstyle.render.scene import CYLINDER_LAYOUT, SPHERE_LAYOUT, Drawables, Group, Mesh, scene_defines
+from molstyle.render.programs import ProgramCache
+from molstyle.render.scene import Drawables, Mesh, scene_defines
 
 SPHERE_IMPOSTOR_VERTEX = "geometry/sphere_impostor.vert"
 CYLINDER_IMPOSTOR_VERTEX = "geometry/cylinder_impostor.vert"
 IMPOSTOR_FRAGMENT = "scene_impostor.frag"
 IMPOSTOR_HULL_FRAGMENT = "scene_impostor_hull.frag"
 IMPOSTOR_DEPTH_FRAGMENT = "scene_impostor_depth.frag"
-# the depth pre-pass reads no colour (its programs have no a_color)
-DEPTH_LAYOUTS = {False: ("3f 1f 12x/i", "a_center", "a_radius"),
-                 True: ("3f 3f 1f 12x/i", "a_start", "a_end", "a_radius")}
 DEPTH_COPY_UNIT = 12          # texture unit of the pre-pass depth copy (shadow maps use 8-11)
-# (vertex, fragment, defines) of the hull pass: atoms, then bonds (hull.HULL_PROGRAMS' order)
+# (vertex, fragment, defines) of the hull pass: atoms, then bonds (scene.HULL_PROGRAMS' order)
 IMPOSTOR_HULL_PROGRAMS = (
     (SPHERE_IMPOSTOR_VERTEX, IMPOSTOR_HULL_FRAGMENT, {"HULL": True, "FAR_SIDE": True}),
     (CYLINDER_IMPOSTOR_VERTEX, IMPOSTOR_HULL_FRAGMENT, {"HULL": True, "FAR_SIDE": True, "CONNECTOR": True}))
-# the shadow pass: atoms, then half-bonds (shadows.SHADOW_PROGRAMS' order)
+# the shadow pass: atoms, then half-bonds (scene.SHADOW_PROGRAMS' order)
 IMPOSTOR_SHADOW_PROGRAMS = (
     (SPHERE_IMPOSTOR_VERTEX, IMPOSTOR_DEPTH_FRAGMENT, {"FAR_SIDE": True}),
     (CYLINDER_IMPOSTOR_VERTEX, IMPOSTOR_DEPTH_FRAGMENT, {"FAR_SIDE": True, "CONNECTOR": True}))
@@ -74,15 +69,6 @@ def impostor_program_variants(shader_glsl: str):
 TESTED = {"FRONT_PLANE": True, "DEPTH_TESTED": True}
 
 
-@dataclass
-class TwoPass:
-    """A group's vertex arrays for the depth pre-pass and the depth-tested shading."""
-    depth_vao: moderngl.VertexArray
-    depth_program: moderngl.Program
-    shade_vao: moderngl.VertexArray
-    shade_program: moderngl.Program
-
-
 def quad():
     """The atom's proxy: corners (+-1, +-1, 0), two counter-clockwise triangles."""
     vertices = np.array([(-1, -1, 0), (1, -1, 0), (-1, 1, 0), (1, 1, 0)], np.float32)
@@ -90,7 +76,8 @@ def quad():
 
 
 class ImpostorDrawables(Drawables):
-    """Instance buffers and vertex arrays for impostors, one Group per shader instance."""
+    """Instance buffers and vertex arrays for impostors, one Group per shader instance:
+    each with a "single" draw, and "depth" and "shade" for the pre-pass and after it."""
 
     geometry = "impostor"
     hull_programs = IMPOSTOR_HULL_PROGRAMS
@@ -101,37 +88,28 @@ class ImpostorDrawables(Drawables):
         self.ctx = ctx
         self.sphere = Mesh(ctx, *quad())
         self.cylinder = Mesh(ctx, *quad())   # laid along the bond by geometry/cylinder_impostor.vert
-        self.groups: List[Group] = []
-        self.two_pass: List[TwoPass] = []          # parallel to groups
+        self.groups = []
         self.use_prepass = None                    # None: by prepass_pays(); True / False: forced
         self._targets: Dict[int, "PrepassTargets"] = {}
         for name, atoms in geometry.atoms.items():
-            self._add(programs, shaders[name], False, atoms.interleaved(), self.sphere,
-                      SPHERE_IMPOSTOR_VERTEX, SPHERE_LAYOUT)
-        outlines = getattr(geometry, "outlines", {})   # the bonds each group's hull outlines
+            self._add(programs, shaders[name], False, atoms.interleaved(), SPHERE_IMPOSTOR_VERTEX)
         for name, bonds in geometry.bonds.items():
-            self._add(programs, shaders[name], True, bonds.interleaved(), self.cylinder,
-                      CYLINDER_IMPOSTOR_VERTEX, CYLINDER_LAYOUT, outlines.get(name))
+            self._add(programs, shaders[name], True, bonds.interleaved(), CYLINDER_IMPOSTOR_VERTEX,
+                      geometry.outlines.get(name))
 
-    def _add(self, programs, shader, connector, data, mesh, vertex, layout, outline=None):
-        if len(data) == 0:
+    def _add(self, programs, shader, connector, data, vertex, outline=None):
+        group = self._group(self.ctx, shader, connector, data, outline)
+        if group is None:
             return
         defines = scene_defines(shader, connector)
-        program = programs.get(vertex, IMPOSTOR_FRAGMENT, defines)
-        instances = self.ctx.buffer(data.tobytes())
-        vao = self._vertex_array(program, mesh, instances, layout)
-        self.groups.append(Group(shader, connector, len(data), instances, vao, program, outline, data))
-        depth = programs.get(vertex, IMPOSTOR_DEPTH_FRAGMENT, {"CONNECTOR": True} if connector else {})
-        tested = programs.get(vertex, IMPOSTOR_FRAGMENT, {**defines, **TESTED})
-        self.two_pass.append(TwoPass(self._vertex_array(depth, mesh, instances, DEPTH_LAYOUTS[connector]), depth,
-                                     self._vertex_array(tested, mesh, instances, layout), tested))
+        self._add_draw(group, "single", programs.get(vertex, IMPOSTOR_FRAGMENT, defines))
+        # the depth pre-pass reads no colour (its programs have no a_color)
+        self._add_draw(group, "depth", programs.get(vertex, IMPOSTOR_DEPTH_FRAGMENT,
+                                                    {"CONNECTOR": True} if connector else {}),
+                       colour=False)
+        self._add_draw(group, "shade", programs.get(vertex, IMPOSTOR_FRAGMENT, {**defines, **TESTED}))
 
-    def _vertex_array(self, program, mesh, instances, layout) -> moderngl.VertexArray:
-        return self.ctx.vertex_array(program, [(mesh.vertices, "3f", "a_position"),
-                                               (instances, *layout)],
-                                     index_buffer=mesh.indices, index_element_size=4)
-
-    def draw_scene(self, gbuffer, values: Dict[str, object], blocks: Dict[str, bytes],
+    def draw_scene(self, frame, values: Dict[str, object], blocks: Dict[str, bytes],
                    culled=None) -> None:
         """The scene pass (the renderer has cleared the G-buffer and set the depth test).
 
@@ -142,30 +120,22 @@ class ImpostorDrawables(Drawables):
         off, and only the visible fragments are shaded: the same pixels, less work.
         `culled` (culling.SceneCulling) draws only the instances that can be seen.
         """
+        gbuffer = frame.gbuffer
         prepass = self.use_prepass if self.use_prepass is not None else prepass_pays(
             gbuffer.size, sum(group.count for group in self.groups))
         if not prepass:
-            for i, group in enumerate(self.groups):
-                vao, count = culled.single(i) if culled else (group.vao, group.count)
-                _draw(vao, group.program, count, {**values, **group.shader.uniforms}, blocks)
+            self._draw_groups("single", values, blocks, culled)
             return
         targets = self._prepass_targets(gbuffer)
         targets.depth_fbo.use()
-        for i, (group, passes) in enumerate(zip(self.groups, self.two_pass)):
-            vao, count = culled.depth(i) if culled else (passes.depth_vao, group.count)
-            _draw(vao, passes.depth_program, count, {}, blocks)
+        self._draw_groups("depth", {}, blocks, culled, shaded=False)
         self.ctx.copy_framebuffer(targets.copy_fbo, gbuffer.normal_fbo)   # one colour + depth, like the copy
-        if culled:
-            culled.occlude(targets.copy_depth)   # the final depth: skip the hidden in the shading
         gbuffer.fbo.use()
         gbuffer.fbo.depth_mask = False
         self.ctx.depth_func = "<="
         targets.copy_depth.use(location=DEPTH_COPY_UNIT)
         try:
-            for i, (group, passes) in enumerate(zip(self.groups, self.two_pass)):
-                vao, count = culled.shade(i) if culled else (passes.shade_vao, group.count)
-                _draw(vao, passes.shade_program, count,
-                      {**values, **group.shader.uniforms, "t_scene_depth": DEPTH_COPY_UNIT}, blocks)
+            self._draw_groups("shade", {**values, "t_scene_depth": DEPTH_COPY_UNIT}, blocks, culled)
         finally:
             gbuffer.fbo.depth_mask = True
             self.ctx.depth_func = "<"
@@ -184,14 +154,8 @@ class ImpostorDrawables(Drawables):
         self._targets.clear()
 
     def release(self) -> None:
-        self.release_groups()
-        for passes in self.two_pass:
-            passes.depth_vao.release()
-            passes.shade_vao.release()
-        self.two_pass.clear()
+        super().release()
         self._release_targets()
-        self.sphere.release()
-        self.cylinder.release()
 
 
 # Measured (bench/interactive.py, llvmpipe): the pre-pass costs a second vertex pass
@@ -221,13 +185,3 @@ class PrepassTargets:
     def release(self) -> None:
         for obj in (self.depth_fbo, self.copy_fbo, self.copy_color, self.copy_depth):
             obj.release()
-
-
-def _draw(vao, program, count, values, blocks) -> None:
-    if count == 0:
-        return
-    set_uniforms(program, values)
-    for name, data in blocks.items():
-        if name in program:
-            program[name].write(data)
-    vao.render(moderngl.TRIANGLES, instances=count)

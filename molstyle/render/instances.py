@@ -21,6 +21,22 @@ from molstyle.providers.camera import Bounds
 from molstyle.style.model import Representation, Rule
 
 
+# The instance rows below as vertex attributes: (connector, colour) -> moderngl buffer
+# format and names. Passes that need no colour (depth, shadow, hull) skip it (12x).
+# Atoms: centre, radius, colour; half-bonds and hull bonds: start, end, radius, colour.
+INSTANCE_LAYOUTS = {
+    (False, True): ("3f 1f 3f/i", "a_center", "a_radius", "a_color"),
+    (True, True): ("3f 3f 1f 3f/i", "a_start", "a_end", "a_radius", "a_color"),
+    (False, False): ("3f 1f 12x/i", "a_center", "a_radius"),
+    (True, False): ("3f 3f 1f 12x/i", "a_start", "a_end", "a_radius"),
+}
+ATOM_COLUMNS, BOND_COLUMNS = 7, 10
+
+
+def instance_layout(connector: bool, colour: bool = True) -> tuple:
+    return INSTANCE_LAYOUTS[(bool(connector), bool(colour))]
+
+
 @dataclass(frozen=True)
 class AtomInstances:
     centers: np.ndarray   # (n, 3) float32
@@ -113,8 +129,9 @@ class SceneGeometry:
     atoms: Dict[str, AtomInstances]       # shader instance name -> its atoms
     bonds: Dict[str, BondInstances]       # shader instance name -> its half-bonds
     bounds: Bounds
-    # shader instance name -> the bonds its hull outlines, (k, 7) start, end, radius:
-    # whole bonds where the instance draws both halves (no seam mid-bond), else its half
+    # shader instance name -> the bonds its hull outlines, (k, BOND_COLUMNS) start, end,
+    # radius, colour (unused, 0): whole bonds where the instance draws both halves (no
+    # seam mid-bond), else its half
     outlines: Dict[str, np.ndarray] = field(default_factory=dict)
     atom_radii: Optional[np.ndarray] = None   # (N,) every atom's sphere radius, hidden ones too
 
@@ -144,7 +161,7 @@ def _bond_groups(positions, pairs, styling: AtomStyling, rep: Representation):
     group_a, group_b = styling.bond_group[a], styling.bond_group[b]
     half_group = np.concatenate([group_a, group_b])
     half_shown = np.concatenate([shown, shown])
-    whole = np.column_stack([positions[a], positions[b], np.full(len(a), rep.bond_radius)])
+    whole = hull_bond_rows(positions[a], positions[b], np.full(len(a), rep.bond_radius))
     bonds, outlines = {}, {}
     for index, name in enumerate(styling.names):
         mask = (half_group == index) & half_shown
@@ -154,9 +171,16 @@ def _bond_groups(positions, pairs, styling: AtomStyling, rep: Representation):
                                     halves.colors[mask])
         both = (group_a == index) & (group_b == index) & shown
         alone = mask & ~np.concatenate([both, both])
-        half_rows = np.column_stack([halves.starts[alone], halves.ends[alone], halves.radii[alone]])
+        half_rows = hull_bond_rows(halves.starts[alone], halves.ends[alone], halves.radii[alone])
         outlines[name] = np.vstack([whole[both], half_rows]).astype(np.float32)
     return bonds, outlines
+
+
+def hull_bond_rows(starts, ends, radii) -> np.ndarray:
+    """Bond rows for the hull pass, laid out as half-bonds are (the colour left 0)."""
+    rows = np.zeros((len(radii), BOND_COLUMNS), np.float32)
+    rows[:, 0:3], rows[:, 3:6], rows[:, 6] = starts, ends, radii
+    return rows
 
 
 def half_bonds(positions: np.ndarray, pairs: np.ndarray, colors: np.ndarray,

@@ -1,29 +1,24 @@
 """The post-effect chain: effects in stylesheet order, ping-ponging two colour targets.
 
-Each effect gets a PostFrame: its input colour, the G-buffer (depth, normal), the
-target to write, and small helpers so that a multi-pass effect stays one class.
+Each effect's pass (render/effects/) gets a PostFrame: the frame (render/frame.py),
+its input colour, the target to write, and small helpers so that a multi-pass
+effect stays one class.
 """
 from dataclasses import dataclass
-from typing import Callable, Dict, Mapping, Optional, Sequence, Tuple
+from typing import Dict, Mapping, Optional, Sequence, Tuple
 
 import moderngl
-import numpy as np
 
-from molstyle.providers.camera import Camera
 from molstyle.providers.shaders import ResolvedShader
+from molstyle.render.effects import effect_pass
+from molstyle.render.frame import Frame
 from molstyle.render.programs import ProgramCache, set_uniforms
 from molstyle.render.region import Rect, grown, scaled
-from molstyle.render.targets import GBuffer
 
 FULLSCREEN = "post/fullscreen.vert"
 # Uniforms every post pass may read (PostFrame.common_uniforms); samplers are t_<name>.
 POST_UNIFORMS = frozenset({"u_near", "u_far", "u_orthographic", "u_texel", "u_depth_range",
                            "u_projection"})
-
-
-def half_size(size: Tuple[int, int]) -> Tuple[int, int]:
-    """A half-resolution target's size (odd sizes round up: every pixel has its texel)."""
-    return max(1, (size[0] + 1) // 2), max(1, (size[1] + 1) // 2)
 
 
 class Scratch:
@@ -64,26 +59,33 @@ class Scratch:
 
 @dataclass
 class PostFrame:
+    """What one effect's run() gets: the frame, its input and output, the chain's helpers."""
+    frame: Frame
     ctx: moderngl.Context
     programs: ProgramCache
     scratch: Scratch
-    gbuffer: GBuffer
-    camera: Camera
     color: moderngl.Texture              # this effect's input
     output: moderngl.Framebuffer         # where this effect writes its result
-    depth_range: Tuple[float, float]     # the molecule's own front/back view distance
-    pixel_ratio: float = 1.0
-    _vao_cache: Optional[dict] = None
-    # selection -> (front, back) view distances of the atoms it picks, or None if none;
-    # the renderer computes it once per view (an effect may focus on a selection)
-    selection_depth_range: Optional[Callable[[Mapping], Optional[Tuple[float, float]]]] = None
+    _vao_cache: dict
     # where the pass that writes `output` runs (None: everywhere); the chain has
     # already copied the input there, so pixels outside keep it (render/region.py)
     region: Optional[Rect] = None
 
     @property
+    def camera(self):
+        return self.frame.camera
+
+    @property
+    def gbuffer(self):
+        return self.frame.gbuffer
+
+    @property
     def size(self) -> Tuple[int, int]:
-        return self.gbuffer.size
+        return self.frame.gbuffer.size
+
+    @property
+    def pixel_scale(self) -> float:
+        return self.frame.pixel_scale
 
     @property
     def depth(self) -> moderngl.Texture:
@@ -100,7 +102,7 @@ class PostFrame:
         c = self.camera
         return {"u_near": c.near, "u_far": c.far, "u_orthographic": c.orthographic,
                 "u_texel": (1.0 / size[0], 1.0 / size[1]),
-                "u_depth_range": tuple(float(v) for v in self.depth_range),
+                "u_depth_range": tuple(float(v) for v in self.frame.depth_range),
                 "u_projection": tuple(c.projection.T.astype("f4").ravel())}
 
     def draw(self, program: moderngl.Program, target: moderngl.Framebuffer,
@@ -141,12 +143,13 @@ class PostFrame:
 
 
 class PostChain:
-    """The stylesheet's post effects, one object each, run first to last."""
+    """The stylesheet's post effects, one pass object each, run first to last."""
 
-    def __init__(self, ctx: moderngl.Context, effects: Sequence[ResolvedShader]):
+    def __init__(self, ctx: moderngl.Context, programs: ProgramCache, effects: Sequence[ResolvedShader]):
         self.ctx = ctx
+        self.programs = programs
         self.resolved = tuple(effects)
-        self.effects = [r.shader() for r in self.resolved]
+        self.effects = [effect_pass(r.shader.name)() for r in self.resolved]
         self.scratch = Scratch(ctx)
         self.vaos: dict = {}
 
@@ -157,24 +160,23 @@ class PostChain:
         """Same effects, new property values: nothing to rebuild."""
         self.resolved = tuple(effects)
 
-    def run(self, programs, gbuffer: GBuffer, camera: Camera, depth_range, timer,
-            pixel_ratio=1.0, selection_depth_range=None, region: Optional[Rect] = None) -> moderngl.Texture:
+    def run(self, frame: Frame) -> moderngl.Texture:
         """Runs every effect; returns the colour texture that holds the result.
 
-        `region`: where the scene drew (None: anywhere). Each effect's output pass
-        then runs only there, grown by the effect's reach; what lies outside is
-        the input, copied."""
-        current = gbuffer.color
+        `frame.region`: where the scene drew (None: anywhere). Each effect's output
+        pass then runs only there, grown by the effect's reach; what lies outside
+        is the input, copied."""
+        gbuffer = frame.gbuffer
+        current, region = gbuffer.color, frame.region
         for resolved, effect in zip(self.resolved, self.effects):
-            frame = PostFrame(self.ctx, programs, self.scratch, gbuffer, camera, current,
-                              gbuffer.target_for(gbuffer.other(current)), depth_range,
-                              pixel_ratio, self.vaos, selection_depth_range)
-            with timer.measure(resolved.instance):
-                region = grown(region, effect.reach(frame, resolved.properties), frame.size)
+            post = PostFrame(frame, self.ctx, self.programs, self.scratch, current,
+                             gbuffer.target_for(gbuffer.other(current)), self.vaos)
+            with frame.timer.measure(resolved.instance):
+                region = grown(region, effect.reach(post, resolved.properties), post.size)
                 if region is not None:
-                    self.ctx.copy_framebuffer(frame.output, gbuffer.target_for(current))
-                frame.region = region
-                effect.run(frame, resolved.properties)
+                    self.ctx.copy_framebuffer(post.output, gbuffer.target_for(current))
+                post.region = region
+                effect.run(post, resolved.properties)
             current = gbuffer.other(current)
         return current
 

@@ -9,12 +9,12 @@ import moderngl
 import numpy as np
 
 from molstyle.molecule.model import Molecule
-from molstyle.molecule.selection import select
 from molstyle.providers.camera import Camera, CameraProvider, View
 from molstyle.providers.lights import MAX_LIGHTS, LightProvider
 from molstyle.providers.shaders import ShaderProvider
 from molstyle.render import meshes
 from molstyle.render.culling import SceneCulling
+from molstyle.render.frame import Frame, SelectionRanges
 from molstyle.render.hull import HullPass
 from molstyle.render.impostors import ImpostorDrawables, choose_geometry
 from molstyle.render.instances import build_geometry, style_atoms
@@ -26,7 +26,6 @@ from molstyle.render.scene import SceneDrawables
 from molstyle.render.shadows import ShadowPass
 from molstyle.render.targets import GBuffer
 from molstyle.style.model import Style
-from molstyle.style.rules import selection_key
 
 
 MIN_RENDER_SCALE = 0.2
@@ -70,46 +69,41 @@ class Renderer:
         self.post_regions = True    # effects only where the molecule is (render/region.py)
         self._region_key = None
         self._styling_key = self._styling = None
-        self._selection_masks: dict = {}
-        self._selection_ranges: dict = {}
+        self._selections: Optional[SelectionRanges] = None
         self.set_style(style)
 
     # -- the frame --------------------------------------------------------------------
 
     def render_frame(self) -> moderngl.Texture:
-        """Scene pass into the G-buffer, hull outlines, then the post effects in stylesheet order."""
-        camera = self.camera()
+        """Shadow maps, the scene pass into the G-buffer, hull outlines, then the post
+        effects in stylesheet order; every pass reads the same Frame."""
+        frame = self.frame()
         self.timer.start_frame()
         with self.timer.measure("shadow"):
-            self.shadows.render(self._drawables, camera, self.lights, self._drawables_bounds)
+            self.shadows.render(frame)
         with self.timer.measure("scene"):
-            self.scene_pass(camera)
+            self.scene_pass(frame)
         with self.timer.measure("hull"):
-            self.hull.draw(self.gbuffer, camera)
+            self.hull.draw(frame)
         self._gl_state(depth=False)
-        return self._chain.run(self.programs, self.gbuffer, camera, self.depth_range(camera),
-                               self.timer, self.pixel_ratio * self.render_scale,
-                               lambda selection: self.selection_depth_range(selection, camera),
-                               self.screen_region(camera))
+        return self._chain.run(frame)
 
-    def scene_pass(self, camera: Camera) -> None:
-        self.gbuffer.clear(camera.bgcolor)
+    def frame(self) -> Frame:
+        """This frame's per-frame values (render/frame.py)."""
+        camera = self.camera()
+        return Frame(camera=camera, gbuffer=self.gbuffer, drawables=self._drawables,
+                     depth_range=self.depth_range(camera), region=self.screen_region(camera),
+                     selections=self._selections, pixel_scale=self.pixel_ratio * self.render_scale,
+                     timer=self.timer, lights=self.lights, bounds=self._drawables_bounds,
+                     frame_index=self.frame_index)
+
+    def scene_pass(self, frame: Frame) -> None:
+        self.gbuffer.clear(frame.camera.bgcolor)
         self.gbuffer.fbo.use()
         self._gl_state(depth=True)
-        values, blocks = self._scene_uniforms(camera)
-        culled = self._culling.update(camera, self.gbuffer.size) if self.culling else None
-        if hasattr(self._drawables, "draw_scene"):   # impostors draw in two passes
-            self._drawables.draw_scene(self.gbuffer, values, blocks, culled)
-            return
-        for i, group in enumerate(self._drawables.groups):
-            vao, count = culled.single(i) if culled else (group.vao, group.count)
-            if count == 0:
-                continue
-            set_uniforms(group.program, {**values, **group.shader.uniforms})
-            for name, data in blocks.items():
-                if name in group.program:
-                    group.program[name].write(data)
-            vao.render(moderngl.TRIANGLES, instances=count)
+        values, blocks = self._scene_uniforms(frame.camera)
+        culled = self._culling.update(frame.camera, self.gbuffer.size) if self.culling else None
+        self._drawables.draw_scene(frame, values, blocks, culled)
 
     # -- what the frame needs ---------------------------------------------------------
 
@@ -140,28 +134,6 @@ class Renderer:
                                          1.3 * self._max_radius + 0.01, camera, self.gbuffer.size)
             self._region_key = key
         return self._region
-
-    def selection_depth_range(self, selection, camera: Camera) -> Optional[Tuple[float, float]]:
-        """Front and back view distances of the visible atoms a selection picks (None: none).
-
-        The mask is made once per selection and style, the range once per view."""
-        name = selection_key(selection)
-        mask = self._selection_masks.get(name)
-        if mask is None:
-            mask = select(self.molecule, selection) & self._styling.visible
-            self._selection_masks[name] = mask
-        key = (name, camera.view.tobytes(), self.frame_index)
-        if key not in self._selection_ranges:
-            if len(self._selection_ranges) > 16:   # views change: keep only recent ones
-                self._selection_ranges.clear()
-            self._selection_ranges[key] = self._range_of(mask, camera) if mask.any() else None
-        return self._selection_ranges[key]
-
-    def _range_of(self, mask, camera: Camera) -> Tuple[float, float]:
-        positions = self.molecule.positions(self.frame_index)[mask]
-        distance = -(positions @ camera.view[2, :3] + camera.view[2, 3])
-        radii = self._styling.radii[mask]
-        return float((distance - radii).min()), float((distance + radii).max())
 
     def _scene_uniforms(self, camera: Camera):
         """Per-frame scene uniforms: plain values, and matrices/arrays as raw bytes."""
@@ -207,7 +179,7 @@ class Renderer:
         else:
             if self._chain is not None:
                 self._chain.release()
-            self._chain = PostChain(self.ctx, shaders.post_effects)
+            self._chain = PostChain(self.ctx, self.programs, shaders.post_effects)
 
     def set_frame(self, index: int) -> None:
         index = int(index) % self.molecule.n_frames
@@ -260,7 +232,7 @@ class Renderer:
             self._styling = style_atoms(self.molecule, rep, mapping.atom, mapping.connector,
                                         self.style.rules)
             self._styling_key = styling_key
-            self._selection_masks, self._selection_ranges = {}, {}
+            self._selections = SelectionRanges(self.molecule, self._styling.visible, self._styling.radii)
         geometry = build_geometry(self.molecule, rep, mapping.atom, mapping.connector,
                                   self.frame_index, styling=self._styling)
         self._drawables_bounds = geometry.bounds

@@ -1,8 +1,14 @@
-"""GPU side of the ball-and-stick geometry: shared unit meshes, instance buffers,
-one vertex array per (group, program). Built when the molecule, its frame or the
-representation changes; drawing only binds and draws.
+"""The scene pass's geometry: shared unit meshes, instance buffers and, per group,
+one vertex array per draw. Built when the molecule, its frame or the representation
+changes; drawing only binds and draws.
+
+Both geometry back-ends (triangle meshes here, ray-cast impostors in impostors.py)
+are Drawables: the same groups over the same instance rows (instances.py), each
+group's draws by kind ("single": the one-pass scene; impostors add "depth", the
+pre-pass, and "shade", the shading after it), their hull and shadow programs, and
+`draw_scene(frame, values, blocks, culled)`. The passes never ask which one they have.
 """
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Dict, List, Optional
 
 import moderngl
@@ -10,17 +16,22 @@ import numpy as np
 
 from molstyle.providers.shaders import ResolvedShader
 from molstyle.render import meshes
-from molstyle.render.instances import SceneGeometry
-from molstyle.render.programs import ProgramCache
+from molstyle.render.instances import SceneGeometry, instance_layout
+from molstyle.render.programs import ProgramCache, set_uniforms
 
 SCENE_FRAGMENT = "scene.frag"
 SPHERE_VERTEX = "geometry/sphere.vert"
 CYLINDER_VERTEX = "geometry/cylinder.vert"
-SPHERE_LAYOUT = ("3f 1f 3f/i", "a_center", "a_radius", "a_color")
-CYLINDER_LAYOUT = ("3f 3f 1f 3f/i", "a_start", "a_end", "a_radius", "a_color")
 # Uniforms the renderer sets on every scene program, beside the shader's own properties.
 SCENE_UNIFORMS = frozenset({"u_view", "u_projection", "u_orthographic", "u_light_count",
                             "u_light_vector", "u_light_color"})
+# the mesh hull and shadow programs: atoms, then bonds (impostors bring their own)
+HULL_FRAGMENT = "hull.frag"
+HULL_PROGRAMS = (("geometry/hull_sphere.vert", HULL_FRAGMENT, {}),
+                 ("geometry/hull_cylinder.vert", HULL_FRAGMENT, {"CONNECTOR": True}))
+DEPTH_FRAGMENT = "depth_only.frag"
+SHADOW_PROGRAMS = (("geometry/sphere_depth.vert", DEPTH_FRAGMENT, {}),
+                   ("geometry/cylinder_depth.vert", DEPTH_FRAGMENT, {}))
 
 
 def scene_defines(shader: ResolvedShader, connector: bool) -> Dict[str, object]:
@@ -28,19 +39,6 @@ def scene_defines(shader: ResolvedShader, connector: bool) -> Dict[str, object]:
     if connector:
         defines["CONNECTOR"] = True
     return defines
-
-
-@dataclass
-class Group:
-    """The atoms or half-bonds one shader instance draws."""
-    shader: ResolvedShader
-    connector: bool
-    count: int
-    instances: moderngl.Buffer
-    vao: moderngl.VertexArray
-    program: moderngl.Program
-    outline: Optional[np.ndarray] = None   # half-bond groups: the bonds their hull outlines
-    data: Optional[np.ndarray] = None      # the instance rows on the CPU (culling.py compacts them)
 
 
 class Mesh:
@@ -53,24 +51,99 @@ class Mesh:
         self.indices.release()
 
 
-class Drawables:
-    """What both geometry modes (meshes here, impostors.py) share: their groups."""
+def vertex_array(ctx: moderngl.Context, program, mesh: Mesh, instances: moderngl.Buffer,
+                 connector: bool, colour: bool = True) -> moderngl.VertexArray:
+    """The unit mesh instanced over instance rows (instances.INSTANCE_LAYOUTS)."""
+    return ctx.vertex_array(program, [(mesh.vertices, "3f", "a_position"),
+                                      (instances, *instance_layout(connector, colour))],
+                            index_buffer=mesh.indices, index_element_size=4)
 
+
+@dataclass
+class Draw:
+    """One way of drawing a group: its program, and a vertex array over the group's rows."""
+    program: moderngl.Program
+    vao: moderngl.VertexArray
+    colour: bool = True                    # reads a_color (the depth pre-pass does not)
+
+
+@dataclass
+class Group:
+    """The atoms or half-bonds one shader instance draws."""
+    shader: ResolvedShader
+    connector: bool
+    count: int
+    instances: moderngl.Buffer
+    data: np.ndarray                       # the instance rows on the CPU (culling.py compacts them)
+    draws: Dict[str, Draw] = field(default_factory=dict)
+    outline: Optional[np.ndarray] = None   # half-bond groups: the bonds their hull outlines
+
+
+def draw_instances(vao, program, count: int, values, blocks) -> None:
+    """Set plain uniforms and raw-bytes blocks, then draw `count` instances."""
+    if count == 0:
+        return
+    set_uniforms(program, values)
+    for name, data in blocks.items():
+        if name in program:
+            program[name].write(data)
+    vao.render(moderngl.TRIANGLES, instances=count)
+
+
+class Drawables:
+    """What both geometry back-ends share (see the module docstring)."""
+
+    geometry = ""             # "mesh" | "impostor"
+    hull_programs = HULL_PROGRAMS
+    shadow_programs = SHADOW_PROGRAMS
+    sphere: Mesh              # the atom's unit mesh (an impostor's quad)
+    cylinder: Mesh            # the half-bond's
     groups: List[Group]
+
+    def _group(self, ctx, shader, connector, data, outline) -> Optional[Group]:
+        if len(data) == 0:
+            return None
+        group = Group(shader, connector, len(data), ctx.buffer(data.tobytes()), data, outline=outline)
+        self.groups.append(group)
+        return group
+
+    def _add_draw(self, group: Group, kind: str, program, colour: bool = True) -> None:
+        mesh = self.cylinder if group.connector else self.sphere
+        vao = vertex_array(self.ctx, program, mesh, group.instances, group.connector, colour)
+        group.draws[kind] = Draw(program, vao, colour)
+
+    def _draw_groups(self, kind: str, values, blocks, culled, shaded: bool = True) -> None:
+        """Every group's `kind` draw; `culled` (culling.SceneCulling) cuts the instances."""
+        for i, group in enumerate(self.groups):
+            draw = group.draws[kind]
+            vao, count = culled.draw(i, kind) if culled else (draw.vao, group.count)
+            draw_instances(vao, draw.program, count,
+                           {**values, **group.shader.uniforms} if shaded else values, blocks)
+
+    def draw_scene(self, frame, values, blocks, culled=None) -> None:
+        """The scene pass into frame.gbuffer (cleared, bound, depth test on)."""
+        self._draw_groups("single", values, blocks, culled)
 
     def update_shaders(self, shaders: Dict[str, ResolvedShader]) -> None:
         """New property values for the same shader instances (uniforms only)."""
         for group in self.groups:
             group.shader = shaders[group.shader.instance]
 
-    def release_groups(self) -> None:
+    def release(self) -> None:
         for group in self.groups:
-            group.vao.release()
+            for draw in group.draws.values():
+                draw.vao.release()
             group.instances.release()
         self.groups.clear()
+        self.sphere.release()
+        self.cylinder.release()
 
 
 class SceneDrawables(Drawables):
+    """Atoms as icospheres, half-bonds as open cylinders, one draw each."""
+
+    geometry = "mesh"
+
     def __init__(self, ctx: moderngl.Context, programs: ProgramCache, geometry: SceneGeometry,
                  shaders: Dict[str, ResolvedShader], sphere_level: int):
         self.ctx = ctx
@@ -80,23 +153,13 @@ class SceneDrawables(Drawables):
         self.groups: List[Group] = []
         # one group per shader instance: atoms, then half-bonds (the rules may give several)
         for name, atoms in geometry.atoms.items():
-            self._add(programs, shaders[name], False, atoms.interleaved(), self.sphere,
-                      SPHERE_VERTEX, SPHERE_LAYOUT)
+            self._add(programs, shaders[name], False, atoms.interleaved(), SPHERE_VERTEX)
         for name, bonds in geometry.bonds.items():
-            self._add(programs, shaders[name], True, bonds.interleaved(), self.cylinder,
-                      CYLINDER_VERTEX, CYLINDER_LAYOUT, geometry.outlines.get(name))
+            self._add(programs, shaders[name], True, bonds.interleaved(), CYLINDER_VERTEX,
+                      geometry.outlines.get(name))
 
-    def _add(self, programs, shader, connector, data, mesh, vertex, layout, outline=None):
-        if len(data) == 0:
-            return
-        program = programs.get(vertex, SCENE_FRAGMENT, scene_defines(shader, connector))
-        instances = self.ctx.buffer(data.tobytes())
-        vao = self.ctx.vertex_array(program, [(mesh.vertices, "3f", "a_position"),
-                                              (instances, *layout)],
-                                    index_buffer=mesh.indices, index_element_size=4)
-        self.groups.append(Group(shader, connector, len(data), instances, vao, program, outline, data))
-
-    def release(self) -> None:
-        self.release_groups()
-        self.sphere.release()
-        self.cylinder.release()
+    def _add(self, programs, shader, connector, data, vertex, outline=None):
+        group = self._group(self.ctx, shader, connector, data, outline)
+        if group is not None:
+            self._add_draw(group, "single", programs.get(vertex, SCENE_FRAGMENT,
+                                                         scene_defines(shader, connector)))

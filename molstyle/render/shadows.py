@@ -20,10 +20,10 @@ from typing import Dict, List, Optional, Sequence, Tuple
 import moderngl
 import numpy as np
 
-from molstyle.providers.camera import Bounds, Camera, orthographic, perspective
+from molstyle.providers.camera import orthographic, perspective
 from molstyle.providers.lights import LightProvider, MAX_LIGHTS, PlacedLight, shadow_problem
 from molstyle.render.programs import ProgramCache
-from molstyle.render.scene import SceneDrawables
+from molstyle.render.scene import Drawables, vertex_array
 from molstyle.style.model import LightSettings
 
 MAX_CASTERS = 4                      # samplers t_shadow0..3 in common/shadows.glsl
@@ -35,13 +35,6 @@ SLOPE_OFFSET = (2.0, 4.0)            # glPolygonOffset(factor, units) of the sha
 RECEIVER_BIAS = 1e-4                 # in map depth; the back-face map does the real work
 MARGIN = 1.02                        # the map reaches a little past the bounding sphere
 
-SPHERE_DEPTH_VERTEX = "geometry/sphere_depth.vert"
-CYLINDER_DEPTH_VERTEX = "geometry/cylinder_depth.vert"
-DEPTH_FRAGMENT = "depth_only.frag"
-SHADOW_PROGRAMS = ((SPHERE_DEPTH_VERTEX, DEPTH_FRAGMENT, {}),
-                   (CYLINDER_DEPTH_VERTEX, DEPTH_FRAGMENT, {}))
-SPHERE_DEPTH_LAYOUT = ("3f 1f 12x/i", "a_center", "a_radius")          # colour skipped
-CYLINDER_DEPTH_LAYOUT = ("3f 3f 1f 12x/i", "a_start", "a_end", "a_radius")
 # Scene uniforms this module sets (beside the t_shadow<n> samplers).
 SHADOW_UNIFORMS = frozenset({"u_shadow_index", "u_shadow_matrix", "u_shadow_params"})
 
@@ -146,15 +139,15 @@ class ShadowPass:
         self.warnings: List[str] = []
         self._casters: List[Caster] = []
         self._vaos: List[Tuple[moderngl.VertexArray, int, moderngl.Program]] = []
-        self._vao_source: Optional[SceneDrawables] = None
+        self._vao_source: Optional[Drawables] = None
         # fraction of each light's shadow_map_size drawn: the renderer lowers it with
         # its render scale while the view moves (a cheaper, blurrier shadow)
         self.detail = 1.0
 
-    def render(self, drawables: SceneDrawables, camera: Camera, lights: Sequence[LightSettings],
-               bounds: Bounds) -> None:
-        """Draws every casting light's map for this frame's camera."""
-        placed = LightProvider().in_view(lights, camera.rotation, camera.center_view)
+    def render(self, frame) -> None:
+        """Draws every casting light's map for this frame's camera (render/frame.py)."""
+        camera, bounds, drawables = frame.camera, frame.bounds, frame.drawables
+        placed = LightProvider().in_view(frame.lights, camera.rotation, camera.center_view)
         center = (camera.view @ np.append(np.asarray(bounds.center, float), 1.0))[:3]
         self._casters, problems = casters(placed, center, bounds.radius)
         self._warn(problems)
@@ -204,23 +197,16 @@ class ShadowPass:
         for shadow_map, light in zip(self.maps, settings):
             shadow_map.set_soft(light.shadow == "soft")
 
-    def _build_vaos(self, drawables: SceneDrawables) -> None:
-        """Depth-only vertex arrays over the scene's own instance buffers (no copies)."""
+    def _build_vaos(self, drawables: Drawables) -> None:
+        """Depth-only vertex arrays over the scene's own instance buffers (no copies);
+        impostors ray-cast their far side into the light's projection instead."""
         if drawables is self._vao_source:
             return
         self._release_vaos()
-        # impostors ray-cast their far side into the light's projection instead
-        sphere_program, cylinder_program = getattr(drawables, "shadow_programs", SHADOW_PROGRAMS)
         for group in drawables.groups:
-            if group.connector:
-                mesh, layout = drawables.cylinder, CYLINDER_DEPTH_LAYOUT
-                program = self.programs.get(*cylinder_program)
-            else:
-                mesh, layout = drawables.sphere, SPHERE_DEPTH_LAYOUT
-                program = self.programs.get(*sphere_program)
-            vao = self.ctx.vertex_array(program, [(mesh.vertices, "3f", "a_position"),
-                                                  (group.instances, *layout)],
-                                        index_buffer=mesh.indices, index_element_size=4)
+            program = self.programs.get(*drawables.shadow_programs[int(group.connector)])
+            mesh = drawables.cylinder if group.connector else drawables.sphere
+            vao = vertex_array(self.ctx, program, mesh, group.instances, group.connector, colour=False)
             self._vaos.append((vao, group.count, program))
         self._vao_source = drawables
 

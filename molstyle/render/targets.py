@@ -7,6 +7,11 @@ from typing import Tuple
 import moderngl
 
 
+def half_size(size: Tuple[int, int]) -> Tuple[int, int]:
+    """A half-resolution target's size (odd sizes round up: every pixel has its texel)."""
+    return max(1, (size[0] + 1) // 2), max(1, (size[1] + 1) // 2)
+
+
 def _color_texture(ctx: moderngl.Context, size: Tuple[int, int]) -> moderngl.Texture:
     texture = ctx.texture(size, 4, dtype="f1")
     texture.filter = (moderngl.LINEAR, moderngl.LINEAR)

@@ -5,11 +5,12 @@ shader or post effect is checked as GLSL ES 3.00 without being listed anywhere.
 """
 from typing import Dict, Iterator, Tuple
 
+from molstyle.render.effects import effect_passes
 from molstyle.render.impostors import (IMPOSTOR_HULL_PROGRAMS, IMPOSTOR_SHADOW_PROGRAMS,
                                        impostor_program_variants)
 from molstyle.render.postchain import FULLSCREEN
-from molstyle.render.scene import CYLINDER_VERTEX, SCENE_FRAGMENT, SPHERE_VERTEX
-from molstyle.render.shadows import SHADOW_PROGRAMS
+from molstyle.render.scene import (CYLINDER_VERTEX, HULL_PROGRAMS, SCENE_FRAGMENT, SHADOW_PROGRAMS,
+                                   SPHERE_VERTEX)
 from molstyle.shading.registry import OBJECT, registry
 
 Variant = Tuple[str, str, Dict[str, object]]
@@ -25,19 +26,28 @@ def program_variants() -> Iterator[Variant]:
             yield variant
 
 
+def object_variants(glsl: str) -> Iterator[Variant]:
+    """The scene programs of one object shader (its shading-function file)."""
+    yield SPHERE_VERTEX, SCENE_FRAGMENT, {"SHADING": f'"{glsl}"'}
+    yield CYLINDER_VERTEX, SCENE_FRAGMENT, {"SHADING": f'"{glsl}"', "CONNECTOR": True}
+    yield from impostor_program_variants(glsl)
+
+
+def effect_variants(name: str) -> Iterator[Variant]:
+    """The full-screen programs of one post effect's passes."""
+    for fragment in effect_passes()[name].glsl:
+        yield FULLSCREEN, fragment, {}
+
+
+# the renderer's own passes, whatever the style: shadows, hulls, the final copy
+RENDERER_VARIANTS = (*SHADOW_PROGRAMS, *IMPOSTOR_SHADOW_PROGRAMS, *HULL_PROGRAMS,
+                     *IMPOSTOR_HULL_PROGRAMS, (FULLSCREEN, "post/copy.frag", {}))
+
+
 def _all_variants() -> Iterator[Variant]:
     for shader in registry().values():
         if shader.kind == OBJECT:
-            glsl = f'"{shader.glsl}"'
-            yield SPHERE_VERTEX, SCENE_FRAGMENT, {"SHADING": glsl}
-            yield CYLINDER_VERTEX, SCENE_FRAGMENT, {"SHADING": glsl, "CONNECTOR": True}
-            yield from impostor_program_variants(shader.glsl)
+            yield from object_variants(shader.glsl)
         else:
-            for fragment in shader.glsl:
-                yield FULLSCREEN, fragment, {}
-        for extra in getattr(shader, "extra_programs", ()):
-            yield extra
-    yield from SHADOW_PROGRAMS  # the shadow pass belongs to the renderer, not to a shader
-    yield from IMPOSTOR_SHADOW_PROGRAMS
-    yield from IMPOSTOR_HULL_PROGRAMS   # (the mesh hull's come with HullOutline's extra_programs)
-    yield FULLSCREEN, "post/copy.frag", {}
+            yield from effect_variants(shader.name)
+    yield from RENDERER_VARIANTS

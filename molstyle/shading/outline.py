@@ -1,16 +1,11 @@
 """The hull outline, available to every object shader: declared once here, drawn by
 the hull pass (molstyle/render/hull.py) for any group whose `hull_size` is above 0.
 """
-from molstyle.render.hull import HULL_PROGRAMS
 from molstyle.shading.properties import Color, Float
 
 
 class HullOutline:
     """Mixin for ObjectShader classes: `class Basic(HullOutline, ObjectShader)`."""
-
-    extra_programs = HULL_PROGRAMS
-    # hull_size as the hull pass uploads it (molstyle/render/hull.py)
-    internal_uniforms = ("u_hull_size", "u_hull_aspect", "u_hull_limit")
 
     outline_color = Color((0, 0, 0), help="colour of the hull outline")
     hull_size = Float(0.0, min=0.0, max=0.2, uniform=False, help=(

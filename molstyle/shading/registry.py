@@ -48,33 +48,12 @@ class ObjectShader(Shader):
 
 
 class PostEffect(Shader):
-    """An image-space effect. `needs` names the G-buffer inputs it reads.
-
-    The renderer makes one object per shader instance and calls `run` once a
-    frame with a PostFrame (molstyle.render.postchain): the frame gives the input
-    colour, the G-buffer, the output target and helpers for passes, so an effect
-    never touches the renderer's internals. GL objects an effect makes itself
-    (a noise texture, say) are released in `release`.
-    """
+    """An image-space effect, declared: its properties and the G-buffer inputs it
+    reads (`needs`). Its GL passes live in the renderer (molstyle/render/effects/),
+    registered there for the same name; nothing here knows of OpenGL."""
 
     kind = POST
-    glsl: tuple = ()
     needs: frozenset = frozenset()
-    # uniforms the effect's passes set themselves (a blur direction, say), beside
-    # its declared properties and the frame's common ones
-    internal_uniforms: frozenset = frozenset()
-
-    def run(self, frame, properties) -> None:
-        raise NotImplementedError(f"post effect {self.name!r} has no renderer")
-
-    def reach(self, frame, properties):
-        """How many pixels beyond the pixels it is given changed (the scene's
-        molecule, or the effects' before it) this effect can change, or None
-        for anywhere: it then runs on the whole screen (render/region.py)."""
-        return None
-
-    def release(self) -> None:
-        """Free GL objects this effect created itself (scratch targets are the frame's)."""
 
 
 _REGISTRY: Dict[str, Type[Shader]] = {}

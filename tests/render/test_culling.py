@@ -4,7 +4,7 @@ Every image is rendered by two renderers, culling on and off, and compared with
 np.array_equal: the golden-image molecules and styles (meshes, hulls, shadows,
 post effects), 4HHB and 9BHH (impostors) whole, zoomed in until the frustum cuts
 them, turning, in orthographic, at a reduced render scale, and with the depth
-pre-pass (and so the occlusion test) forced on and off.
+pre-pass forced on and off.
 """
 import numpy as np
 import pytest
@@ -26,12 +26,10 @@ def molecule_file(name):
     return BUNDLED_MOLECULES / name
 
 
-def renderers(ctx, molecule, style, size=SIZE, occlusion=False, **options):
-    """(culling on, culling off); `occlusion` turns the pre-pass occlusion test on."""
-    pair = [Renderer(ctx, molecule, load_style(style) if isinstance(style, str) else style,
+def renderers(ctx, molecule, style, size=SIZE, **options):
+    """(culling on, culling off)."""
+    return [Renderer(ctx, molecule, load_style(style) if isinstance(style, str) else style,
                      size=size, culling=on, **options) for on in (True, False)]
-    pair[0]._culling.occlusion = occlusion
-    return pair
 
 
 def assert_same(pair, view, scale=1.0, prepass=None):
@@ -40,7 +38,7 @@ def assert_same(pair, view, scale=1.0, prepass=None):
     for renderer in pair:
         renderer.set_view(view)
         renderer.set_render_scale(scale)
-        if hasattr(renderer._drawables, "use_prepass"):
+        if renderer._drawables.geometry == "impostor":
             renderer._drawables.use_prepass = prepass
         images.append(renderer.render_image())
     assert foreground(images[1]).any(), "the reference image is all background"
@@ -67,9 +65,8 @@ GOLDEN = [("caffeine.xyz", "default"), ("caffeine.xyz", "scientific"), ("4hhb.pd
 
 
 @pytest.mark.parametrize("molecule,style", GOLDEN)
-@pytest.mark.parametrize("occlusion", [False, True])
-def test_golden_views_are_identical(gl_ctx, molecule, style, occlusion):
-    pair = renderers(gl_ctx, read_molecule(molecule_file(molecule)), style, occlusion=occlusion)
+def test_golden_views_are_identical(gl_ctx, molecule, style):
+    pair = renderers(gl_ctx, read_molecule(molecule_file(molecule)), style)
     try:
         assert_same(pair, View(rotation=rotation_matrix(20, 30, 0)))
     finally:
@@ -88,22 +85,19 @@ def test_advertisement_effects_are_identical(gl_ctx):
 @pytest.mark.parametrize("zoom", [1.0, 2.5, 6.0])
 @pytest.mark.parametrize("prepass", [True, False])
 def test_hemoglobin_zoomed_in_is_identical_and_culls(gl_ctx, hemoglobin, zoom, prepass):
-    pair = renderers(gl_ctx, hemoglobin, "default", occlusion=True)
+    pair = renderers(gl_ctx, hemoglobin, "default")
     try:
-        total, drawn, shaded = assert_same(pair, View(rotation=rotation_matrix(10, 40, 0), zoom=zoom,
-                                                       pan=(0.1, -0.05)), prepass=prepass)
+        total, drawn = assert_same(pair, View(rotation=rotation_matrix(10, 40, 0), zoom=zoom,
+                                              pan=(0.1, -0.05)), prepass=prepass)
     finally:
         release(pair)
-    assert shaded <= drawn <= total
+    assert drawn <= total
     if zoom > 2:   # the frustum cuts the molecule
         assert drawn < 0.8 * total
-    if prepass:    # the pre-pass's depth hides atoms from the shading pass
-        assert shaded < drawn
 
 
-@pytest.mark.parametrize("occlusion", [False, True])
-def test_hemoglobin_rotation_sweep(gl_ctx, hemoglobin, occlusion):
-    pair = renderers(gl_ctx, hemoglobin, "default", size=(160, 120), occlusion=occlusion)
+def test_hemoglobin_rotation_sweep(gl_ctx, hemoglobin):
+    pair = renderers(gl_ctx, hemoglobin, "default", size=(160, 120))
     try:
         for angle in range(0, 360, 45):
             assert_same(pair, View(rotation=rotation_matrix(angle * 0.5, angle, 0), zoom=1.8))
@@ -115,7 +109,7 @@ def test_hemoglobin_rotation_sweep(gl_ctx, hemoglobin, occlusion):
 def test_reduced_render_scale_drops_subpixel_instances(gl_ctx, hemoglobin, scale, most):
     pair = renderers(gl_ctx, hemoglobin, "default", size=(320, 240))
     try:
-        total, drawn, _ = assert_same(pair, View(rotation=rotation_matrix(0, 20, 0)), scale=scale)
+        total, drawn = assert_same(pair, View(rotation=rotation_matrix(0, 20, 0)), scale=scale)
     finally:
         release(pair)
     assert drawn < most * total    # at 80x60, most half-bonds cover no pixel centre
@@ -125,8 +119,8 @@ def test_orthographic_and_mesh_geometry(gl_ctx, hemoglobin):
     pair = renderers(gl_ctx, hemoglobin, "scientific", geometry="mesh")
     try:
         for zoom in (1.0, 3.0):
-            total, drawn, _ = assert_same(pair, View(rotation=rotation_matrix(0, 60, 0), zoom=zoom,
-                                                     orthographic=True))
+            total, drawn = assert_same(pair, View(rotation=rotation_matrix(0, 60, 0), zoom=zoom,
+                                                  orthographic=True))
         assert drawn < total
         assert_same(pair, View(rotation=rotation_matrix(30, 0, 0), zoom=3.0))
     finally:
@@ -135,7 +129,7 @@ def test_orthographic_and_mesh_geometry(gl_ctx, hemoglobin):
 
 def test_9bhh_views(gl_ctx):
     molecule = read_molecule(BUNDLED_MOLECULES / "9bhh.cif.gz")
-    pair = renderers(gl_ctx, molecule, "default", size=(192, 144), occlusion=True)
+    pair = renderers(gl_ctx, molecule, "default", size=(192, 144))
     try:
         for view, scale in ((View(rotation=rotation_matrix(0, 30, 0)), 1.0),
                             (View(rotation=rotation_matrix(20, 200, 0), zoom=4.0, pan=(0.2, 0.1)), 1.0),
@@ -197,17 +191,17 @@ def render_alone(ctx, molecule, style, view, geometry):
 
 def test_an_unchanged_view_recomputes_nothing(gl_ctx, hemoglobin, monkeypatch):
     renderer = Renderer(gl_ctx, hemoglobin, load_style("default"), size=(160, 120))
-    renderer._culling.occlusion = True     # tests every view
     calls = []
     original = culling.CulledGroup.cull
     monkeypatch.setattr(culling.CulledGroup, "cull", lambda self, *a: calls.append(1) or original(self, *a))
     try:
-        renderer.set_view(View(rotation=rotation_matrix(0, 10, 0)))
+        # zoomed in, the frustum cuts the molecule: every new view is tested
+        renderer.set_view(View(rotation=rotation_matrix(0, 10, 0), zoom=4.0))
         renderer.render_frame()
         first = len(calls)
         renderer.render_frame()
         assert first > 0 and len(calls) == first
-        renderer.set_view(View(rotation=rotation_matrix(0, 12, 0)))
+        renderer.set_view(View(rotation=rotation_matrix(0, 12, 0), zoom=4.0))
         renderer.render_frame()
         assert len(calls) == 2 * first
     finally:
@@ -232,11 +226,11 @@ def test_culling_is_skipped_where_it_keeps_almost_everything(gl_ctx, hemoglobin)
         renderer._drawables.use_prepass = False
         renderer.set_view(View(rotation=rotation_matrix(0, 10, 0)))
         renderer.render_frame()
-        total, drawn, _ = renderer._culling.drawn()
+        total, drawn = renderer._culling.drawn()
         assert drawn > culling.WORTH_KEEPING_AT_MOST * total
         renderer.set_view(View(rotation=rotation_matrix(0, 14, 0)))
         renderer.render_frame()
-        assert renderer._culling._skipped and renderer._culling.drawn() == (total, total, total)
+        assert renderer._culling._skipped and renderer._culling.drawn() == (total, total)
         renderer.set_view(View(rotation=rotation_matrix(0, 14, 0), zoom=4.0))
         renderer.render_frame()       # a new projection tests again: the frustum cuts it
         assert renderer._culling.drawn()[1] < 0.5 * total

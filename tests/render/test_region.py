@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 from molstyle.molecule import read_molecule
-from molstyle.providers.camera import Camera, View, rotation_matrix
+from molstyle.providers.camera import View, rotation_matrix
 from molstyle.render.region import grown, molecule_rect, scaled
 from molstyle.render.renderer import Renderer
 from molstyle.style.loader import load_style

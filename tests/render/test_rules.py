@@ -73,7 +73,7 @@ def test_a_bond_between_two_groups_is_drawn_half_by_each():
     assert np.allclose(geometry.bonds["b"].ends, [[0.7, 0, 0]])
     assert np.allclose(geometry.bonds["b"].colors, [[1, 0, 0]])     # after its atom's new colour
     # each group's hull outlines only its own half (a whole bond would reach into the other group)
-    assert np.allclose(geometry.outlines["b"], [[1.4, 0, 0, 0.7, 0, 0, 0.15]])
+    assert np.allclose(geometry.outlines["b"][:, :7], [[1.4, 0, 0, 0.7, 0, 0, 0.15]])
 
 
 def test_visibility_and_radius_scale():

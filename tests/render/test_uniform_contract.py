@@ -6,16 +6,15 @@ catches a renamed property or a forgotten upload (cf. Mol*'s checkActiveUniforms
 import moderngl
 import pytest
 
-from molstyle.render.postchain import FULLSCREEN, POST_UNIFORMS
+from molstyle.render.effects import effect_passes
+from molstyle.render.hull import HULL_UNIFORMS
+from molstyle.render.impostors import IMPOSTOR_HULL_PROGRAMS
+from molstyle.render.postchain import POST_UNIFORMS
 from molstyle.render.programs import ProgramCache
-from molstyle.render.scene import SCENE_UNIFORMS
-from molstyle.render.variants import program_variants
+from molstyle.render.scene import HULL_PROGRAMS, SCENE_UNIFORMS
+from molstyle.render.shadows import SHADOW_UNIFORMS
+from molstyle.render.variants import effect_variants, object_variants, program_variants
 from molstyle.shading.registry import OBJECT, registry
-
-try:  # shadows add their own scene uniforms once they exist
-    from molstyle.render.shadows import SHADOW_UNIFORMS
-except ImportError:
-    SHADOW_UNIFORMS = frozenset()
 
 SHADERS = sorted(registry().values(), key=lambda s: s.name)
 
@@ -35,18 +34,24 @@ def declared(shader):
 @pytest.mark.parametrize("shader", SHADERS, ids=[s.name for s in SHADERS])
 def test_active_uniforms_are_declared(gl_ctx, shader):
     cache = ProgramCache(gl_ctx)
-    variants = [v for v in program_variants()
-                if (shader.kind == OBJECT and v[2].get("SHADING") == f'"{shader.glsl}"')
-                or (shader.kind != OBJECT and v[0] == FULLSCREEN and v[1] in shader.glsl)]
-    variants += list(getattr(shader, "extra_programs", ()))
-    assert variants, f"{shader.name} builds no program"
-    known = declared(shader) | set(getattr(shader, "internal_uniforms", ()))
-    known |= (SCENE_UNIFORMS | SHADOW_UNIFORMS) if shader.kind == OBJECT else POST_UNIFORMS
-    for vertex, fragment, defines in variants:
+    if shader.kind == OBJECT:
+        checks = [(v, SCENE_UNIFORMS | SHADOW_UNIFORMS) for v in object_variants(shader.glsl)]
+        if "hull_size" in shader.properties():   # the hull pass draws its outline
+            checks += [(v, HULL_UNIFORMS) for v in HULL_PROGRAMS + IMPOSTOR_HULL_PROGRAMS]
+    else:
+        effect = effect_passes()[shader.name]
+        checks = [(v, POST_UNIFORMS | effect.internal_uniforms) for v in effect_variants(shader.name)]
+    assert checks, f"{shader.name} builds no program"
+    for (vertex, fragment, defines), known in checks:
         program = cache.get(vertex, fragment, defines)
-        unknown = {u for u in active_uniforms(program) if not u.startswith("t_")} - known
+        unknown = {u for u in active_uniforms(program) if not u.startswith("t_")} - known - declared(shader)
         assert not unknown, f"{vertex}+{fragment}: undeclared uniforms {sorted(unknown)}"
     cache.release()
+
+
+def test_every_declared_post_effect_has_a_pass_and_every_pass_a_declaration():
+    posts = {name for name, shader in registry().items() if shader.kind != OBJECT}
+    assert posts and set(effect_passes()) == posts
 
 
 def test_every_declared_uniform_is_read(gl_ctx):

@@ -2,10 +2,10 @@
 import numpy as np
 import pytest
 
-import molstyle.render.renderer as renderer_module
+import molstyle.render.frame as frame_module
 from molstyle.providers.camera import View, rotation_matrix
 from molstyle.render.renderer import Renderer
-from molstyle.shading.dof import focus_depth_range
+from molstyle.render.effects.dof import focus_depth_range
 from tests.scenes import dilate, erode, foreground, light, style
 from tests.shading.test_dof import DARK, LAYERS, SCENE, SIZE, laplacian_variance
 
@@ -90,9 +90,10 @@ def test_a_focus_that_selects_nothing_changes_nothing(gl_ctx):
 
 def test_the_mask_is_made_once_and_the_range_once_per_view(gl_ctx, monkeypatch):
     selects, ranges = [], []
-    real_select, real_range = renderer_module.select, Renderer._range_of
-    monkeypatch.setattr(renderer_module, "select", lambda *a: selects.append(1) or real_select(*a))
-    monkeypatch.setattr(Renderer, "_range_of", lambda self, *a: ranges.append(1) or real_range(self, *a))
+    real_select, real_range = frame_module.select, frame_module.SelectionRanges._range_of
+    monkeypatch.setattr(frame_module, "select", lambda *a: selects.append(1) or real_select(*a))
+    monkeypatch.setattr(frame_module.SelectionRanges, "_range_of",
+                        lambda self, *a: ranges.append(1) or real_range(self, *a))
     props = {"layers": LAYERS, "focus": SULFUR}
     renderer = Renderer(gl_ctx, SCENE, style(post=[("dofPost", props)], lights=[light((0, 0, 10))]), size=(64, 48))
     for _ in range(3):

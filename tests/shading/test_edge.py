@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 from molstyle.render.renderer import Renderer
-from molstyle.shading.edge import stride_pixels
+from molstyle.render.effects.edge import stride_pixels
 from tests.scenes import foreground, light, molecule, style
 
 SIZE = (256, 192)

@@ -2,7 +2,8 @@
 import numpy as np
 
 from molstyle.render.renderer import Renderer
-from molstyle.shading.ssao import MAX_SAMPLES, random_normals, sample_kernel
+from molstyle.render.effects.ssao import random_normals, sample_kernel
+from molstyle.shading.ssao import MAX_SAMPLES
 from tests.scenes import foreground, light, molecule, style
 
 SIZE = (192, 144)

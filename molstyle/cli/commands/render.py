@@ -18,7 +18,7 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
-    from molstyle.render.headless import render_to_png  # imports GL only when rendering
+    from molstyle.render.headless import RenderValueError, render_to_png  # GL only when rendering
     size = parse_size(args.size)
     angles = parse_angles(args.view)
     output = Path(args.output)
@@ -26,9 +26,12 @@ def run(args) -> int:
         raise MolstyleError(f"-o {args.output}: the output must be a .png file")
     if output.parent and not output.parent.exists():
         raise MolstyleError(f"-o {args.output}: folder {output.parent} does not exist")
-    warnings = render_to_png(args.molecule, args.style, output, size=size, angles=angles,
-                             frame=args.frame, orthographic=args.orthographic,
-                             geometry=args.geometry, supersample=args.supersample)
+    try:
+        warnings = render_to_png(args.molecule, args.style, output, size=size, angles=angles,
+                                 frame=args.frame, orthographic=args.orthographic,
+                                 geometry=args.geometry, supersample=args.supersample)
+    except RenderValueError as error:   # the library's parameter is this command's option
+        raise MolstyleError(f"--{error.name} {error.value}: {error.problem}") from None
     for warning in warnings:
         print(f"molview: warning: {warning}", file=sys.stderr)
     print(output)

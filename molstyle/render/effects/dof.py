@@ -1,0 +1,105 @@
+"""The passes of `dofPost` (declared in molstyle/shading/dof.py): layered depth of
+field over the molecule's normalised depth (DESIGN.md §3).
+
+Depth t is linear depth normalised over the molecule's own extent (0 its front, 1
+its back; the background lies beyond 1), so a stylesheet means the same for
+every molecule and zoom. With `layers` = [TR0, TR1, TR2, TR3] a pixel is
+  near for t <= TR0, lerp(near, focus) to TR1, focus to TR2, lerp(focus, far) to
+  TR3, far beyond.
+One pass splits the image into its layers at half resolution (post/dof_split.frag:
+per layer the mean colour of its pixels and their coverage, the depth read once
+per pixel); a separable Gaussian blurs all three layers together, x then y, into
+multiple render targets (post/dof_blur.frag); the composition upsamples them by
+coverage and mixes them with the sharp full-resolution image (post/dof_compose.frag).
+Half resolution costs a quarter of the fill and the blur hides it.
+
+The plain method blurs the whole image and picks per pixel by its own depth, so
+near atoms keep a sharp outline (the pixels around them are focus pixels) and
+in-focus atoms glow into the blurred far layer around them. With `soft_edges`
+(the default) each layer is blurred only from its own pixels, weighted by their
+layer membership and normalised (no focus colour leaks into the far layer: no
+glow), and the near layer's coverage is blurred with it and composited over the
+rest by that coverage, so a near atom's edge spreads softly over what lies behind.
+Under a near atom's edge the hidden pixels are unknown after the scene pass; the
+blur of the surrounding pixels that are not near stands in for them (a third
+blurred layer), so the edge fades on both sides of the silhouette.
+
+With `focus` (a selection, docs/rules.md) the depth is normalised so that the
+selected atoms sit in the middle of the focus layer [TR1, TR2] (and follow it as
+the molecule turns): the layers keep the molecule's depth as their unit and
+count from there; where the selection is deeper than the focus layer the unit
+grows until it fits, so every selected atom stays sharp.
+"""
+from typing import Sequence, Tuple
+
+from molstyle.render.effects import EffectPass, register_pass
+from molstyle.render.targets import half_size
+
+LAYER_COUNT = 3  # near, far, behind: the render targets of post/dof_split.frag and dof_blur.frag
+
+
+@register_pass("dofPost")
+class DOFPass(EffectPass):
+    glsl = ("post/dof_split.frag", "post/dof_blur.frag", "post/dof_compose.frag")
+    internal_uniforms = frozenset({"u_direction", "u_blur_radius"})
+
+    def reach(self, post, properties):
+        # the blur spreads a layer by its radius; half-resolution texels and the
+        # bilinear upsample add a few pixels
+        return float(properties["blur_size"]) * post.pixel_scale + 6
+
+    def run(self, post, properties) -> None:
+        radius = float(properties["blur_size"]) * post.pixel_scale
+        if radius <= 0.0:   # nothing to blur: the image as it is
+            post.ctx.copy_framebuffer(post.output, post.gbuffer.target_for(post.color))
+            return
+        layers = self._layer_uniforms(post, properties)
+        near, far, behind = self._blurred(post, layers, radius)
+        compose = post.program("post/dof_compose.frag")
+        post.draw(compose, post.output, {"color": post.color, "depth": post.depth,
+                                         "near": near, "far": far, "behind": behind},
+                  layers)
+
+    def _blurred(self, post, layers: dict, radius: float):
+        """The three layers at half resolution, blurred: rgb colour, a coverage."""
+        size = half_size(post.size)
+        split, split_fbo = post.scratch.get_many("dof-layers", size, LAYER_COUNT)
+        across, across_fbo = post.scratch.get_many("dof-across", size, LAYER_COUNT)
+        # inside the output's region, each pass covers what the next one reads:
+        # the y blur reads the x blur +-radius, which reads the split +-radius
+        post.draw(post.program("post/dof_split.frag"), split_fbo,
+                  {"color": post.color, "depth": post.depth}, layers, grow=2 * radius + 8)
+        blur = post.program("post/dof_blur.frag")
+        half_radius = radius * size[1] / post.size[1]
+        for direction, source, target, grow in (((1.0, 0.0), split, across_fbo, radius + 6),
+                                                ((0.0, 1.0), across, split_fbo, 4)):
+            post.draw(blur, target, dict(zip(("near", "far", "behind"), source)),
+                      {"u_direction": direction, "u_blur_radius": half_radius}, grow=grow)
+        return split
+
+    @staticmethod
+    def _layer_uniforms(post, properties):
+        return {"u_layers": tuple(float(v) for v in properties["layers"]),
+                "u_soft_edges": bool(properties["soft_edges"]),
+                "u_depth_range": layer_depth_range(post, properties)}
+
+
+def layer_depth_range(post, properties) -> Tuple[float, float]:
+    """The view distances that normalised depth 0 and 1 stand for."""
+    molecule = tuple(float(v) for v in post.frame.depth_range)
+    focus = properties.get("focus")
+    if focus is None:
+        return molecule
+    selected = post.frame.selection_depth_range(focus)
+    return molecule if selected is None else focus_depth_range(molecule, selected, properties["layers"])
+
+
+def focus_depth_range(molecule: Tuple[float, float], selected: Tuple[float, float],
+                      layers: Sequence[float]) -> Tuple[float, float]:
+    """A depth range of at least the molecule's extent that puts `selected` in the
+    middle of the focus layer [TR1, TR2], wholly inside it."""
+    extent = max(molecule[1] - molecule[0], 1e-4)
+    band = max(float(layers[2]) - float(layers[1]), 1e-3)
+    extent = max(extent, (selected[1] - selected[0]) / band)
+    front = (selected[0] + selected[1]) / 2.0 - (float(layers[1]) + float(layers[2])) / 2.0 * extent
+    return front, front + extent
