@@ -9,11 +9,12 @@ import subprocess
 import pytest
 
 from molstyle.render.glsl import preprocess
+from molstyle.editor.programs import PROGRAMS as EDITOR_PROGRAMS
 from molstyle.render.variants import program_variants
 from molstyle.resources import shaders_dir
 
 VALIDATOR = shutil.which("glslangValidator")
-VARIANTS = list(program_variants())
+VARIANTS = list(program_variants()) + list(EDITOR_PROGRAMS)   # the front ends' own: the editor's
 
 
 def test_validator_is_installed():
