@@ -72,6 +72,7 @@ class Window:
         self._cursor = tuple(self.glfw.get_cursor_pos(self.handle))
         self._title_fixed, self._title_fps, self._title_at = None, None, 0.0
         self.dirty = True
+        self.editor = None   # the style editor panel (molstyle.editor), made on first use
         self._register_callbacks()
 
     # -- the loop ---------------------------------------------------------------------
@@ -90,6 +91,8 @@ class Window:
         else:
             self.glfw.poll_events()
         self._poll_styles()
+        if self.editor is not None and self.editor.poll():
+            self.dirty = True
         self._advance_playback()
         if self.adaptive.full_frame_due(self.clock()):
             self.dirty = True    # the view came to rest: one frame at full quality
@@ -132,6 +135,8 @@ class Window:
         if error:
             self.banner.draw(self.renderer, self.ctx.screen, self.fb_size,
                              f"STYLE ERROR: {error} (showing the last good style)", self.pixel_ratio)
+        if self.editor is not None:
+            self.editor.draw()
         pixels = self._read_screen() if capture else None
         self.glfw.swap_buffers(self.handle)
         self.fps.frame(start, self.clock())
@@ -241,6 +246,19 @@ class Window:
         print(path, file=self.out, flush=True)
         return path
 
+    def toggle_editor(self) -> None:
+        """Show or hide the style editor panel (E)."""
+        if self.editor is None:
+            from molstyle.editor.panel import EditorPanel
+            try:
+                self.editor = EditorPanel(self)
+            except MolstyleError as error:
+                print(f"molview: error: {error}", file=self.err, flush=True)
+                return
+        else:
+            self.editor.visible = not self.editor.visible
+        self.dirty = True
+
     def print_help(self) -> None:
         print(controls.key_help(), file=self.out, flush=True)
 
@@ -290,9 +308,12 @@ class Window:
         g.set_framebuffer_size_callback(h, self.on_framebuffer_size)
         g.set_window_content_scale_callback(h, self.on_content_scale)
         g.set_window_refresh_callback(h, self.on_refresh)
+        g.set_char_callback(h, self.on_char)
 
     def on_key(self, handle, key, scancode, action, mods) -> None:
         g = self.glfw
+        if self.editor is not None and self.editor.on_key(key, scancode, action, mods):
+            return
         if action not in (g.PRESS, g.REPEAT):
             return
         action_for = _key_action(g, key, scancode, mods)
@@ -303,6 +324,8 @@ class Window:
 
     def on_mouse_button(self, handle, button, action, mods) -> None:
         g = self.glfw
+        if self.editor is not None and self.editor.on_mouse_button(button, action, mods):
+            return
         names = {g.MOUSE_BUTTON_LEFT: "left", g.MOUSE_BUTTON_RIGHT: "right", g.MOUSE_BUTTON_MIDDLE: "middle"}
         if action == g.PRESS and button in names:
             self.controls.press(names[button], bool(mods & g.MOD_SHIFT), self._cursor)
@@ -311,11 +334,19 @@ class Window:
 
     def on_cursor_pos(self, handle, x, y) -> None:
         self._cursor = (float(x), float(y))
+        if self.editor is not None and self.editor.on_cursor(x, y):
+            return
         window_size = self.glfw.get_window_size(self.handle)
         self._set_view(self.controls.move(self._cursor, window_size, self._pan_scale(window_size)))
 
     def on_scroll(self, handle, dx, dy) -> None:
+        if self.editor is not None and self.editor.on_scroll(dx, dy):
+            return
         self._set_view(self.controls.scroll(dy))
+
+    def on_char(self, handle, codepoint) -> None:
+        if self.editor is not None:
+            self.editor.on_char(codepoint)
 
     def on_framebuffer_size(self, handle, width, height) -> None:
         self._resize()
@@ -339,6 +370,8 @@ class Window:
         self.glfw.make_context_current(self.handle)
         self.overlay.release()
         self.banner.release()
+        if self.editor is not None:
+            self.editor.release()
         self.renderer.release()
         self.ctx.release()
         self.glfw.destroy_window(self.handle)
@@ -371,7 +404,7 @@ def _key_action(g, key, scancode, mods):
     if len(char) == 1 and char in "123456789":
         return ("select_style", int(char) - 1)
     letters = {"r": ("reset_view",), "o": ("toggle_orthographic",), "s": ("screenshot",),
-               "f": ("toggle_fps",), "h": ("print_help",), "q": ("quit",)}
+               "f": ("toggle_fps",), "h": ("print_help",), "q": ("quit",), "e": ("toggle_editor",)}
     return letters.get(char)
 
 

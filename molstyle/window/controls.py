@@ -29,6 +29,7 @@ BINDINGS = (
     ("left / right arrow", "previous / next frame"),
     ("S", "save a screenshot PNG (its path is printed)"),
     ("F", "show / hide the frames-per-second meter"),
+    ("E", "show / hide the style editor panel (docs/editor.md)"),
     ("H", "print this list"),
     ("Esc, Q", "quit"),
 )

@@ -1,0 +1,174 @@
+"""The editor panel in the real window under Xvfb: simulated input (xdotool) on a
+slider and a combo changes the picture, Ctrl+Z restores it exactly, Ctrl+S saves
+a file that validates and renders headless what the window showed, an edit from
+outside reloads the panel, and a light handle drags the light."""
+import io
+import json
+
+import numpy as np
+import pytest
+
+from molstyle.cli.main import main as molview
+from molstyle.editor import widgets
+from molstyle.render.headless import render_array
+from molstyle.style.loader import load_style
+from molstyle.window.app import Window
+from molstyle.window.styles import StyleSet
+from tests.window.files import save
+from tests.window.test_window import FORMALDEHYDE, step_until, x_window_id, xdotool
+
+SIZE = (900, 420)   # the panel covers the right 380: the molecule's centre stays in view
+SHEET = """{
+  "camera": { "bgcolor": [255, 255, 255] },
+  "shaders": [
+    { "name": "look", "shader": "toon", "properties": { "steps": 4 } },
+    { "name": "plain", "shader": "default" }
+  ],
+  "mapping": { "atom": "look", "connector": "look" },
+  "lights": [ { "type": "directional", "position": [0, 0, 10], "movable": true } ]
+}
+"""
+
+
+@pytest.fixture
+def sheet(tmp_path):
+    path = tmp_path / "look.json"
+    path.write_text(SHEET)
+    return path
+
+
+def open_editor(xvfb, spec, tmp_path):
+    win = Window(FORMALDEHYDE, StyleSet([str(spec)]), size=SIZE, screenshot_dir=tmp_path,
+                 out=io.StringIO(), err=io.StringIO())
+    win.step()
+    xdotool("windowfocus", "--sync", x_window_id(win))
+    xdotool("key", "e")
+    assert step_until(win, lambda: win.editor is not None and "mapping.atom" in widgets.RECTS), win.err.getvalue()
+    return win
+
+
+@pytest.fixture
+def window(xvfb, sheet, tmp_path):
+    widgets.RECTS.clear()
+    win = open_editor(xvfb, sheet, tmp_path)
+    yield win
+    win.close()
+
+
+def scene(win) -> np.ndarray:
+    """The molecule as rendered (the panel is drawn over the screen, not into it)."""
+    win.draw()
+    return win.renderer.read_pixels(win._texture)
+
+
+def click(win, x, y):
+    xdotool("mousemove", "--window", x_window_id(win), int(x), int(y), "click", 1)
+
+
+def settle(win, steps=10):
+    for _ in range(steps):
+        win.step(0.01)
+
+
+def test_a_click_on_a_slider_changes_the_picture_and_ctrl_z_restores_it(window):
+    before = scene(window)
+    x0, y0, x1, y1 = widgets.RECTS["shaders.look.properties.steps"]
+    click(window, x0 + (x1 - x0) * 0.05, (y0 + y1) / 2)   # near the left end: steps 1 or 2
+    assert step_until(window, lambda: window.renderer.style.shaders["look"].properties["steps"] < 4)
+    steps = window.renderer.style.shaders["look"].properties["steps"]
+    assert 1 <= steps <= 3
+    assert window.styles.current.style is window.renderer.style   # the live-reload path
+    assert (scene(window) != before).any()
+    xdotool("key", "ctrl+z")
+    assert step_until(window, lambda: window.renderer.style.shaders["look"].properties["steps"] == 4)
+    np.testing.assert_array_equal(scene(window), before)
+    xdotool("key", "ctrl+shift+z")
+    assert step_until(window, lambda: window.renderer.style.shaders["look"].properties["steps"] == steps)
+
+
+def test_a_combo_picks_the_shader_that_draws_the_atoms(window):
+    before = scene(window)
+    x0, y0, x1, y1 = widgets.RECTS["mapping.atom"]
+    click(window, x0 + 20, (y0 + y1) / 2)
+    assert step_until(window, lambda: "mapping.atom=plain" in widgets.RECTS)
+    settle(window)
+    x0, y0, x1, y1 = widgets.RECTS["mapping.atom=plain"]
+    click(window, (x0 + x1) / 2, (y0 + y1) / 2)
+    assert step_until(window, lambda: window.renderer.style.mapping.atom == "plain")
+    assert (scene(window) != before).any()
+    xdotool("key", "ctrl+z")
+    assert step_until(window, lambda: window.renderer.style.mapping.atom == "look")
+    np.testing.assert_array_equal(scene(window), before)
+
+
+def test_ctrl_s_saves_the_file_that_renders_what_the_window_showed(window, sheet, gl_ctx, capsys):
+    x0, y0, x1, y1 = widgets.RECTS["shaders.look.properties.steps"]
+    click(window, x0 + (x1 - x0) * 0.05, (y0 + y1) / 2)
+    assert step_until(window, lambda: window.renderer.style.shaders["look"].properties["steps"] < 4)
+    steps = window.renderer.style.shaders["look"].properties["steps"]
+    xdotool("key", "ctrl+s")
+    assert step_until(window, lambda: not window.editor.document.modified)
+    # only the value that changed moved in the text
+    assert sheet.read_text() == SHEET.replace('"steps": 4', f'"steps": {steps}')
+    assert molview(["validate", str(sheet)]) == 0
+    shown, size = scene(window), window.fb_size
+    settle(window)
+    assert window.styles.current.error is None
+    window.close()
+    with gl_ctx:
+        expected = render_array(FORMALDEHYDE, load_style(sheet), size=size, ctx=gl_ctx)
+    np.testing.assert_array_equal(shown, expected)
+
+
+def test_an_edit_from_outside_reloads_the_panel(window, sheet):
+    data = json.loads(SHEET)
+    data["shaders"][0]["properties"]["steps"] = 7
+    save(sheet, json.dumps(data, indent=2))
+    assert step_until(window, lambda: window.editor.document.style.shaders["look"].properties["steps"] == 7)
+    assert window.renderer.style.shaders["look"].properties["steps"] == 7
+    assert "reloaded" in window.editor.status
+    save(sheet, "{ broken")
+    assert step_until(window, lambda: window.editor.document.error is not None)
+    assert window.editor.document.style.shaders["look"].properties["steps"] == 7   # kept, not crashed
+    window.draw()
+
+
+def test_a_value_the_loader_refuses_shows_in_the_panel_and_changes_nothing(window):
+    document = window.editor.document
+    style = window.renderer.style
+    assert not document.set(("mapping", "atom"), "nowhere")
+    assert "nowhere" in document.error
+    window.editor._sync()
+    settle(window)
+    assert window.renderer.style == style
+
+
+def test_dragging_a_light_handle_moves_the_light(window):
+    settle(window)
+    (index, x, y), = window.editor._handles
+    wid = x_window_id(window)
+    xdotool("mousemove", "--window", wid, int(x), int(y), "mousedown", 1,
+            "mousemove", "--window", wid, int(x) - 60, int(y) - 40, "mouseup", 1)
+    assert step_until(window, lambda: window.renderer.style.lights[0].position != (0.0, 0.0, 10.0))
+    px, py, pz = window.renderer.style.lights[0].position
+    assert px < 0 < py, "dragged left and up"
+    assert np.isclose(np.linalg.norm([px, py, pz]), 10.0, atol=0.01), "a directional light keeps its distance"
+    assert np.allclose(window.controls.view.rotation, np.eye(3)), "the drag did not turn the molecule"
+
+
+def test_a_built_in_style_is_saved_as_a_new_file(xvfb, tmp_path):
+    widgets.RECTS.clear()
+    win = open_editor(xvfb, "education", tmp_path)
+    try:
+        document = win.editor.document
+        assert document.builtin
+        xdotool("key", "ctrl+s")
+        settle(win)
+        assert win.editor.popup == "save as"
+        target = tmp_path / "mine.json"
+        assert win.editor.save_as(str(target))
+        assert molview(["validate", str(target)]) == 0
+        assert win.styles.current.spec == str(target)
+        assert load_style(target).shaders == win.renderer.style.shaders
+    finally:
+        win.close()
