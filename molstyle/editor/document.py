@@ -95,6 +95,7 @@ class StyleDocument:
             self.error = str(error)
             return False
         if text == self.text:
+            self.error = None
             return True
         if gesture is None or gesture != self._gesture:
             self._push(self.undo_stack)

@@ -48,15 +48,40 @@ def from_screen(xy, depth_z: float, camera, window_size) -> np.ndarray:
     return np.array([x, y, depth_z])
 
 
+def _ray(xy, camera, window_size):
+    """(origin, unit direction) in view space of the eye ray through window position `xy`."""
+    near = from_screen(xy, -1.0, camera, window_size)
+    if camera.orthographic:
+        return np.array([near[0], near[1], 0.0]), np.array([0.0, 0.0, -1.0])
+    return np.zeros(3), near / np.linalg.norm(near)
+
+
+def _on_sphere(xy, camera, window_size, front: bool) -> np.ndarray:
+    """Where the eye ray meets the bounding sphere (its front or back half), or the
+    sphere's rim nearest the ray when it misses: a directional handle stays under the cursor."""
+    origin, direction = _ray(xy, camera, window_size)
+    center, radius = camera.center_view, camera.radius
+    along = float(np.dot(center - origin, direction))
+    closest = origin + direction * along
+    miss2 = float(np.dot(closest - center, closest - center))
+    if miss2 >= radius * radius:
+        offset = closest - center
+        norm = np.linalg.norm(offset)
+        return center + (offset / norm * radius if norm > 0 else np.array([0.0, 0.0, radius]))
+    half = np.sqrt(radius * radius - miss2)
+    return origin + direction * (along - half if front else along + half)
+
+
 def dragged_position(light, camera, xy, window_size) -> list:
     """The light's new `position` for its handle dropped at window position `xy`."""
     start = handle_view_point(light, camera)
-    point = from_screen(xy, start[2], camera, window_size)
-    offset = point - camera.center_view
     if light.type == "directional":
-        norm = np.linalg.norm(offset)
+        point = _on_sphere(xy, camera, window_size, front=start[2] >= camera.center_view[2])
+        offset = point - camera.center_view
         length = np.linalg.norm(light.position)
-        offset = offset / norm * (length if length > 0 else 10.0) if norm > 0 else offset
+        offset = offset / np.linalg.norm(offset) * (length if length > 0 else 10.0)
+    else:
+        offset = from_screen(xy, start[2], camera, window_size) - camera.center_view
     if not light.movable:
         offset = np.asarray(camera.rotation, float).T @ offset
     return [float(round(min(LIMIT, max(-LIMIT, v)), 3)) for v in offset]

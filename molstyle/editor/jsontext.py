@@ -23,9 +23,17 @@ def rewrite(text: str, new) -> str:
     return text[:start] + _patch(text, start, end, old, new) + text[end:]
 
 
+def _kind(value) -> str:
+    """The JSON type (a dict subclass is an object; 1, 1.0 and true differ)."""
+    for kind, types in (("bool", bool), ("object", dict), ("array", list), ("int", int), ("float", float)):
+        if isinstance(value, types):
+            return kind
+    return type(value).__name__
+
+
 def _same(a, b) -> bool:
-    """Equal and of the same JSON types all the way down (1, 1.0 and true differ)."""
-    if type(a) is not type(b):
+    """Equal and of the same JSON types all the way down."""
+    if _kind(a) != _kind(b):
         return False
     if isinstance(a, dict):
         return list(a) == list(b) and all(_same(a[k], b[k]) for k in a)
@@ -126,19 +134,18 @@ def _patch_list(text, start, end, old, new) -> str:
 
 
 def _match_items(old, new) -> list:
-    """For each new item, the old item whose text it starts from, or None: the same
-    length means changed in place; otherwise an equal item (inserted, removed or moved
-    neighbours), else the unused old item at the same place."""
-    if len(old) == len(new):
-        return list(range(len(new)))
+    """For each new item, the old item whose text it starts from, or None: an equal
+    item (the same place first; moved, inserted or removed neighbours), else the
+    unused old item at the same place (changed in place)."""
     matches, used = [], set()
-    for value in new:
-        j = next((j for j, o in enumerate(old) if j not in used and _same(o, value)), None)
+    for i, value in enumerate(new):
+        places = ([i] if i < len(old) else []) + list(range(len(old)))
+        j = next((j for j in places if j not in used and _same(old[j], value)), None)
         matches.append(j)
         if j is not None:
             used.add(j)
     for i, j in enumerate(matches):
-        if j is None and i < len(old) and i not in used and type(old[i]) is type(new[i]):
+        if j is None and i < len(old) and i not in used and _kind(old[i]) == _kind(new[i]):
             matches[i] = i
             used.add(i)
     return matches
