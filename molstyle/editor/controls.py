@@ -7,6 +7,7 @@ declaration: a slider within a declared range, a drag box where one end is
 open, a colour picker, a combo of the declared choices, and so on. `coerce`
 brings what a widget gives back inside what the loader accepts.
 """
+import json
 from dataclasses import dataclass, field
 from typing import List, Optional, Tuple
 
@@ -165,12 +166,13 @@ def panel_model(document) -> List[Group]:
               Group("mapping", "Mapping", _section_controls(MappingSection, ("mapping",), style.mapping, own, style))]
     groups += [shader_group(document, name) for name in style.shaders]
     for i, light in enumerate(style.lights):
-        groups.append(Group(f"lights.{i}", f"Light {i + 1}",
+        groups.append(Group(f"lights.{i}", f"Light {i + 1}: {light.type}, shadow {light.shadow}",
                             _section_controls(LightSection, ("lights", i), light, own, style),
                             list_path=("lights",), index=i, count=len(style.lights)))
     effective_rules = document.effective.get("rules", [])
     for i, rule in enumerate(effective_rules):
-        group = Group(f"rules.{i}", f"Rule {i + 1}", list_path=("rules",), index=i, count=len(effective_rules))
+        group = Group(f"rules.{i}", f"Rule {i + 1}: {rule_summary(rule)}", list_path=("rules",), index=i,
+                      count=len(effective_rules))
         group.controls = _section_controls(RuleSection, ("rules", i), rule, own, style, optional=True)
         for control in group.controls:
             if control.label == "select":
@@ -178,6 +180,14 @@ def panel_model(document) -> List[Group]:
                 control.value = rule.get("select", {})
         groups.append(group)
     return groups
+
+
+def rule_summary(rule: dict, limit: int = 26) -> str:
+    """A rule in a few words for its header: what it selects and what it gives."""
+    select = json.dumps(thaw(rule.get("select", {})), separators=(",", ":"))
+    gives = ", ".join(k for k in rule if k != "select")
+    text = f"{select} -> {gives or 'nothing yet'}"
+    return text if len(text) <= limit else text[:limit - 3] + "..."
 
 
 def new_light() -> dict:

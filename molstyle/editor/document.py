@@ -94,6 +94,9 @@ class StyleDocument:
         except MolstyleError as error:
             self.error = str(error)
             return False
+        except (KeyError, IndexError, TypeError, ValueError) as error:   # an edit that does not fit
+            self.error = f"could not apply the change ({type(error).__name__}: {error})"
+            return False
         if text == self.text:
             self.error = None
             return True

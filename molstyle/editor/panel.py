@@ -38,8 +38,11 @@ class EditorPanel:
         self.window = window
         self.imgui = imgui = load_imgui()
         self.context = imgui.create_context()
-        imgui.get_io().set_ini_filename(None)   # no imgui.ini in the designer's folder
+        io = imgui.get_io()
+        io.set_ini_filename(None)              # no imgui.ini in the designer's folder
+        io.config_error_recovery_enable_assert = False   # a fault mid-frame is recovered, not raised
         imgui.style_colors_dark()
+        imgui.get_style().set_color_(imgui.Col_.window_bg, imgui.ImVec4(0.11, 0.11, 0.12, 0.94))
         self.gl = ImGuiRenderer(window.ctx, imgui)
         self.input = ImGuiInput(window.glfw, imgui)
         self.visible = True
@@ -229,8 +232,22 @@ class EditorPanel:
     # -- drawing ---------------------------------------------------------------------
 
     def draw(self) -> None:
+        """One frame of the panel over the window's frame. A fault in the panel hides
+        it with a message rather than taking the window down."""
         if not self.visible:
             return
+        try:
+            self._frame()
+        except Exception as error:   # noqa: BLE001  (the window must stay up)
+            self.visible = False
+            try:
+                self.imgui.end_frame()   # the frame it was in: ImGui recovers its stacks
+            except Exception:            # noqa: BLE001
+                pass
+            print(f"molview: error: the style editor stopped ({type(error).__name__}: {error}); "
+                  "press E to open it again", file=self.window.err, flush=True)
+
+    def _frame(self) -> None:
         imgui, window = self.imgui, self.window
         imgui.set_current_context(self.context)
         size = window.glfw.get_window_size(window.handle)

@@ -7,10 +7,10 @@ it is an instance of). The controls themselves are widgets.draw_control's.
 from typing import List
 
 from molstyle.editor.controls import Group, new_instance_name, new_light
-from molstyle.editor.widgets import draw_control
+from molstyle.editor.widgets import draw_control, record
 from molstyle.shading.registry import POST, registry
 
-OPEN_AT_START = ("Mapping", "Shaders")
+OPEN_AT_START = ("Mapping", "Shaders", "Lights")
 
 
 class SectionDrawer:
@@ -32,7 +32,9 @@ class SectionDrawer:
     def _header(self, title: str) -> bool:
         imgui = self.imgui
         flags = imgui.TreeNodeFlags_.default_open if title in OPEN_AT_START else 0
-        return imgui.collapsing_header(title, flags)
+        opened = imgui.collapsing_header(title, flags)
+        record(imgui, f"header.{title}")
+        return opened
 
     def _controls(self, group: Group) -> None:
         panel = self.panel
@@ -52,8 +54,10 @@ class SectionDrawer:
         imgui.push_id(title)
         for group in groups:
             imgui.push_id(group.id)
-            opened = imgui.tree_node_ex(group.title, imgui.TreeNodeFlags_.default_open
+            # "###" keeps the node's id (and so its open state) when its summary changes
+            opened = imgui.tree_node_ex(f"{group.title}###{group.id}", imgui.TreeNodeFlags_.default_open
                                         if group.shader else 0)
+            record(imgui, group.id)
             tools(group)
             if opened:
                 self._controls(group)

@@ -172,3 +172,18 @@ def test_a_built_in_style_is_saved_as_a_new_file(xvfb, tmp_path):
         assert load_style(target).shaders == win.renderer.style.shaders
     finally:
         win.close()
+
+
+def test_a_fault_in_the_panel_hides_it_and_the_window_stays_up(window, monkeypatch):
+    def broken(groups):
+        window.editor.imgui.begin("half a window")   # left open: ImGui must recover
+        raise RuntimeError("a bug")
+    monkeypatch.setattr(window.editor.sections, "draw", broken)
+    window.draw()
+    assert not window.editor.visible and "the style editor stopped (RuntimeError: a bug)" in window.err.getvalue()
+    monkeypatch.undo()
+    xdotool("key", "e")
+    assert step_until(window, lambda: window.editor.visible)
+    settle(window)
+    window.draw()
+    assert window.editor.visible
