@@ -187,3 +187,17 @@ def test_a_fault_in_the_panel_hides_it_and_the_window_stays_up(window, monkeypat
     settle(window)
     window.draw()
     assert window.editor.visible
+
+
+def test_a_property_change_from_the_panel_is_uniforms_only(window):
+    from tests.window.glcount import GLObjectCounter
+    settle(window)
+    before = scene(window)
+    x0, y0, x1, y1 = widgets.RECTS["shaders.look.properties.steps"]
+    with GLObjectCounter(window.ctx) as counter:
+        click(window, x0 + (x1 - x0) * 0.05, (y0 + y1) / 2)
+        assert step_until(window, lambda: window.renderer.style.shaders["look"].properties["steps"] < 4)
+        settle(window)
+        changed = scene(window)
+    assert (changed != before).any()
+    assert set(counter.total) == set(), "a property change made GL objects"

@@ -235,3 +235,26 @@ def test_a_light_handle_goes_where_it_is_dragged(orthographic, movable):
         assert np.allclose(end, target, atol=0.5), (kind, end, target)
         if kind == "directional":
             assert np.isclose(np.linalg.norm(moved.position), 13.0, atol=0.01)
+
+
+def test_adding_and_removing_shader_instances_keeps_the_mapping_whole(sheet):
+    from molstyle.editor.sections import _add_instance, _remove_instance
+    document = StyleDocument(str(sheet))
+    assert document.apply(_add_instance("edgePost", controls.new_instance_name(document.style, "edgePost")))
+    assert document.style.mapping.post_effects == ("fog", "edge1")
+    assert document.apply(_add_instance("basic", "shiny"))
+    assert document.set(("mapping", "atom"), "shiny")
+    assert document.set(("mapping", "post_effects"), ["edge1", "fog"])   # reordered
+    assert document.style.mapping.post_effects == ("edge1", "fog")
+    assert document.apply(_remove_instance("shiny")) and document.apply(_remove_instance("fog"))
+    assert document.style.mapping.atom == "default" and document.style.mapping.post_effects == ("edge1",)
+    assert "shiny" not in document.style.shaders
+    assert document.set(("shaders", "look", "shader"), "basic")   # another shader: its properties go
+    assert document.style.shaders["look"].shader == "basic"
+    assert "properties" not in next(i for i in document.own["shaders"] if i["name"] == "look")
+    assert load_style_text_of(document) == document.style
+
+
+def load_style_text_of(document):
+    from molstyle.style.loader import load_style_text
+    return load_style_text(document.text, document.display)
