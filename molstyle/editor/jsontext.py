@@ -20,6 +20,8 @@ def rewrite(text: str, new) -> str:
     """`text` (valid JSON) with its data replaced by `new`."""
     start = _WS.match(text).end()
     old, end = _DECODER.raw_decode(text, start)
+    if isinstance(old, dict) and not old and isinstance(new, dict) and new:
+        return text[:start] + block(new) + text[end:]   # a new file's first keys: one a line
     return text[:start] + _patch(text, start, end, old, new) + text[end:]
 
 
@@ -161,9 +163,7 @@ def _indent_at(text: str, offset: int) -> str:
 
 def dumps(value, indent: str = "", step: str = "  ") -> str:
     """A value written afresh: on one line when short, otherwise one member a line."""
-    inline = json.dumps(value, ensure_ascii=False, separators=(", ", ": "))
-    if isinstance(value, dict) and value:
-        inline = "{ " + inline[1:-1] + " }"
+    inline = _inline(value)
     if not isinstance(value, (dict, list)) or len(inline) + len(indent) <= INLINE_WIDTH:
         return inline
     inner = indent + step
@@ -175,6 +175,18 @@ def dumps(value, indent: str = "", step: str = "  ") -> str:
     return "[\n" + inner + body + "\n" + indent + "]"
 
 
-def new_document(data) -> str:
-    """The text of a stylesheet written from scratch (save-as of an unsaved document)."""
-    return dumps(data) + "\n"
+def _inline(value) -> str:
+    """One line, spaced as the built-in stylesheets are: { "a": [1, 2] }."""
+    if isinstance(value, dict):
+        items = ", ".join(f"{json.dumps(k, ensure_ascii=False)}: {_inline(v)}" for k, v in value.items())
+        return "{ " + items + " }" if items else "{}"
+    if isinstance(value, list):
+        return "[" + ", ".join(_inline(v) for v in value) + "]"
+    return json.dumps(value, ensure_ascii=False)
+
+
+def block(data: dict, step: str = "  ") -> str:
+    """A top-level object written afresh: each section on its own line."""
+    body = (",\n" + step).join(f"{json.dumps(k, ensure_ascii=False)}: {dumps(v, step, step)}"
+                               for k, v in data.items())
+    return "{\n" + step + body + "\n}"

@@ -47,6 +47,7 @@ class EditorPanel:
         self.input = ImGuiInput(window.glfw, imgui)
         self.visible = True
         self.document: Optional[StyleDocument] = None
+        self._documents = {}
         self.load_error: Optional[str] = None
         self.status = ""
         self.save_as_path = ""
@@ -68,8 +69,12 @@ class EditorPanel:
         live = self.window.styles.current
         self._spec = live.spec
         try:
-            self.document = StyleDocument(live.spec)
+            # each --style keeps its document, unsaved edits and undo while another is shown
+            self.document = self._documents.get(live.spec) or StyleDocument(live.spec)
+            self._documents[live.spec] = self.document
+            self.document.poll_file()
             self.load_error = None
+            self._sync()
             self.save_as_path = str(Path.cwd() / f"{self.document.path.stem}.json") \
                 if self.document.builtin else str(self.document.path)
         except MolstyleError as error:
@@ -134,6 +139,7 @@ class EditorPanel:
         styles = self.window.styles
         styles.styles[styles.index] = LiveStyle(str(saved))   # the window now watches the new file
         self._spec = str(saved)
+        self._documents[self._spec] = self.document
         self.document.display = str(saved)
         self.status = f"saved {saved}"
         self._sync()

@@ -9,7 +9,9 @@ from typing import List
 from molstyle.editor.controls import Group, new_instance_name, new_light
 from molstyle.editor.widgets import draw_control, record
 from molstyle.shading.registry import POST, registry
+from molstyle.style.sources import builtin_names
 
+NO_PARENT = "(none)"
 OPEN_AT_START = ("Mapping", "Shaders", "Lights")
 
 
@@ -23,6 +25,7 @@ class SectionDrawer:
 
     def draw(self, groups: List[Group]) -> None:
         by_id = {g.id: g for g in groups}
+        self._file()
         for key in ("camera", "representation", "mapping"):
             self._plain(by_id[key])
         self._list("Shaders", [g for g in groups if g.shader is not None], self._shader_tools, self._add_shader)
@@ -65,6 +68,26 @@ class SectionDrawer:
             imgui.pop_id()
         add()
         imgui.pop_id()
+
+    def _file(self) -> None:
+        """The keys about the file itself: its description and what it extends."""
+        imgui, panel = self.imgui, self.panel
+        document = panel.document
+        if not self._header("Stylesheet"):
+            return
+        entered, text = imgui.input_text("description", document.own.get("description", ""),
+                                         imgui.InputTextFlags_.enter_returns_true)
+        imgui.set_item_tooltip("a line about the style (Enter applies)")
+        if entered:
+            panel.change(_set_or_drop("description", text.strip()))
+        current = document.own.get("extends") or NO_PARENT
+        choices = [NO_PARENT] + [n for n in builtin_names() if n != document.path.stem or not document.builtin]
+        if current not in choices:
+            choices.append(current)
+        changed, index = imgui.combo("extends", choices.index(current), choices)
+        imgui.set_item_tooltip("the style this one starts from: its own keys override the parent's")
+        if changed and choices[index] != current:
+            panel.change(_set_or_drop("extends", "" if choices[index] == NO_PARENT else choices[index]))
 
     # -- per item ------------------------------------------------------------------
 
@@ -124,6 +147,15 @@ class SectionDrawer:
         if self.imgui.button("add rule"):
             count = len(panel.document.effective.get("rules", []))
             panel.list_edit(("rules",), "insert", count, {"select": {}})
+
+
+def _set_or_drop(key: str, value: str):
+    def change(own, effective):
+        if value:
+            own[key] = value
+        else:
+            own.pop(key, None)
+    return change
 
 
 def _add_instance(shader: str, name: str):

@@ -201,3 +201,26 @@ def test_a_property_change_from_the_panel_is_uniforms_only(window):
         changed = scene(window)
     assert (changed != before).any()
     assert set(counter.total) == set(), "a property change made GL objects"
+
+
+def test_each_style_keeps_its_unsaved_edits_while_another_is_shown(xvfb, sheet, tmp_path):
+    other = tmp_path / "other.json"
+    other.write_text('{ "camera": { "bgcolor": [20, 40, 80] } }\n')
+    win = Window(FORMALDEHYDE, StyleSet([str(sheet), str(other)]), size=SIZE, out=io.StringIO(), err=io.StringIO())
+    try:
+        win.step()
+        win.toggle_editor()
+        settle(win)
+        win.editor.document.set(("shaders", "look", "properties", "steps"), 2)
+        win.editor._sync()
+        xdotool("windowfocus", "--sync", x_window_id(win))
+        xdotool("key", "Tab")
+        assert step_until(win, lambda: win.editor.document is not None and win.editor.document.path == other)
+        assert win.renderer.style.camera.bgcolor == (20, 40, 80)
+        xdotool("key", "Tab")
+        assert step_until(win, lambda: win.editor.document.path == sheet)
+        assert win.renderer.style.shaders["look"].properties["steps"] == 2 and win.editor.document.modified
+        xdotool("key", "ctrl+z")
+        assert step_until(win, lambda: win.renderer.style.shaders["look"].properties["steps"] == 4)
+    finally:
+        win.close()

@@ -68,3 +68,8 @@ def test_new_values_are_short_lines_or_one_member_a_line():
 def test_types_are_kept_apart():
     assert rewrite('{"a": 1}', {"a": True}) == '{"a": true}'
     assert rewrite('{"a": 1}', {"a": 1.0}) == '{"a": 1.0}'
+
+
+def test_a_new_file_gets_one_section_a_line():
+    out = rewrite("{}\n", {"camera": {"bgcolor": [0, 0, 0]}, "mapping": {"atom": "a"}})
+    assert out == '{\n  "camera": { "bgcolor": [0, 0, 0] },\n  "mapping": { "atom": "a" }\n}\n'

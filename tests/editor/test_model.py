@@ -258,3 +258,15 @@ def test_adding_and_removing_shader_instances_keeps_the_mapping_whole(sheet):
 def load_style_text_of(document):
     from molstyle.style.loader import load_style_text
     return load_style_text(document.text, document.display)
+
+
+def test_description_and_extends_are_edited_as_the_file_s_own_keys(sheet):
+    from molstyle.editor.sections import _set_or_drop
+    document = StyleDocument(str(sheet))
+    assert document.apply(_set_or_drop("extends", "scientific"))
+    assert document.inherited and document.style.camera.orthographic   # scientific's camera
+    assert document.style.shaders["look"].properties["steps"] == 4     # its own instances stay
+    assert document.apply(_set_or_drop("description", "mine"))
+    assert document.style.description == "mine"
+    assert document.apply(_set_or_drop("extends", ""))
+    assert "extends" not in document.own and not document.inherited
