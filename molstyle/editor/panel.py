@@ -360,6 +360,10 @@ class EditorPanel:
             draw.add_text(imgui.ImVec2(xy[0] + HANDLE_RADIUS + 2, xy[1] - 7), ring, f"L{i + 1}")
 
     def release(self) -> None:
+        for document in self._documents.values():
+            if document.modified:
+                print(f"molview: warning: the style editor's changes to {document.display} were not saved",
+                      file=self.window.err, flush=True)
         self.imgui.set_current_context(self.context)
         self.gl.release()
         self.imgui.destroy_context(self.context)

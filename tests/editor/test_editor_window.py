@@ -224,3 +224,21 @@ def test_each_style_keeps_its_unsaved_edits_while_another_is_shown(xvfb, sheet, 
         assert step_until(win, lambda: win.renderer.style.shaders["look"].properties["steps"] == 4)
     finally:
         win.close()
+
+
+def test_a_stylesheet_broken_when_the_panel_opens_shows_why_and_opens_once_fixed(xvfb, sheet, tmp_path):
+    win = Window(FORMALDEHYDE, StyleSet([str(sheet)]), size=SIZE, out=io.StringIO(), err=io.StringIO())
+    try:
+        win.step()
+        save(sheet, '{ "mapping": { "atom": "nowhere" } }')
+        assert step_until(win, lambda: win.styles.current.error is not None)
+        win.toggle_editor()
+        settle(win)
+        assert win.editor.document is None and "nowhere" in win.editor.load_error
+        save(sheet, SHEET.replace('"steps": 4', '"steps": 6'))
+        assert step_until(win, lambda: win.editor.document is not None)
+        assert win.editor.document.style.shaders["look"].properties["steps"] == 6
+        win.editor.document.set(("shaders", "look", "properties", "steps"), 5)
+    finally:
+        win.close()
+    assert "changes to" in win.err.getvalue() and "were not saved" in win.err.getvalue()
