@@ -6,7 +6,6 @@ and the end of a drag calls `done()` so that one drag is one undo step. Help
 text is each widget's tooltip; right-click on a value the file sets itself
 offers to reset it to the inherited or default value.
 """
-import json
 
 from molstyle.editor.controls import coerce, drag_range
 from molstyle.editor.selection import draw_selection
@@ -134,13 +133,33 @@ def _vector(imgui, control, edit) -> None:
     lo, hi = drag_range(prop, value[0] if value else 0)
     draw = {2: imgui.drag_float2, 3: imgui.drag_float3, 4: imgui.drag_float4}.get(len(value))
     flags = imgui.SliderFlags_.always_clamp
-    if draw is None:
-        imgui.text(f"{control.label}: {json.dumps(value)}")
+    if draw is None or getattr(prop, "length", None) is None:
+        _float_list(imgui, control, edit, value, lo, hi)
         return
     speed = 0.005 if (hi - lo) <= 1.0 else 0.1
     changed, new = draw(control.label, value, speed, lo, hi, "%.3g", flags)
     if changed:
         edit(control, coerce(prop, new))
+
+
+def _float_list(imgui, control, edit, value, lo, hi) -> None:
+    """A list of numbers of any length: one drag box each, remove, add."""
+    prop = control.prop
+    if not imgui.tree_node(f"{control.label} ({len(value)})"):
+        return
+    flags = imgui.SliderFlags_.always_clamp
+    for i, item in enumerate(value):
+        imgui.push_id(i)
+        if imgui.small_button("x"):
+            edit(control, coerce(prop, value[:i] + value[i + 1:]))
+        imgui.same_line()
+        changed, new = imgui.drag_float(f"[{i}]", item, max((hi - lo) / 500.0, 0.001), lo, hi, "%.3g", flags)
+        if changed:
+            edit(control, coerce(prop, value[:i] + [new] + value[i + 1:]))
+        imgui.pop_id()
+    if imgui.small_button("+"):
+        edit(control, coerce(prop, value + [value[-1] if value else max(lo, 0.0)]))
+    imgui.tree_pop()
 
 
 def _names(imgui, control, edit) -> None:

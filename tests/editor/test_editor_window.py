@@ -242,3 +242,47 @@ def test_a_stylesheet_broken_when_the_panel_opens_shows_why_and_opens_once_fixed
     finally:
         win.close()
     assert "changes to" in win.err.getvalue() and "were not saved" in win.err.getvalue()
+
+
+def test_every_control_of_every_built_in_style_draws(xvfb, tmp_path, monkeypatch):
+    """Every section, node and widget open at once, for each built-in style and a
+    shader with the property kinds no built-in one has (an open range, a list of any length)."""
+    from molstyle.shading import registry as registry_module
+    from molstyle.shading.properties import FloatList, Int
+    from molstyle.shading.registry import PostEffect
+    from molstyle.style.schema import validator
+    from molstyle.style.sources import builtin_names
+
+    class Odd(PostEffect):
+        glsl = ()
+        count = Int(3, min=0, help="open-ended count")
+        stops = FloatList((0.1, 0.5, 0.9), min=0.0, max=1.0, ascending=True, help="any number of stops")
+    Odd.name = "oddPost"
+    monkeypatch.setitem(registry_module._REGISTRY, "oddPost", Odd)
+    validator.cache_clear()
+    odd = tmp_path / "odd.json"
+    odd.write_text(json.dumps({"extends": "ligand-spotlight", "shaders": [{"name": "o", "shader": "oddPost"}],
+                               "representation": {"element_colors": {"C": [80, 80, 80]}, "element_radii": {"O": 1.2}},
+                               "lights": [{"type": "point", "position": [0, 0, 12]}]}))
+    specs = builtin_names() + [str(odd)]
+    win = Window(FORMALDEHYDE, StyleSet(specs), size=SIZE, out=io.StringIO(), err=io.StringIO())
+    try:
+        win.toggle_editor()
+        imgui = win.editor.imgui
+        for name in ("collapsing_header", "tree_node", "tree_node_ex"):
+            original = getattr(imgui, name)
+
+            def opened(*args, _original=original, **kwargs):
+                imgui.set_next_item_open(True)
+                return _original(*args, **kwargs)
+            monkeypatch.setattr(imgui, name, opened)
+        for index, spec in enumerate(specs):
+            win.select_style(index)
+            settle(win, 4)
+            win.draw()
+            assert win.editor.visible, win.err.getvalue()
+            assert win.editor.document is not None and win.editor.document.error is None, spec
+        assert "shaders.o.properties.stops" in widgets.RECTS and "rules.2.select" in widgets.RECTS
+    finally:
+        win.close()
+        validator.cache_clear()
