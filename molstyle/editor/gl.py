@@ -13,14 +13,15 @@ import moderngl
 import numpy as np
 
 from molstyle.editor.programs import PROGRAM
-from molstyle.render.programs import ProgramCache
+from molstyle.errors import MolstyleError
+from molstyle.render.glsl import preprocess
+from molstyle.resources import shaders_dir
 
 
 class ImGuiRenderer:
     def __init__(self, ctx: moderngl.Context, imgui):
         self.ctx, self.imgui = ctx, imgui
-        self.programs = ProgramCache(ctx)
-        self.program = self.programs.get(*PROGRAM[:2])
+        self.program = _program(ctx, *PROGRAM)
         self.vbo = ctx.buffer(reserve=1 << 16, dynamic=True)
         self.ibo = ctx.buffer(reserve=1 << 16, dynamic=True)
         size = imgui.VERTEX_SIZE
@@ -113,4 +114,14 @@ class ImGuiRenderer:
         self.vao.release()
         self.vbo.release()
         self.ibo.release()
-        self.programs.release()
+        self.program.release()
+
+
+def _program(ctx: moderngl.Context, vertex: str, fragment: str, defines) -> moderngl.Program:
+    """The panel's program, from its GLSL ES files through the project's preprocessor."""
+    vs = preprocess(shaders_dir(), vertex, {**defines, "VERTEX_SHADER": True})
+    fs = preprocess(shaders_dir(), fragment, {**defines, "FRAGMENT_SHADER": True})
+    try:
+        return ctx.program(vertex_shader=vs.text, fragment_shader=fs.text)
+    except moderngl.Error as error:
+        raise MolstyleError(f"shader {vertex} + {fragment}: {fs.explain(vs.explain(str(error)))}") from None

@@ -43,7 +43,11 @@ class EditorPanel:
         io.config_error_recovery_enable_assert = False   # a fault mid-frame is recovered, not raised
         imgui.style_colors_dark()
         imgui.get_style().set_color_(imgui.Col_.window_bg, imgui.ImVec4(0.11, 0.11, 0.12, 0.94))
-        self.gl = ImGuiRenderer(window.ctx, imgui)
+        try:
+            self.gl = ImGuiRenderer(window.ctx, imgui)
+        except Exception:
+            imgui.destroy_context(self.context)
+            raise
         self.input = ImGuiInput(window.glfw, imgui)
         self.visible = True
         self.document: Optional[StyleDocument] = None
