@@ -20,6 +20,7 @@ from molstyle.errors import MolstyleError
 
 WIDTH = 380            # panel width in window units
 SETTLE_FRAMES = 3      # frames drawn after an input, so ImGui's queued events all land
+MAX_QUEUED_FRAMES = 240
 LABELS = 130          # window units kept for the labels right of the widgets
 HANDLE_RADIUS = 9.0    # light handle, window units
 ERROR = (1.0, 0.45, 0.4, 1.0)
@@ -173,7 +174,7 @@ class EditorPanel:
             return False
         g = self.window.glfw
         self.input.key(key, action, mods)
-        self._frames = SETTLE_FRAMES
+        self._wake()
         if action in (g.PRESS, g.REPEAT) and mods & g.MOD_CONTROL:
             shift = bool(mods & g.MOD_SHIFT)
             command = {g.KEY_Z: self.redo if shift else self.undo, g.KEY_Y: self.redo,
@@ -186,14 +187,14 @@ class EditorPanel:
     def on_char(self, codepoint: int) -> None:
         if self.visible:
             self.input.char(codepoint)
-            self._frames = SETTLE_FRAMES
+            self._wake()
 
     def on_mouse_button(self, button, action, mods) -> bool:
         if not self.visible:
             return False
         g = self.window.glfw
         self.input.button(button, action)
-        self._frames = SETTLE_FRAMES
+        self._wake()
         if action == g.RELEASE:
             if self._dragging is not None:
                 self._dragging = None
@@ -212,7 +213,7 @@ class EditorPanel:
         if not self.visible:
             return False
         self.input.cursor(x, y)
-        self._frames = SETTLE_FRAMES
+        self._wake()
         if self._dragging is not None:
             self._drag_light(self._dragging, (x, y))
             return True
@@ -222,8 +223,13 @@ class EditorPanel:
         if not self.visible:
             return False
         self.input.scroll(dx, dy)
-        self._frames = SETTLE_FRAMES
+        self._wake()
         return self.input.wants_mouse or self._over_panel(*self.window._cursor)
+
+    def _wake(self) -> None:
+        """ImGui takes queued input at most one change of a key or button a frame: draw
+        enough frames for everything queued, and a few more to settle."""
+        self._frames = min(max(self._frames, SETTLE_FRAMES) + 2, MAX_QUEUED_FRAMES)
 
     def _over_panel(self, x, y) -> bool:
         left, top, width, height = self._rect

@@ -77,6 +77,7 @@ class SectionDrawer:
             return
         entered, text = imgui.input_text("description", document.own.get("description", ""),
                                          imgui.InputTextFlags_.enter_returns_true)
+        record(imgui, "description")
         imgui.set_item_tooltip("a line about the style (Enter applies)")
         if entered:
             panel.change(_set_or_drop("description", text.strip()))

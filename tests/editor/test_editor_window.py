@@ -286,3 +286,22 @@ def test_every_control_of_every_built_in_style_draws(xvfb, tmp_path, monkeypatch
     finally:
         win.close()
         validator.cache_clear()
+
+
+def test_typing_in_a_text_field_goes_to_the_field_not_to_the_window_keys(window):
+    x0, y0, x1, y1 = widgets.RECTS["header.Stylesheet"]
+    click(window, x0 + 40, (y0 + y1) / 2)
+    assert step_until(window, lambda: "header.Stylesheet" in widgets.RECTS and _description_field(window))
+    settle(window)
+    x0, y0, x1, y1 = _description_field(window)
+    click(window, x0 + 10, (y0 + y1) / 2)
+    settle(window)
+    xdotool("type", "--delay", "30", "quiet sheet")   # q would quit, e would close the panel, s save a screenshot
+    xdotool("key", "Return")
+    assert step_until(window, lambda: window.editor.document.own.get("description") == "quiet sheet")
+    assert not window.should_close and window.editor.visible and window.out.getvalue() == ""
+    assert window.renderer.style.description == "quiet sheet"
+
+
+def _description_field(win):
+    return widgets.RECTS.get("description")
