@@ -63,6 +63,7 @@ class EditorPanel:
         self._frames = SETTLE_FRAMES
         self._last_time = time.monotonic()
         self._rect = (0.0, 0.0, 0.0, 0.0)
+        self._cursor = tuple(window.glfw.get_cursor_pos(window.handle))
         self._handles: List[tuple] = []        # (light index, x, y) on screen
         self._dragging: Optional[int] = None   # the light whose handle is held
         self.sections = SectionDrawer(self)
@@ -200,7 +201,7 @@ class EditorPanel:
                 self._dragging = None
                 self.done()
             return False
-        x, y = self.window._cursor
+        x, y = self._cursor
         if button == g.MOUSE_BUTTON_LEFT and not self._over_panel(x, y):
             hit = next((i for i, hx, hy in self._handles
                         if (hx - x) ** 2 + (hy - y) ** 2 <= HANDLE_RADIUS ** 2), None)
@@ -212,6 +213,7 @@ class EditorPanel:
     def on_cursor(self, x, y) -> bool:
         if not self.visible:
             return False
+        self._cursor = (float(x), float(y))
         self.input.cursor(x, y)
         self._wake()
         if self._dragging is not None:
@@ -224,7 +226,7 @@ class EditorPanel:
             return False
         self.input.scroll(dx, dy)
         self._wake()
-        return self.input.wants_mouse or self._over_panel(*self.window._cursor)
+        return self.input.wants_mouse or self._over_panel(*self._cursor)
 
     def _wake(self) -> None:
         """ImGui takes queued input at most one change of a key or button a frame: draw
