@@ -305,3 +305,17 @@ def test_typing_in_a_text_field_goes_to_the_field_not_to_the_window_keys(window)
 
 def _description_field(win):
     return widgets.RECTS.get("description")
+
+
+def test_a_drag_on_a_slider_moves_the_slider_not_the_molecule(window):
+    x0, y0, x1, y1 = widgets.RECTS["shaders.look.properties.steps"]
+    wid, y = x_window_id(window), int((y0 + y1) / 2)
+    xdotool("mousemove", "--window", wid, int(x0 + (x1 - x0) * 0.1), y, "mousedown", 1)
+    settle(window)
+    xdotool("mousemove", "--window", wid, int(x0 + (x1 - x0) * 0.6), y)
+    settle(window)
+    xdotool("mousemove", "--window", wid, int(x0 + (x1 - x0) * 0.5), y, "mouseup", 1)
+    assert step_until(window, lambda: window.renderer.style.shaders["look"].properties["steps"] > 10)
+    settle(window)
+    assert np.allclose(window.controls.view.rotation, np.eye(3)) and window.controls.view.pan == (0.0, 0.0)
+    assert len(window.editor.document.undo_stack) == 1, "one drag, one undo step"
