@@ -7,9 +7,14 @@ A selection is an object whose keys all must hold (AND):
   not {selection} · any [{selection}, ...] · all [{selection}, ...]
 An empty object selects every atom. Fields a format lacks (a chain in an XYZ
 file) select nothing rather than failing, so one stylesheet serves every file.
+
+Evaluation is linear in atoms plus values, whatever a stylesheet lists: name keys
+look their values up in each field's distinct names (computed once per molecule),
+ranges become a sorted union searched per atom, never one pass per value.
 """
 import difflib
-from typing import Callable, Dict
+import weakref
+from typing import Callable, Dict, Tuple
 
 import numpy as np
 
@@ -58,19 +63,43 @@ def _field(molecule: Molecule, name: str, fill="") -> np.ndarray:
     return np.full(molecule.n_atoms, fill, dtype=object) if values is None else values
 
 
+# molecule -> {field name: (distinct stripped names, each atom's index into them)}
+_DISTINCT: "weakref.WeakKeyDictionary[Molecule, dict]" = weakref.WeakKeyDictionary()
+
+
+def _distinct(molecule: Molecule, name: str) -> Tuple[np.ndarray, np.ndarray]:
+    cache = _DISTINCT.setdefault(molecule, {})
+    if name not in cache:
+        values = np.char.strip(np.asarray(_field(molecule, name), dtype=str))
+        names, index = np.unique(values, return_inverse=True)
+        cache[name] = (names, index.reshape(-1))
+    return cache[name]
+
+
+def _in_field(molecule: Molecule, name: str, wanted) -> np.ndarray:
+    names, index = _distinct(molecule, name)
+    return np.isin(names, list(wanted))[index]
+
+
 def _member(name: str, normalise: Callable = str.strip) -> Callable:
     def evaluate(molecule, wanted):
-        values = np.char.strip(np.asarray(_field(molecule, name), dtype=str))
-        return np.isin(values, [normalise(w) for w in wanted])
+        return _in_field(molecule, name, {normalise(w) for w in wanted})
     return evaluate
 
 
+_BOUND = 1 << 62   # past any atom index or residue number; keeps JSON's big integers in int64
+
+
 def _ranges(values: np.ndarray, spec) -> np.ndarray:
-    mask = np.zeros(len(values), bool)
-    for item in spec:
-        first, last = (item, item) if np.isscalar(item) else item
-        mask |= (values >= first) & (values <= last)
-    return mask
+    """Atoms whose value lies in any [first, last] of spec: one sort, one search."""
+    pairs = [(item, item) if np.isscalar(item) else item for item in spec]
+    if not pairs:
+        return np.zeros(len(values), bool)
+    bounds = np.array([[min(max(int(v), -_BOUND), _BOUND) for v in pair] for pair in pairs], np.int64)
+    bounds = bounds[np.argsort(bounds[:, 0], kind="stable")]
+    reach = np.maximum.accumulate(bounds[:, 1])   # the furthest last among ranges starting at or before
+    at = np.searchsorted(bounds[:, 0], values, side="right") - 1
+    return (at >= 0) & (reach[np.maximum(at, 0)] >= values)
 
 
 def _residue_numbers(molecule, spec):
@@ -84,7 +113,7 @@ def _hetero(molecule) -> np.ndarray:
 
 
 def _residue_in(molecule, names) -> np.ndarray:
-    return np.isin(np.char.strip(np.asarray(_field(molecule, "residue_names"), dtype=str)), list(names))
+    return _in_field(molecule, "residue_names", names)
 
 
 def _flag(compute: Callable) -> Callable:

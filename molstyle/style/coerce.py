@@ -1,14 +1,16 @@
 """Near-misses with one obvious meaning, repaired before validation, with a warning.
 
-A designer writes "true" for true, 4.0 for 4, a colour as "#ff8800" or as 0-1
-floats. Each has exactly one sensible reading, so it is accepted and the
+A designer writes "true" for true, 4.0 for 4, "Soft" for "soft" (or "Toon"
+for the shader "toon"), a colour as "#ff8800" or as 0-1 floats. Each has exactly one sensible reading, so it is accepted and the
 warning says how it was read. Anything that could mean two things (a colour
 [1, 0, 0]: 0-255 near-black or 0-1 red?) is left alone for the schema to reject,
 or, being valid as written, taken as written.
 """
+import json
 import re
 from typing import Callable, Dict, List, Optional, Tuple
 
+from molstyle.shading.registry import registry
 from molstyle.style.document import Document
 from molstyle.style.problems import describe
 from molstyle.style.sections import slots
@@ -54,17 +56,38 @@ def _color(value) -> Repair:
     return None
 
 
+def _word(value, choices) -> Repair:
+    """A word from a fixed set written in another case: "Soft" for "soft"."""
+    if not isinstance(value, str) or value in choices:
+        return None
+    same = [choice for choice in choices if choice.lower() == value.strip().lower()]
+    return (same[0], f"read as {json.dumps(same[0])} (these names are case-sensitive)") if len(same) == 1 else None
+
+
 _REPAIRS: Dict[str, Callable[[object], Repair]] = {"bool": _bool, "int": _int, "color": _color}
 
 
 def repair(document: Document) -> List[str]:
     """Repair near-misses in document.data in place; one warning line for each."""
     warnings = []
+
+    def fixed(path, container, key, found) -> None:
+        value = container[key]
+        container[key] = found[0]
+        warnings.append(str(document.problem(path, f"{describe(value)} {found[1]}").as_warning()))
+
+    shaders = document.data.get("shaders") if isinstance(document.data, dict) else None
+    for i, instance in enumerate(shaders if isinstance(shaders, list) else ()):
+        found = _word(instance.get("shader"), list(registry())) if isinstance(instance, dict) else None
+        if found is not None:   # before the slots: the properties are then those of the shader meant
+            fixed(("shaders", i, "shader"), instance, "shader", found)
     for slot in list(slots(document.data)):
-        fix = _REPAIRS.get(slot.prop.kind)
         value = slot.container[slot.key]
-        found = fix(value) if fix else None
+        if slot.prop.kind == "choice":
+            found = _word(value, slot.prop.choices)
+        else:
+            fix = _REPAIRS.get(slot.prop.kind)
+            found = fix(value) if fix else None
         if found is not None:
-            slot.container[slot.key] = found[0]
-            warnings.append(str(document.problem(slot.path, f"{describe(value)} {found[1]}").as_warning()))
+            fixed(slot.path, slot.container, slot.key, found)
     return warnings

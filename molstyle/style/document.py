@@ -3,12 +3,16 @@
 Syntax errors point at file:line:col. Beyond what `json` checks we refuse NaN and
 Infinity (not JSON), numbers too large to be finite, keys written twice (which
 one would win is the kind of silent surprise a designer cannot see), files over
-MAX_BYTES and nesting deeper than MAX_DEPTH. `Document.problem` places a later
+MAX_BYTES, nesting deeper than MAX_DEPTH (found by a flat scan of the text, so
+any depth is one message, never a RecursionError) and more than MAX_VALUES
+values, which bounds what every later step costs. `Document.problem` places a later
 error (schema, reference) at the line and column of the value it is about.
 """
 import json
 import math
+import os
 import re
+import stat
 from functools import cached_property
 from json.decoder import scanstring
 from collections import Counter
@@ -18,9 +22,11 @@ from molstyle.style.problems import Problem, StylesheetError
 
 MAX_BYTES = 1 << 20
 MAX_DEPTH = 32
+MAX_VALUES = 4096   # numbers, texts, lists and objects, counted together
 
 _WS = re.compile(r"[ \t\n\r]*")
 _SCALAR = re.compile(r"-?(?:0|[1-9]\d*)(?:\.\d+)?(?:[eE][-+]?\d+)?|true|false|null")
+_BRACKET = re.compile(r'"(?:\\.|[^"\\])*"|[\[\]{}]')
 
 
 class _Object(dict):
@@ -75,13 +81,17 @@ class Document:
         """Parse `text`; or, given `data` (a merge of files), keep it: no text, no positions."""
         self.text = text
         self.file = file
+        self.size = 0   # how many values the file holds (set by parsing)
         self.data = self._parse() if data is None else data
 
     @classmethod
     def read(cls, path, file: str) -> "Document":
         """Read a stylesheet file; `file` is how messages name it."""
         try:
-            with open(path, "rb") as handle:
+            # non-blocking: a FIFO must not hang the open; it is then refused as not a regular file
+            with open(os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0)), "rb") as handle:
+                if not stat.S_ISREG(os.fstat(handle.fileno()).st_mode):
+                    raise StylesheetError([Problem(file, "not a regular file (a stylesheet is a JSON text file)")])
                 raw = handle.read(MAX_BYTES + 1)
         except OSError as error:
             raise StylesheetError([Problem(file, f"cannot read: {error.strerror or error}")]) from None
@@ -105,14 +115,14 @@ class Document:
         except json.JSONDecodeError as error:
             raise self._syntax(error.msg, error.lineno, error.colno) from None
         except RecursionError:
-            raise self._error(f"nested deeper than {MAX_DEPTH} levels") from None
+            raise self._too_deep() from None
         except _NotJSON as error:
             offset = _outside_strings(self.text, re.escape(error.token))
             raise self._error(f"invalid JSON: {error}", offset) from None
         except ValueError:   # an integer past Python's digit limit
             raise self._error("invalid JSON: a number with far too many digits",
                               _outside_strings(self.text, r"-?\d{1000,}")) from None
-        self._check_depth(data)
+        self.size = self._check_depth(data)
         self._check_duplicates(data)
         return data
 
@@ -126,14 +136,32 @@ class Document:
     def _error(self, message: str, offset=None, path=()) -> StylesheetError:
         return StylesheetError([self.problem(path, message, offset)])
 
-    def _check_depth(self, data):
-        stack = [(data, 1)]
+    def _check_depth(self, data) -> int:
+        """How many values data holds; refuses too deep or too many."""
+        stack, count = [(data, 1)], 0
         while stack:
             value, depth = stack.pop()
+            count += 1
             if depth > MAX_DEPTH:
-                raise self._error(f"nested deeper than {MAX_DEPTH} levels")
+                raise self._too_deep()
+            if count > MAX_VALUES:
+                raise StylesheetError([Problem(self.file, f"more than {MAX_VALUES} values (numbers, texts, "
+                                               "lists and objects), too many for a stylesheet")])
             children = value.values() if isinstance(value, dict) else value if isinstance(value, list) else ()
             stack.extend((child, depth + 1) for child in children)
+        return count
+
+    def _too_deep(self) -> StylesheetError:
+        """Placed at the first bracket past MAX_DEPTH, found without recursion."""
+        depth, offset = 0, None
+        for match in _BRACKET.finditer(self.text):
+            char = match.group()
+            depth += char in "[{"
+            depth -= char in "]}"
+            if depth > MAX_DEPTH:
+                offset = match.start()
+                break
+        return self._error(f"nested deeper than {MAX_DEPTH} levels", offset if offset is not None else 0)
 
     def _check_duplicates(self, data):
         message = "this key is written twice in the same object, keep one of them"

@@ -14,11 +14,12 @@ from typing import List, Tuple, Union
 from molstyle.style.build import build_style
 from molstyle.style.checks import file_problems, mapping_problems, unused_instances
 from molstyle.style.coerce import repair
-from molstyle.style.document import Document
+from molstyle.style.document import MAX_VALUES, Document
 from molstyle.style.merge import merge_stylesheets
 from molstyle.style.messages import schema_problems
 from molstyle.style.model import Style
 from molstyle.style.problems import Problem, StylesheetError
+from molstyle.style.schema import validator
 from molstyle.style.sources import Source, resolve, resolve_extends
 
 MAX_EXTENDS = 16
@@ -49,7 +50,9 @@ def style_files(name_or_path: Union[str, Path]) -> List[Path]:
     try:
         document = Document.read(source.path, source.display)
         while isinstance(document.data, dict) and isinstance(document.data.get("extends"), str):
-            source = resolve_extends(document.data["extends"], source, lambda m: None)
+            here = document
+            source = resolve_extends(document.data["extends"], source,
+                                     lambda message: here.problem(("extends",), message))
             if source.path in files or len(files) > MAX_EXTENDS:
                 break
             files.append(source.path)
@@ -68,8 +71,13 @@ def _check_file(document: Document) -> Tuple[List[str], list]:
 def _layers(source: Source, document: Document, warnings: List[str]) -> List[Layer]:
     """The file and its chain of parents, child first, each checked on its own."""
     layers: List[Layer] = []
+    problem = None   # reports at the `extends` that reached the current file
     while True:
         found, problems = _check_file(document)
+        if problems and layers and not _stylesheet_shaped(document.data):
+            # a file reached through `extends` that is some other JSON: say so, never echo its content
+            raise StylesheetError([problem(f"{source.display} is not a stylesheet (its top level must be "
+                                           "an object of stylesheet sections)")], warnings)
         warnings.extend(found)
         if problems:
             raise StylesheetError(problems, warnings)
@@ -90,6 +98,15 @@ def _layers(source: Source, document: Document, warnings: List[str]) -> List[Lay
         if len(layers) >= MAX_EXTENDS:
             raise StylesheetError([problem(f"more than {MAX_EXTENDS} stylesheets extend one another")], warnings)
         source, document = parent, Document.read(parent.path, parent.display)
+        if sum(doc.size for _, doc in layers) + document.size > MAX_VALUES:
+            # one limit for the whole chain, so no chain of legal files costs more than one file may
+            raise StylesheetError([problem(f"this stylesheet and those it extends hold more than {MAX_VALUES} "
+                                           "values together, too many for a stylesheet")], warnings)
+
+
+def _stylesheet_shaped(data) -> bool:
+    """An object whose keys are all stylesheet keys (its problems may then be shown in full)."""
+    return isinstance(data, dict) and all(key in validator().schema["properties"] for key in data)
 
 
 def _load(source: Source, document: Document) -> Style:

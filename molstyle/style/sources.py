@@ -1,11 +1,15 @@
 """Where a stylesheet comes from: a built-in style name or a file path.
 
 `molview --style education` and `--style education.json` find the built-in
-style unless a file of that name exists. An `extends` value resolves the same
-way relative to the extending file, but may only ever reach a .json file: a
-stylesheet is data and must not be able to make the program read anything else.
+style unless a file of that name exists. An `extends` value is a built-in name
+or a relative .json path, resolved (symlinks too) from the folder of the file
+that writes it, and must stay inside that folder tree and reach a regular .json
+file: a stylesheet is data and must not be able to make the program read, or
+echo the keys of, anything else.
 """
 import json
+import os
+import stat
 from dataclasses import dataclass
 from pathlib import Path
 from typing import List, Optional
@@ -58,9 +62,9 @@ def resolve_extends(value: str, parent: Source, problem) -> Source:
     """The stylesheet an `extends` value in `parent` names; `problem(message)` reports."""
     is_json = value.lower().endswith(".json")
     if is_json:
-        path = parent.path.parent / value
-        if path.is_file():
-            return _file(path, str(Path(parent.display).parent / value))
+        found = _inside(value, parent, problem)
+        if found:
+            return found
     found = _builtin(value)
     if found:
         return found
@@ -70,4 +74,25 @@ def resolve_extends(value: str, parent: Source, problem) -> Source:
         raise StylesheetError([problem(f"{json.dumps(value)} is neither a built-in style{hint} nor a .json file, "
                                        f"and {only}")])
     raise StylesheetError([problem(f"no file {json.dumps(value)} next to this stylesheet "
-                                   f"(looked for {path}), and {only}")])
+                                   f"(looked for {parent.path.parent / value}), and {only}")])
+
+
+def _inside(value: str, parent: Source, problem) -> Optional[Source]:
+    """The file a relative .json path reaches inside the parent's folder tree (None: no such file)."""
+    rule = "extends takes a path relative to this stylesheet that stays inside its folder"
+    if Path(value).is_absolute() or value.startswith("~"):
+        raise StylesheetError([problem(f"{json.dumps(value)} is an absolute path: {rule}")])
+    folder = parent.path.parent.resolve()
+    target = (parent.path.parent / value).resolve()
+    if folder not in target.parents:
+        raise StylesheetError([problem(f"{json.dumps(value)} leads outside {folder}: {rule}")])
+    try:
+        mode = os.stat(target).st_mode
+    except OSError:
+        return None
+    if not stat.S_ISREG(mode):
+        raise StylesheetError([problem(f"no file {json.dumps(value)} next to this stylesheet: "
+                                       f"{target} is not a regular file")])
+    if target.suffix.lower() != ".json":
+        raise StylesheetError([problem(f"{json.dumps(value)} is a link to {target.name}, not to a .json file")])
+    return Source(target, Path(value).stem, str(Path(parent.display).parent / value))

@@ -124,9 +124,10 @@ def test_float_list_length_and_order():
 
 @pytest.mark.parametrize("key, value, expected", [
     ("type", "sun", 'expected one of "point", "directional", found "sun"'),
-    ("shadow", "Soft", 'expected one of "none", "hard", "soft", found "Soft" (did you mean "soft"?)'),
+    ("shadow", "sofft", 'expected one of "none", "hard", "soft", found "sofft" (did you mean "soft"?)'),
     ("strength", 1.5, "expected a number from 0 to 1, found 1.5"),
-    ("intensity", -1, "expected a number of at least 0, found -1"),
+    ("intensity", -1, "expected a number from 0 to 10, found -1"),
+    ("intensity", 1e308, "expected a number from 0 to 10, found 1e+308"),
     ("shadow_map_size", 100, "expected a whole number from 256 to 8192, found 100"),
     ("movable", "yes", 'expected true or false, found "yes"'),
     ("position", [1, 2], "expected a list of 3 numbers from -1000 to 1000, found [1, 2]"),
@@ -146,11 +147,11 @@ def test_camera_values(key, value, expected):
 
 def test_representation_values():
     text = one_line({"representation": {
-        "atom_radius": "vdW", "bond_coloring": "rainbow", "element_colors": {"cl": [1, 2, 3]},
+        "atom_radius": "vdv", "bond_coloring": "rainbow", "element_colors": {"cl": [1, 2, 3]},
         "element_radii": {"C": 0}}})
     assert problems_of(text) == [
-        at(text, '"vdW"') + ': representation.atom_radius: '
-        'expected one of "covalent", "vdw", found "vdW" (did you mean "vdw"?)',
+        at(text, '"vdv"') + ': representation.atom_radius: '
+        'expected one of "covalent", "vdw", found "vdv" (did you mean "vdw"?)',
         at(text, '"rainbow"') + ': representation.bond_coloring: '
         'expected one of "split", "uniform", found "rainbow"',
         at(text, '"cl"') + ': representation.element_colors.cl: '

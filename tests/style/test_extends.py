@@ -16,9 +16,9 @@ PARENT = {
 
 
 def test_child_merges_over_parent(write):
-    write("parent.json", PARENT)
-    child = write("sub/child.json", {
-        "extends": "../parent.json",
+    write("base/parent.json", PARENT)
+    child = write("child.json", {
+        "extends": "base/parent.json",
         "camera": {"bgcolor": [0, 0, 0]},
         "shaders": [{"name": "main", "shader": "toon", "properties": {"steps": 5}},
                     {"name": "dof", "shader": "dofPost"}],
