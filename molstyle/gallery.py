@@ -3,7 +3,9 @@
 A style designer compares styles side by side: one column per style (its name,
 description and stylesheet text under the header), one row per molecule. The
 page is plain HTML with relative image paths, so the folder can be zipped,
-served or opened from disk. Everything renders in one GL context.
+served or opened from disk. Everything renders in one GL context. Image names
+are slugs of the molecule and style names, made unique (`a b.xyz` and `a-b.xyz`
+get two files), and every file is written whole or not at all (fileio).
 """
 import html
 import re
@@ -11,10 +13,11 @@ import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import List, Optional, Sequence, Tuple
+from typing import Dict, List, Optional, Sequence, Tuple
 from urllib.parse import quote
 
-from molstyle.errors import MolstyleError
+from molstyle import fileio
+from molstyle.errors import MolstyleError, printable
 from molstyle.molecule import read_molecule
 from molstyle.molecule.model import Molecule
 from molstyle.molecule.readers import EXTENSIONS
@@ -39,6 +42,7 @@ class Row:
     """One molecule, named by its file."""
     name: str
     molecule: Molecule
+    path: Optional[Path] = None
 
 
 # -- what to show -----------------------------------------------------------------------
@@ -77,7 +81,7 @@ def load_columns(styles: Optional[Sequence[str]] = None) -> List[Column]:
 
 def load_rows(molecules: Optional[Sequence[str]] = None) -> List[Row]:
     paths = [molecule_path(m) for m in molecules] if molecules else default_molecule_files()
-    rows = [Row(path.name, read_molecule(path)) for path in paths]
+    rows = [Row(path.name, read_molecule(path), path) for path in paths]
     _check_unique([r.name for r in rows], "molecule")
     return rows
 
@@ -91,13 +95,47 @@ def _check_unique(names: Sequence[str], what: str) -> None:
 
 # -- rendering --------------------------------------------------------------------------
 
-def image_name(row: Row, column: Column) -> str:
-    """A file name for one cell, unique per (molecule file, style)."""
-    return f"{_slug(row.name)}__{_slug(column.name)}.png"
+def image_names(rows: Sequence[Row], columns: Sequence[Column]) -> Dict[Tuple[int, int], str]:
+    """(row index, column index) -> file name, distinct for every cell even where
+    two names slug alike ("a b.xyz", "a-b.xyz") or differ only in case."""
+    row_slugs, column_slugs = _unique_slugs(r.name for r in rows), _unique_slugs(c.name for c in columns)
+    return {(i, j): f"{row_slug}__{column_slug}.png"
+            for i, row_slug in enumerate(row_slugs) for j, column_slug in enumerate(column_slugs)}
+
+
+def _unique_slugs(names) -> List[str]:
+    slugs: List[str] = []
+    taken = set()
+    for name in names:
+        slug, n = _slug(name), 1
+        while (slug if n == 1 else f"{slug}-{n}").lower() in taken:   # case-insensitive file systems
+            n += 1
+        slug = slug if n == 1 else f"{slug}-{n}"
+        taken.add(slug.lower())
+        slugs.append(slug)
+    return slugs
 
 
 def _slug(text: str) -> str:
-    return re.sub(r"[^A-Za-z0-9_.-]+", "-", text).strip("-") or "x"
+    return re.sub(r"[^A-Za-z0-9_.-]+", "-", text).strip("-.") or "x"
+
+
+def output_files(out_dir: Path, rows: Sequence[Row], columns: Sequence[Column]) -> List[Path]:
+    """Every file the gallery writes: the images and index.html."""
+    names = image_names(rows, columns)
+    return [Path(out_dir) / name for name in names.values()] + [Path(out_dir) / INDEX]
+
+
+def check_output(out_dir: Path, rows: Sequence[Row], columns: Sequence[Column]) -> None:
+    """Before any rendering: the folder can be made and written, no output is a folder
+    or one of the inputs (a molecule or stylesheet file). MolstyleError otherwise."""
+    what = f"-o {out_dir}"
+    fileio.check_folder(out_dir, what)
+    inputs = [r.path for r in rows] + [c.style.source for c in columns]
+    for path in output_files(out_dir, rows, columns):
+        if path.is_dir():
+            raise MolstyleError(f"{what}: {path} is a folder, so the gallery cannot write it")
+        fileio.refuse_inputs([path], inputs, what)
 
 
 def render_gallery(columns: Sequence[Column], rows: Sequence[Row], out_dir: Path,
@@ -109,17 +147,21 @@ def render_gallery(columns: Sequence[Column], rows: Sequence[Row], out_dir: Path
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     progress = progress or Progress(len(rows) * len(columns), enabled=False)
+    names = image_names(rows, columns)
     ctx = headless_context()   # one context for the whole gallery
     try:
-        for row in rows:
-            for column in columns:
+        for i, row in enumerate(rows):
+            for j, column in enumerate(columns):
                 progress.step(f"{row.name} / {column.name}")
                 image = render_array(row.molecule, column.style, size=size, angles=angles, ctx=ctx)
-                save_png(image, out_dir / image_name(row, column))
+                save_png(image, out_dir / names[i, j])
     finally:
         progress.close()
     index = out_dir / INDEX
-    index.write_text(contact_sheet(columns, rows, size), encoding="utf-8")
+    try:
+        fileio.replace_text(index, contact_sheet(columns, rows, size))
+    except OSError as error:
+        raise MolstyleError(f"{index}: cannot write the page ({fileio.reason(error)})") from None
     return index
 
 
@@ -138,10 +180,12 @@ td img { display: block; }
 
 def contact_sheet(columns: Sequence[Column], rows: Sequence[Row], size: Tuple[int, int]) -> str:
     """The index page: styles across, molecules down, stylesheet text under each header."""
+    names = image_names(rows, columns)
     head = "".join(_header(column) for column in columns)
-    body = "\n".join(_row(row, columns, size) for row in rows)
+    body = "\n".join(_row(row, [names[i, j] for j in range(len(columns))], columns, size)
+                     for i, row in enumerate(rows))
     css = _CSS.replace("WIDTH", str(size[0]))
-    return (f"<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+    return printable(f"<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
             f"<title>molstyle gallery</title>\n<style>{css}</style>\n</head>\n<body>\n"
             f"<h1>molstyle gallery</h1>\n<p>{len(columns)} styles &times; {len(rows)} molecules, "
             f"{size[0]}&times;{size[1]} pixels each.</p>\n"
@@ -156,14 +200,14 @@ def _header(column: Column) -> str:
             f"<details><summary>stylesheet</summary><pre>{e(column.text)}</pre></details></th>")
 
 
-def _row(row: Row, columns: Sequence[Column], size: Tuple[int, int]) -> str:
+def _row(row: Row, images: Sequence[str], columns: Sequence[Column], size: Tuple[int, int]) -> str:
     e = html.escape
     m = row.molecule
     label = f"<th>{e(row.name)}<div class=\"description\">{m.n_atoms} atoms, {m.n_bonds} bonds</div></th>"
     cells = "".join(
-        f"<td><img src=\"{e(quote(image_name(row, c)))}\" width=\"{size[0]}\" height=\"{size[1]}\" "
+        f"<td><img src=\"{e(quote(image))}\" width=\"{size[0]}\" height=\"{size[1]}\" "
         f"alt=\"{e(row.name)} in {e(c.name)}\" title=\"{e(row.name)} in {e(c.name)}\"></td>"
-        for c in columns)
+        for image, c in zip(images, columns))
     return f"<tr>{label}{cells}</tr>"
 
 

@@ -1,20 +1,42 @@
-"""Command-line values shared by the commands that render: size, view angles."""
+"""Command-line values shared by the commands that render: size, view angles, counts.
+
+Numbers are matched by pattern before int() sees them, so no text (a
+5000-digit "integer" included) can raise anything but a one-line message.
+"""
+import argparse
 import re
 from typing import Tuple
 
 from molstyle.errors import MolstyleError
 
 MIN_SIDE, MAX_SIDE = 16, 8192
+_WHOLE = re.compile(r"\s*([-+]?\d{1,9})\s*")   # more digits than any count here could use
+
+
+def _shown(text: str, limit: int = 40) -> str:
+    text = repr(text)
+    return text if len(text) <= limit else text[:limit - 4] + "...'"
 
 
 def parse_size(text: str) -> Tuple[int, int]:
-    match = re.fullmatch(r"\s*(\d+)\s*[xX×]\s*(\d+)\s*", text or "")
+    match = re.fullmatch(r"\s*([-+]?\d+)\s*[xX×]\s*([-+]?\d+)\s*", text or "")
+    expected = f"expected WIDTHxHEIGHT with each side {MIN_SIDE} to {MAX_SIDE} pixels, like 1024x768"
     if match:
-        width, height = int(match.group(1)), int(match.group(2))
-        if MIN_SIDE <= width <= MAX_SIDE and MIN_SIDE <= height <= MAX_SIDE:
-            return width, height
-    raise MolstyleError(f"--size {text!r}: expected WIDTHxHEIGHT with each side "
-                        f"{MIN_SIDE} to {MAX_SIDE} pixels, like 1024x768")
+        if any(side.startswith("-") or side.lstrip("+0") == "" for side in match.groups()):
+            raise MolstyleError(f"--size {_shown(text)}: the size must be positive, {expected}")
+        if all(len(side.lstrip("+0")) <= 5 for side in match.groups()):
+            width, height = int(match.group(1)), int(match.group(2))
+            if MIN_SIDE <= width <= MAX_SIDE and MIN_SIDE <= height <= MAX_SIDE:
+                return width, height
+    raise MolstyleError(f"--size {_shown(text)}: {expected}")
+
+
+def whole_number(text: str) -> int:
+    """An argparse type: a whole number of at most 9 digits, else a one-line usage error."""
+    match = _WHOLE.fullmatch(text or "")
+    if not match:
+        raise argparse.ArgumentTypeError(f"expected a whole number, found {_shown(text)}")
+    return int(match.group(1))
 
 
 def parse_angles(text: str) -> Tuple[float, float, float]:
@@ -25,7 +47,7 @@ def parse_angles(text: str) -> Tuple[float, float, float]:
     except ValueError:
         values = []
     if not 1 <= len(values) <= 3 or any(v != v or abs(v) == float("inf") for v in values):
-        raise MolstyleError(f"--view {text!r}: expected up to three angles in degrees, like 30,45,0")
+        raise MolstyleError(f"--view {_shown(text)}: expected up to three angles in degrees, like 30,45,0")
     return tuple(values + [0.0] * (3 - len(values)))
 
 
@@ -41,7 +63,7 @@ def add_render_options(parser, several_styles: bool = False) -> None:
     parser.add_argument("--size", default="1024x768", help="image size WIDTHxHEIGHT (default 1024x768)")
     parser.add_argument("--view", default="0,0,0", metavar="X,Y,Z",
                         help="rotate the molecule by these angles in degrees about x, y, z")
-    parser.add_argument("--frame", type=int, default=0, help="frame (model) number, from 0")
+    parser.add_argument("--frame", type=whole_number, default=0, help="frame (model) number, from 0")
     parser.add_argument("--orthographic", action="store_true", default=None,
                         help="orthographic projection whatever the style says")
     parser.add_argument("--geometry", choices=("auto", "mesh", "impostor"), default=None,

@@ -5,6 +5,7 @@ from typing import List, Tuple
 import numpy as np
 from PIL import Image
 
+from molstyle import fileio
 from molstyle.cli.options import MAX_SIDE
 from molstyle.errors import MolstyleError
 from molstyle.molecule import read_molecule
@@ -55,7 +56,13 @@ def render_to_png(molecule_path, style_name, output: Path, **options) -> List[st
 
 
 def save_png(image: np.ndarray, path) -> None:
+    """Replaces `path` whole, or leaves what was there (fileio.replace)."""
     try:
-        Image.fromarray(image, "RGB").save(path)
+        fileio.replace(path, png_writer(image))
     except OSError as error:
-        raise MolstyleError(f"{path}: cannot write the image ({error})") from None
+        raise MolstyleError(f"{path}: cannot write the image ({fileio.reason(error)})") from None
+
+
+def png_writer(image: np.ndarray):
+    """A fileio writer that encodes the image as PNG."""
+    return lambda handle: Image.fromarray(image, "RGB").save(handle, format="PNG")

@@ -13,7 +13,8 @@ from typing import Optional
 import moderngl
 import numpy as np
 
-from molstyle.errors import MolstyleError
+from molstyle import fileio
+from molstyle.errors import MolstyleError, printable
 from molstyle.molecule.model import Molecule
 from molstyle.providers.camera import View
 from molstyle.render.renderer import Renderer
@@ -229,16 +230,22 @@ class Window:
     def reset_view(self) -> None:
         self._set_view(self.controls.reset())
 
-    def screenshot(self) -> Path:
-        """The current frame at framebuffer resolution, as a new PNG; prints its path."""
-        from molstyle.render.headless import save_png
+    def screenshot(self) -> Optional[Path]:
+        """The current frame at framebuffer resolution, as a new PNG; prints its path.
+        A failed save (folder gone, disk full) is reported and the window goes on."""
+        from molstyle.render.headless import png_writer
         if self._texture is None or self.dirty or self.renderer.render_scale < 1.0:
             self.draw(capture=True)   # full quality, whatever the view is doing
-        stem = f"{self._molecule_name()}-{self.styles.current.name}"
-        path = next(p for p in (self.screenshot_dir / f"{stem}-{n:03d}.png" for n in range(1, 100000))
-                    if not p.exists())
-        save_png(self.renderer.read_pixels(self._texture), path)
-        print(path, file=self.out, flush=True)
+        stem = f"{self._molecule_name()}-{self.styles.current.name}".replace("/", "-").replace("\0", "-")
+        pixels = self.renderer.read_pixels(self._texture)
+        try:
+            # a new file only, never through a link planted in the folder
+            path = fileio.create_numbered(self.screenshot_dir, stem, ".png", png_writer(pixels))
+        except OSError as error:
+            print(printable(f"molview: error: screenshot not saved in {self.screenshot_dir}: "
+                            f"{fileio.reason(error)}"), file=self.err, flush=True)
+            return None
+        print(printable(str(path)), file=self.out, flush=True)
         return path
 
     def print_help(self) -> None:
@@ -251,7 +258,7 @@ class Window:
 
     def title(self) -> str:
         head, fps, tail = self._title_parts()
-        return " \u2014 ".join([*head, fps, *tail])
+        return printable(" \u2014 ".join([*head, fps, *tail]))
 
     def _title_parts(self):
         """(molecule and style, frames per second, error): the FPS part alone is rate-limited."""
@@ -273,7 +280,7 @@ class Window:
         if (head, tail) == self._title_fixed and \
                 (fps == self._title_fps or now - self._title_at < TITLE_REFRESH):
             return
-        self.glfw.set_window_title(self.handle, " \u2014 ".join([*head, fps, *tail]))
+        self.glfw.set_window_title(self.handle, printable(" \u2014 ".join([*head, fps, *tail])))
         self._title_fixed, self._title_fps, self._title_at = (head, tail), fps, now
 
     def _molecule_name(self) -> str:

@@ -12,7 +12,7 @@ import pytest
 from PIL import Image
 
 from molstyle.cli.main import main
-from molstyle.gallery import default_molecule_files, image_name, load_columns, load_rows
+from molstyle.gallery import default_molecule_files, image_names, load_columns, load_rows
 from molstyle.style.sources import builtin_names
 
 STYLES = ["default", "education"]
@@ -151,7 +151,7 @@ def test_the_defaults_are_the_built_in_styles_and_the_bundled_molecules():
 def test_image_names_are_unique_per_file_and_style():
     rows = load_rows(["anthracene.sdf", "anthracene.xyz"])
     columns = load_columns(["default"])
-    assert len({image_name(r, c) for r in rows for c in columns}) == 2
+    assert len(set(image_names(rows, columns).values())) == 2
 
 
 def test_a_misspelt_style_stops_before_rendering(tmp_path, capsys):

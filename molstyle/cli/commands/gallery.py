@@ -23,7 +23,7 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
-    from molstyle.gallery import Progress, load_columns, load_rows, render_gallery
+    from molstyle.gallery import Progress, check_output, load_columns, load_rows, render_gallery
     size = parse_size(args.size)
     angles = parse_angles(args.view)
     output = Path(args.output)
@@ -32,6 +32,7 @@ def run(args) -> int:
     # everything is read (and every mistake reported) before the first image renders
     columns = load_columns(args.styles)
     rows = load_rows(args.molecules)
+    check_output(output, rows, columns)
     progress = Progress(len(columns) * len(rows), enabled=not args.quiet)
     index = render_gallery(columns, rows, output, size=size, angles=angles, progress=progress)
     print(index)

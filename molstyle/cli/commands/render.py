@@ -2,7 +2,8 @@
 import sys
 from pathlib import Path
 
-from molstyle.cli.options import add_render_options, parse_angles, parse_size
+from molstyle.cli.options import add_render_options, parse_angles, parse_size, whole_number
+from molstyle.cli.outputs import check_output_file
 from molstyle.errors import MolstyleError
 
 NAME = "render"
@@ -13,7 +14,7 @@ def add_arguments(parser) -> None:
     parser.add_argument("molecule", help="molecule file (XYZ, PDB, mmCIF, SDF/MOL; .gz too)")
     parser.add_argument("-o", "--output", required=True, help="PNG file to write")
     add_render_options(parser)
-    parser.add_argument("--supersample", type=int, default=1, metavar="N",
+    parser.add_argument("--supersample", type=whole_number, default=1, metavar="N",
                         help="render N times larger and average down: smooth edges for stills (default 1, as the window)")
 
 
@@ -26,6 +27,7 @@ def run(args) -> int:
         raise MolstyleError(f"-o {args.output}: the output must be a .png file")
     if output.parent and not output.parent.exists():
         raise MolstyleError(f"-o {args.output}: folder {output.parent} does not exist")
+    check_output_file(output, f"-o {args.output}", inputs=[args.molecule, args.style])
     warnings = render_to_png(args.molecule, args.style, output, size=size, angles=angles,
                              frame=args.frame, orthographic=args.orthographic,
                              geometry=args.geometry, supersample=args.supersample)
