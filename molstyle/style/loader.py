@@ -43,16 +43,22 @@ def style_files(name_or_path: Union[str, Path]) -> List[Path]:
     """The stylesheet file and every file it extends, for a watcher to watch.
 
     Best effort: a broken file still yields itself (and the files up to it),
-    so that fixing the edit is noticed.
+    and a parent that cannot be found now (deleted, or renamed away for a moment
+    by an editor's save) yields the path it would have, so that fixing the edit,
+    or the parent's return, is noticed.
     """
     source = resolve(name_or_path)
     files = [source.path]
     try:
         document = Document.read(source.path, source.display)
         while isinstance(document.data, dict) and isinstance(document.data.get("extends"), str):
-            here = document
-            source = resolve_extends(document.data["extends"], source,
-                                     lambda message: here.problem(("extends",), message))
+            value, here = document.data["extends"], document
+            try:
+                source = resolve_extends(value, source, lambda message: here.problem(("extends",), message))
+            except StylesheetError:
+                if value.lower().endswith(".json") and not Path(value).is_absolute():
+                    files.append(source.path.parent / value)
+                break
             if source.path in files or len(files) > MAX_EXTENDS:
                 break
             files.append(source.path)
