@@ -18,7 +18,8 @@ def run(args, timeout: float, memory: int = 0, **options) -> subprocess.Complete
         if memory:
             resource.setrlimit(resource.RLIMIT_AS, (memory, memory))
     env = {**os.environ, "PYTHONPATH": str(REPO), **options.pop("env", {})}
-    return subprocess.run([sys.executable, *args], cwd=options.pop("cwd", REPO), capture_output=True,
+    options.setdefault("stdout", subprocess.PIPE)
+    return subprocess.run([sys.executable, *args], cwd=options.pop("cwd", REPO), stderr=subprocess.PIPE,
                           timeout=timeout, preexec_fn=cap, env=env, **options)
 
 

@@ -47,9 +47,11 @@ def build_parser(modules) -> argparse.ArgumentParser:
     )
     parser.add_argument("--version", action="version", version=f"molview {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    parser.commands = {}
     for name, module in modules.items():
         p = sub.add_parser(name, help=module.HELP, description=module.HELP)
         module.add_arguments(p)
+        parser.commands[name] = p
     return parser
 
 
@@ -114,7 +116,9 @@ def _dispatch(argv) -> int:
             and not any(a in ("-h", "--help", "--version") for a in argv[:1]):
         argv = [DEFAULT_COMMAND] + argv
     parser = build_parser(modules)
-    args = parser.parse_args(_signed_values(argv))
+    args, extra = parser.parse_known_args(_signed_values(argv))
+    if extra:   # said by the command's own parser, so the line names the command
+        parser.commands.get(args.command, parser).error(f"unrecognized arguments: {' '.join(extra)}")
     if args.command is None:
         parser.print_help()
         return 2
