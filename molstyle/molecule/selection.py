@@ -105,7 +105,25 @@ def _ranges(values: np.ndarray, spec) -> np.ndarray:
 def _residue_numbers(molecule, spec):
     if molecule.residue_numbers is None:
         return np.zeros(molecule.n_atoms, bool)
-    return _ranges(molecule.residue_numbers, spec)
+    cache = _DISTINCT.setdefault(molecule, {})
+    if "residue_numbers" not in cache:
+        numbers, index = np.unique(molecule.residue_numbers, return_inverse=True)
+        cache["residue_numbers"] = (numbers, index.reshape(-1))
+    numbers, index = cache["residue_numbers"]
+    return _ranges(numbers, spec)[index]   # a few hundred distinct numbers, not one per atom
+
+
+def _indices(molecule, spec):
+    """Index ranges marked straight into the mask: +1 at each first, -1 past each last."""
+    n = molecule.n_atoms
+    marks = np.zeros(n + 1, np.int32)
+    for item in spec:
+        first, last = (item, item) if np.isscalar(item) else item
+        first, last = max(int(first), 0), min(int(last), n - 1)
+        if first <= last:
+            marks[first] += 1
+            marks[last + 1] -= 1
+    return np.cumsum(marks[:n], dtype=np.int32) > 0
 
 
 def _hetero(molecule) -> np.ndarray:
@@ -130,7 +148,7 @@ _EVALUATORS: Dict[str, Callable] = {
     "chain": _member("chains"),
     "atom_name": _member("atom_names", lambda s: s.strip().upper()),
     "residue_number": _residue_numbers,
-    "index": lambda molecule, spec: _ranges(np.arange(molecule.n_atoms), spec),
+    "index": _indices,
     "hetero": _flag(_hetero),
     "water": _flag(lambda m: _residue_in(m, WATER_NAMES)),
     "protein": _flag(lambda m: _residue_in(m, AMINO_ACIDS) & ~_hetero(m)),

@@ -19,6 +19,7 @@ from molstyle.style.merge import merge_stylesheets
 from molstyle.style.messages import schema_problems
 from molstyle.style.model import Style
 from molstyle.style.problems import Problem, StylesheetError
+from molstyle.style.rules import MAX_TERMS, selection_terms
 from molstyle.style.schema import validator
 from molstyle.style.sources import Source, resolve, resolve_extends
 
@@ -70,8 +71,17 @@ def style_files(name_or_path: Union[str, Path]) -> List[Path]:
 
 def _check_file(document: Document) -> Tuple[List[str], list]:
     warnings = repair(document)
-    problems = schema_problems(document)
+    problems = _cost_problems(document) or schema_problems(document)
     return warnings, problems or file_problems(document)
+
+
+def _cost_problems(document: Document) -> List[Problem]:
+    """Checked before the schema: what applying the rules would cost (the schema bounds each part)."""
+    terms = selection_terms(document.data)
+    if terms <= MAX_TERMS:
+        return []
+    return [document.problem(("rules",), f"the rules' selections hold {terms} selections and keys, "
+                             f"at most {MAX_TERMS} are allowed (each is one pass over every atom)")]
 
 
 def _layers(source: Source, document: Document, warnings: List[str]) -> List[Layer]:
@@ -127,7 +137,9 @@ def _load(source: Source, document: Document) -> Style:
         owner = next((doc for _, doc in layers if doc.has(path)), document)
         return owner.problem(path, message)
 
-    problems = schema_problems(Document("", document.file, data)) or mapping_problems(data, problem)
+    # a single file was checked whole already; a merge is checked again (it may combine into nonsense)
+    merged = schema_problems(Document("", document.file, data)) if len(layers) > 1 else []
+    problems = merged or mapping_problems(data, problem)
     if problems:
         raise StylesheetError(problems, warnings)
     top_names = {inst.get("name") for inst in document.data.get("shaders", [])}

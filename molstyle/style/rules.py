@@ -17,6 +17,7 @@ from molstyle.style.model import Rule, frozen_map
 
 MAX_VALUES = 4096          # names or ranges in one selection key
 MAX_INNER = 64             # selections inside one "any" / "all"
+MAX_TERMS = 512            # selections and their keys in all the rules: each costs one pass over the atoms
 NAME_LENGTH = 16           # element, residue, chain and atom names are short
 
 
@@ -44,6 +45,24 @@ def selection_schema() -> dict:
     return {"type": "object", "additionalProperties": False,
             "properties": {key: _value_schema(kind, help) for key, (kind, help) in KEYS.items()},
             "description": "an atom selection: every key given must hold; {} selects every atom"}
+
+
+def selection_terms(data) -> int:
+    """Selection objects plus their keys, in every rule (nested ones too): what applying
+    the rules costs, in passes over the atoms. Any JSON shape is taken; odd parts are skipped."""
+    rules = data.get("rules") if isinstance(data, dict) else None
+    stack = [rule.get("select") for rule in rules if isinstance(rule, dict)] if isinstance(rules, list) else []
+    terms = 0
+    while stack:
+        selection = stack.pop()
+        if not isinstance(selection, dict):
+            continue
+        terms += 1 + len(selection)
+        stack.append(selection.get("not"))
+        for key in ("any", "all"):
+            inner = selection.get(key)
+            stack.extend(inner if isinstance(inner, list) else ())
+    return terms
 
 
 # -- the typed form -------------------------------------------------------------------------

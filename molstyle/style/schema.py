@@ -61,7 +61,7 @@ def build_schema() -> dict:
         "$schema": {"type": "string", "description": "where editors find this schema"},
         "description": {"type": "string", "maxLength": 300, "description": "one line about the style"},
         "extends": {"type": "string", "minLength": 1, "maxLength": 1024,
-                    "description": "a built-in style name or a .json path relative to this file; "
+                    "description": "a built-in style name or a .json path relative to this file, inside its folder; "
                                    "this file's keys merge over it"},
         "shaders": {"type": "array", "maxItems": MAX_SHADERS, "items": {"$ref": "#/$defs/shaderInstance"},
                     "description": "named shader instances"},

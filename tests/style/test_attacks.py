@@ -11,10 +11,11 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from molstyle.errors import MolstyleError
-from molstyle.molecule.selection import _ranges
+from molstyle.molecule.selection import _ranges, select
 from molstyle.style.document import MAX_DEPTH, MAX_VALUES
 from molstyle.style.loader import load_style, load_style_text, style_files
 from molstyle.style.problems import StylesheetError
+from molstyle.style.rules import MAX_TERMS
 from tests.capped import GiB, molview, one_clean_line, run
 from tests.conftest import REPO
 
@@ -116,6 +117,35 @@ def test_ranges_select_what_one_pass_per_value_selects(spec, values):
         first, last = (item, item) if isinstance(item, int) else item
         naive |= (values >= first) & (values <= last)
     np.testing.assert_array_equal(_ranges(values, spec), naive)
+
+
+def test_selections_in_all_the_rules_are_bounded():
+    rules = [{"select": {"any": [{"water": True}] * 40}} for _ in range(7)]
+    message = refused(json.dumps({"rules": rules}))
+    assert message.endswith(f"rules: the rules' selections hold 574 selections and keys, at most {MAX_TERMS} "
+                            "are allowed (each is one pass over every atom)")
+
+
+@pytest.fixture(scope="module")
+def numbered():
+    from tests.scenes import molecule
+    n = 40
+    mol = molecule(["C"] * n, [[i, 0, 0] for i in range(n)], [])
+    mol.residue_numbers = np.array([i // 3 - 2 for i in range(n)], np.int32)
+    return mol
+
+
+@SETTINGS
+@given(st.sampled_from(["index", "residue_number"]),
+       st.lists(st.one_of(st.integers(-5, 50), st.tuples(st.integers(-5, 50), st.integers(-5, 50)).map(list)),
+                max_size=12))
+def test_index_and_residue_ranges_select_what_the_plain_definition_does(numbered, key, spec):
+    values = np.arange(numbered.n_atoms) if key == "index" else numbered.residue_numbers
+    expected = np.zeros(numbered.n_atoms, bool)
+    for item in spec:
+        first, last = (item, item) if isinstance(item, int) else item
+        expected |= (values >= first) & (values <= last)
+    np.testing.assert_array_equal(select(numbered, {key: spec}), expected)
 
 
 def test_ranges_take_json_sized_integers():
