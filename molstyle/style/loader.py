@@ -57,7 +57,7 @@ def style_files(name_or_path: Union[str, Path]) -> List[Path]:
             try:
                 source = resolve_extends(value, source, lambda message: here.problem(("extends",), message))
             except StylesheetError:
-                if value.lower().endswith(".json") and not Path(value).is_absolute():
+                if value.lower().endswith(".json") and not Path(value).is_absolute() and "\0" not in value:
                     files.append(source.path.parent / value)
                 break
             if source.path in files or len(files) > MAX_EXTENDS:

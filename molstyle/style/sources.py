@@ -80,6 +80,8 @@ def resolve_extends(value: str, parent: Source, problem) -> Source:
 def _inside(value: str, parent: Source, problem) -> Optional[Source]:
     """The file a relative .json path reaches inside the parent's folder tree (None: no such file)."""
     rule = "extends takes a path relative to this stylesheet that stays inside its folder"
+    if "\0" in value:
+        raise StylesheetError([problem(f"{json.dumps(value)} holds a NUL character, which no file name has")])
     if Path(value).is_absolute() or value.startswith("~"):
         raise StylesheetError([problem(f"{json.dumps(value)} is an absolute path: {rule}")])
     folder = parent.path.parent.resolve()

@@ -16,6 +16,7 @@ from molstyle.style.document import MAX_DEPTH, MAX_VALUES
 from molstyle.style.loader import load_style, load_style_text, style_files
 from molstyle.style.problems import StylesheetError
 from molstyle.style.rules import MAX_TERMS
+from molstyle.window.watcher import FileWatcher
 from tests.capped import GiB, molview, one_clean_line, run
 from tests.conftest import REPO
 
@@ -220,6 +221,17 @@ def test_fifos_are_refused_without_hanging(tmp_path):
 
 
 # -- what the window watches (point 15) ----------------------------------------------------------
+
+@pytest.mark.parametrize("value", ["\0.json", "a\0b", "x" * 300 + ".json", "\udcff.json", "sub/" * 200 + "x.json"])
+def test_odd_extends_values_are_one_message(write, value):
+    child = write("child.json", json.dumps({"extends": value}))
+    with pytest.raises(StylesheetError) as caught:
+        load_style(child)
+    assert "\n" not in str(caught.value) and str(caught.value).startswith(f"{child}:")
+    files = style_files(child)
+    assert files[0] == child
+    FileWatcher(files, interval=0.0).poll()   # every watched path can be looked at
+
 
 @pytest.mark.parametrize("value", ["parnet.json", "eduction", "/abs.json", "../up.json"])
 def test_style_files_of_an_unresolved_extends_is_the_file(write, value):
