@@ -279,9 +279,14 @@ def test_intensity_has_a_maximum():
 
 
 JSON_TEXT = st.text(st.characters(codec=None, exclude_categories=()), max_size=12)
-JSON_VALUES = st.recursive(st.none() | st.booleans() | st.integers() | st.floats(allow_nan=False, allow_infinity=False)
-                           | JSON_TEXT, lambda inner: st.lists(inner, max_size=4)
-                           | st.dictionaries(JSON_TEXT, inner, max_size=4), max_leaves=30)
+SCALARS = st.none() | st.booleans() | st.integers() | st.floats(allow_nan=False, allow_infinity=False) | JSON_TEXT
+
+
+def _containers(inner):
+    return st.one_of(st.lists(inner, max_size=4), st.dictionaries(JSON_TEXT, inner, max_size=4))
+
+
+JSON_VALUES = st.recursive(SCALARS, _containers, max_leaves=30)
 SECTIONS = st.sampled_from(["camera", "lights", "shaders", "mapping", "rules", "representation", "extends",
                             "description"])
 

@@ -2,7 +2,6 @@
 keeps its last good style and keeps running; a screenshot never lands outside
 its folder nor leaves a broken file."""
 import errno
-import io
 import json
 import os
 import shutil
