@@ -54,6 +54,7 @@ def resolve(name_or_path) -> Source:
     if found:
         return found
     reason = "is a folder, not a stylesheet" if path.is_dir() else \
+        "is not a regular file (a FIFO or a device is never read)" if path.exists() else \
         "no such file, and no built-in style of that name" + did_you_mean(path.stem, builtin_names())
     raise StylesheetError([Problem(text, f"{reason} (built-in styles: {', '.join(builtin_names())})")])
 
