@@ -1,6 +1,7 @@
 """The command line under attack: outputs that would destroy or overwrite files,
 outputs that cannot be written, numbers and names that break naive code, a full
 stdout. Each ends in one line and exit 2 (or succeeds), and nothing on disk is lost."""
+import contextlib
 import errno
 import io
 import json
@@ -268,3 +269,30 @@ def test_validate_prints_surrogates_escaped(tmp_path):
     err = result.stderr.decode("utf-8")
     assert result.returncode == 2 and "Traceback" not in err
     assert "bad\\udcfe.json" in err and "\\ud800" in err
+
+
+TOKENS = st.sampled_from(["--size", "--view", "--frame", "--supersample", "--style", "--geometry", "-o",
+                          "--orthographic", "-5x10", "64x48", HUGE, "-30,0,0", "nan", "inf", "-1", "0", "3",
+                          "impostor", "eduction", "default", "\udcff", "", " ", "--", "-", "x.png", str(WATER)])
+
+
+@settings(max_examples=150, deadline=None)
+@given(st.lists(TOKENS, max_size=8))
+def test_any_render_command_line_is_a_result_or_one_line(stubbed_render, argv):
+    out, errors = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(errors):
+        code = status(["render", *argv])
+    err = errors.getvalue()
+    assert code in (0, 2), (argv, err)
+    assert "Traceback" not in err and err.count("\n") <= 1, (argv, err)
+
+
+@pytest.fixture(scope="module")
+def stubbed_render(tmp_path_factory):
+    """render_to_png stubbed (the fuzz is about the command line, not pixels), in a fresh folder."""
+    import molstyle.render.headless as headless
+    patch = pytest.MonkeyPatch()
+    patch.setattr(headless, "render_to_png", lambda *args, **options: [])
+    patch.chdir(tmp_path_factory.mktemp("fuzz"))
+    yield
+    patch.undo()
