@@ -1,8 +1,9 @@
 """Near-misses with one obvious meaning, repaired before validation, with a warning.
 
 A designer writes "true" for true, 4.0 for 4, "Soft" for "soft" (or "Toon"
-for the shader "toon"), a colour as "#ff8800" or as 0-1 floats. Each has exactly one sensible reading, so it is accepted and the
-warning says how it was read. Anything that could mean two things (a colour
+for the shader "toon"), a colour as "#ff8800" or as 0-1 floats. Each has
+exactly one sensible reading, so it is accepted and the warning says how it
+was read. Anything that could mean two things (a colour
 [1, 0, 0]: 0-255 near-black or 0-1 red?) is left alone for the schema to reject,
 or, being valid as written, taken as written.
 """

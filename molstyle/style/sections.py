@@ -152,8 +152,7 @@ class LightSection(Section):
     position = FloatList(_LIGHT["position"], length=3, min=-1000.0, max=1000.0,
                          help="[x, y, z] in angstrom: x right, y up, z toward the viewer")
     color = Color(_LIGHT["color"], help="light colour [r, g, b], 0-255")
-    intensity = Float(_LIGHT["intensity"], min=0.0, max=10.0,
-                      help="brightness multiplier")
+    intensity = Float(_LIGHT["intensity"], min=0.0, max=10.0, help="brightness multiplier")
     shadow = Choice(_LIGHT["shadow"], ("none", "hard", "soft"), help="whether the light casts shadows, and their edge")
     strength = Float(_LIGHT["strength"], min=0.0, max=1.0, help="shadow darkness: 0 invisible, 1 black")
     movable = Bool(_LIGHT["movable"], help="true: moves with the camera; false: fixed to the molecule")
