@@ -14,11 +14,13 @@ from typing import List, Tuple, Union
 from molstyle.style.build import build_style
 from molstyle.style.checks import file_problems, mapping_problems, unused_instances
 from molstyle.style.coerce import repair
-from molstyle.style.document import Document
+from molstyle.style.document import MAX_VALUES, Document
 from molstyle.style.merge import merge_stylesheets
 from molstyle.style.messages import schema_problems
 from molstyle.style.model import Style
 from molstyle.style.problems import Problem, StylesheetError
+from molstyle.style.rules import MAX_TERMS, selection_terms
+from molstyle.style.schema import validator
 from molstyle.style.sources import Source, resolve, resolve_extends
 
 MAX_EXTENDS = 16
@@ -42,14 +44,22 @@ def style_files(name_or_path: Union[str, Path]) -> List[Path]:
     """The stylesheet file and every file it extends, for a watcher to watch.
 
     Best effort: a broken file still yields itself (and the files up to it),
-    so that fixing the edit is noticed.
+    and a parent that cannot be found now (deleted, or renamed away for a moment
+    by an editor's save) yields the path it would have, so that fixing the edit,
+    or the parent's return, is noticed.
     """
     source = resolve(name_or_path)
     files = [source.path]
     try:
         document = Document.read(source.path, source.display)
         while isinstance(document.data, dict) and isinstance(document.data.get("extends"), str):
-            source = resolve_extends(document.data["extends"], source, lambda m: None)
+            value, here = document.data["extends"], document
+            try:
+                source = resolve_extends(value, source, lambda message: here.problem(("extends",), message))
+            except StylesheetError:
+                if value.lower().endswith(".json") and not Path(value).is_absolute() and "\0" not in value:
+                    files.append(source.path.parent / value)
+                break
             if source.path in files or len(files) > MAX_EXTENDS:
                 break
             files.append(source.path)
@@ -61,15 +71,29 @@ def style_files(name_or_path: Union[str, Path]) -> List[Path]:
 
 def _check_file(document: Document) -> Tuple[List[str], list]:
     warnings = repair(document)
-    problems = schema_problems(document)
+    problems = _cost_problems(document) or schema_problems(document)
     return warnings, problems or file_problems(document)
+
+
+def _cost_problems(document: Document) -> List[Problem]:
+    """Checked before the schema: what applying the rules would cost (the schema bounds each part)."""
+    terms = selection_terms(document.data)
+    if terms <= MAX_TERMS:
+        return []
+    return [document.problem(("rules",), f"the rules' selections hold {terms} selections and keys, "
+                             f"at most {MAX_TERMS} are allowed (each is one pass over every atom)")]
 
 
 def _layers(source: Source, document: Document, warnings: List[str]) -> List[Layer]:
     """The file and its chain of parents, child first, each checked on its own."""
     layers: List[Layer] = []
+    problem = None   # reports at the `extends` that reached the current file
     while True:
         found, problems = _check_file(document)
+        if problems and layers and not _stylesheet_shaped(document.data):
+            # a file reached through `extends` that is some other JSON: say so, never echo its content
+            raise StylesheetError([problem(f"{source.display} is not a stylesheet (its top level must be "
+                                           "an object of stylesheet sections)")], warnings)
         warnings.extend(found)
         if problems:
             raise StylesheetError(problems, warnings)
@@ -90,6 +114,15 @@ def _layers(source: Source, document: Document, warnings: List[str]) -> List[Lay
         if len(layers) >= MAX_EXTENDS:
             raise StylesheetError([problem(f"more than {MAX_EXTENDS} stylesheets extend one another")], warnings)
         source, document = parent, Document.read(parent.path, parent.display)
+        if sum(doc.size for _, doc in layers) + document.size > MAX_VALUES:
+            # one limit for the whole chain, so no chain of legal files costs more than one file may
+            raise StylesheetError([problem(f"this stylesheet and those it extends hold more than {MAX_VALUES} "
+                                           "values together, too many for a stylesheet")], warnings)
+
+
+def _stylesheet_shaped(data) -> bool:
+    """An object whose keys are all stylesheet keys (its problems may then be shown in full)."""
+    return isinstance(data, dict) and all(key in validator().schema["properties"] for key in data)
 
 
 def _load(source: Source, document: Document) -> Style:
@@ -104,7 +137,9 @@ def _load(source: Source, document: Document) -> Style:
         owner = next((doc for _, doc in layers if doc.has(path)), document)
         return owner.problem(path, message)
 
-    problems = schema_problems(Document("", document.file, data)) or mapping_problems(data, problem)
+    # a single file was checked whole already; a merge is checked again (it may combine into nonsense)
+    merged = schema_problems(Document("", document.file, data)) if len(layers) > 1 else []
+    problems = merged or mapping_problems(data, problem)
     if problems:
         raise StylesheetError(problems, warnings)
     top_names = {inst.get("name") for inst in document.data.get("shaders", [])}
