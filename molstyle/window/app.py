@@ -23,6 +23,10 @@ from molstyle.window.controls import Controls
 from molstyle.window.banner import ErrorBanner
 from molstyle.window.display import open_window, suspend_egl_context
 from molstyle.window.fpsmeter import FpsCounter, FpsOverlay
+from molstyle.window.gestures import CLICK, DOUBLE, ClickTracker, Fullscreen
+from molstyle.window.overlay import (CENTER, HELP_INK, HELP_PAPER, LABEL_INK, LABEL_PAPER, TOP_RIGHT,
+                                     TextOverlay)
+from molstyle.window.picking import Picker, atom_info, centred_on
 from molstyle.window.styles import BROKEN, StyleSet
 
 PLAYBACK_FPS = 15.0         # molecule frames per second while playing
@@ -66,6 +70,14 @@ class Window:
         self.overlay = FpsOverlay(self.ctx)
         self.banner = ErrorBanner(self.ctx)
         self.show_fps = False
+        self.label = TextOverlay(self.ctx, TOP_RIGHT, LABEL_INK, LABEL_PAPER)   # the picked atom
+        self.help_overlay = TextOverlay(self.ctx, CENTER, HELP_INK, HELP_PAPER)
+        self.show_help = False
+        self.picker, self.clicks = Picker(molecule), ClickTracker()
+        self.hovered: Optional[int] = None    # the atom under the pointer
+        self.selected: Optional[int] = None   # the atom last clicked
+        self._hover_at = None                 # a pointer position not yet picked
+        self.fullscreen = Fullscreen(self.glfw, self.handle)
         self.playing = False
         self._next_frame_at = 0.0
         self._texture: Optional[moderngl.Texture] = None
@@ -90,6 +102,7 @@ class Window:
         else:
             self.glfw.poll_events()
         self._poll_styles()
+        self._update_hover()
         self._advance_playback()
         if self.adaptive.full_frame_due(self.clock()):
             self.dirty = True    # the view came to rest: one frame at full quality
@@ -128,16 +141,25 @@ class Window:
         self.renderer.present(self._texture, self.ctx.screen)
         if self.show_fps:
             self.overlay.draw(self.renderer, self.ctx.screen, self.fb_size, self.fps.fps, self.pixel_ratio)
-        error = self.styles.current.error
+        error = self.styles.error_line()
         if error:
-            self.banner.draw(self.renderer, self.ctx.screen, self.fb_size,
-                             f"STYLE ERROR: {error} (showing the last good style)", self.pixel_ratio)
+            self.banner.draw(self.renderer, self.ctx.screen, self.fb_size, error, self.pixel_ratio)
+        self._draw_text_overlays()
         pixels = self._read_screen() if capture else None
         self.glfw.swap_buffers(self.handle)
         self.fps.frame(start, self.clock())
         self.adaptive.frame_done(scale, self.clock() - start, self.clock())
         self.dirty = False
         return pixels
+
+    def _draw_text_overlays(self) -> None:
+        atom = self.hovered if self.hovered is not None else self.selected
+        if atom is not None:
+            self.label.draw(self.renderer, self.ctx.screen, self.fb_size,
+                            [atom_info(self.molecule, atom).label()], self.pixel_ratio)
+        if self.show_help:
+            lines = ["Keys and mouse (H or Esc closes this)", ""] + list(controls.BINDINGS)
+            self.help_overlay.draw(self.renderer, self.ctx.screen, self.fb_size, lines, self.pixel_ratio)
 
     def _read_screen(self) -> np.ndarray:
         width, height = self.fb_size
@@ -244,6 +266,58 @@ class Window:
     def print_help(self) -> None:
         print(controls.key_help(), file=self.out, flush=True)
 
+    def toggle_help(self) -> None:
+        """H: the key list over the picture (and on the terminal, to copy from)."""
+        self.show_help = not self.show_help
+        if self.show_help:
+            self.print_help()
+        self.dirty = True
+
+    def toggle_fullscreen(self) -> None:
+        self.fullscreen.toggle()
+        self.dirty = True
+
+    def escape(self) -> None:
+        """Esc closes what is open (fullscreen, then the help); it never quits: Q does."""
+        if self.fullscreen.leave() or self.show_help:
+            self.show_help = False
+            self.dirty = True
+        else:
+            print("molview: press Q to quit", file=self.err, flush=True)
+
+    # -- picking ----------------------------------------------------------------------
+
+    def atom_at(self, position) -> Optional[int]:
+        return self.picker.atom_at(self.renderer, *position, self.glfw.get_window_size(self.handle))
+
+    def _update_hover(self) -> None:
+        if self._hover_at is None:
+            return
+        atom, self._hover_at = self.atom_at(self._hover_at), None
+        if atom != self.hovered:
+            self.hovered = atom
+            self.dirty = True
+
+    def click(self, position) -> None:
+        """A click names the atom under the pointer on stdout and in the label."""
+        self.selected = self.atom_at(position)
+        if self.selected is not None:
+            x, y, z = self.molecule.positions(self.renderer.frame_index)[self.selected]
+            print(f"atom: {atom_info(self.molecule, self.selected).label()} at ({x:.3f}, {y:.3f}, {z:.3f})",
+                  file=self.out, flush=True)
+        self.dirty = True
+
+    def centre_on_atom(self, position) -> None:
+        """A double-click pans the view so that the atom under the pointer is at the centre."""
+        atom = self.atom_at(position)
+        if atom is None:
+            return
+        camera = self.renderer.camera()
+        framed = camera.radius * self.renderer.style.camera.margin / max(self.controls.view.zoom, 1e-6)
+        point = self.molecule.positions(self.renderer.frame_index)[atom]
+        self.controls.view = centred_on(self.controls.view, camera, point, framed)
+        self._set_view()
+
     def quit(self) -> None:
         self.glfw.set_window_should_close(self.handle, True)
 
@@ -261,10 +335,14 @@ class Window:
             name += f" [frame {self.renderer.frame_index + 1}/{self.molecule.n_frames}]"
         style = live.name if len(self.styles) == 1 else \
             f"{live.name} ({self.styles.index + 1}/{len(self.styles)})"
+        orthographic = self.controls.view.orthographic
+        if orthographic is None:
+            orthographic = self.renderer.style.camera.orthographic
         fps = self.fps.fps
         errors = [s.error for s in self.styles.styles if s.error][:1]
         tail = [f"STYLE ERROR: {_shorten(e, MAX_ERROR_IN_TITLE)}" for e in errors]
-        return (name, style), (f"{fps:.0f} fps" if fps is not None else "- fps"), tuple(tail)
+        head = (name, style, "orthographic" if orthographic else "perspective")
+        return head, (f"{fps:.0f} fps" if fps is not None else "- fps"), tuple(tail)
 
     def _update_title(self) -> None:
         """Changes of molecule, style or error show at once; FPS changes twice a second."""
@@ -306,11 +384,22 @@ class Window:
         names = {g.MOUSE_BUTTON_LEFT: "left", g.MOUSE_BUTTON_RIGHT: "right", g.MOUSE_BUTTON_MIDDLE: "middle"}
         if action == g.PRESS and button in names:
             self.controls.press(names[button], bool(mods & g.MOD_SHIFT), self._cursor)
+            if button == g.MOUSE_BUTTON_LEFT:
+                self.clicks.press(self._cursor)
+            self.dirty = self.dirty or self.hovered is not None
+            self.hovered = self._hover_at = None   # a drag hides the label
         elif action == g.RELEASE:
             self.controls.release()
+            gesture = self.clicks.release(self._cursor, self.clock()) if button == g.MOUSE_BUTTON_LEFT else None
+            if gesture == CLICK:
+                self.click(self._cursor)
+            elif gesture == DOUBLE:
+                self.centre_on_atom(self._cursor)
 
     def on_cursor_pos(self, handle, x, y) -> None:
         self._cursor = (float(x), float(y))
+        if self.controls.drag is None:
+            self._hover_at = self._cursor   # picked once per step, not per event
         window_size = self.glfw.get_window_size(self.handle)
         self._set_view(self.controls.move(self._cursor, window_size, self._pan_scale(window_size)))
 
@@ -339,6 +428,8 @@ class Window:
         self.glfw.make_context_current(self.handle)
         self.overlay.release()
         self.banner.release()
+        self.label.release()
+        self.help_overlay.release()
         self.renderer.release()
         self.ctx.release()
         self.glfw.destroy_window(self.handle)
@@ -357,7 +448,7 @@ def _key_action(g, key, scancode, mods):
     """(method name, arguments...) for a key, or None. Letters and digits go by the
     character the keyboard layout gives, so Q quits on an AZERTY keyboard too."""
     shift = bool(mods & g.MOD_SHIFT)
-    named = {g.KEY_ESCAPE: ("quit",), g.KEY_TAB: ("cycle_style", -1 if shift else 1),
+    named = {g.KEY_ESCAPE: ("escape",), g.KEY_F11: ("toggle_fullscreen",), g.KEY_TAB: ("cycle_style", -1 if shift else 1),
              g.KEY_SPACE: ("toggle_playing",), g.KEY_LEFT: ("step_frame", -1),
              g.KEY_RIGHT: ("step_frame", 1)}
     if key in named:
@@ -371,7 +462,7 @@ def _key_action(g, key, scancode, mods):
     if len(char) == 1 and char in "123456789":
         return ("select_style", int(char) - 1)
     letters = {"r": ("reset_view",), "o": ("toggle_orthographic",), "s": ("screenshot",),
-               "f": ("toggle_fps",), "h": ("print_help",), "q": ("quit",)}
+               "f": ("toggle_fps",), "h": ("toggle_help",), "q": ("quit",)}
     return letters.get(char)
 
 

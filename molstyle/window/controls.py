@@ -22,6 +22,8 @@ BINDINGS = (
     ("left drag", "rotate (trackball)"),
     ("right / middle drag, shift + left drag", "pan"),
     ("scroll", "zoom"),
+    ("point at / click an atom", "its element, name, residue, chain, number (a click prints it)"),
+    ("double-click an atom", "centre the view on it"),
     ("R", "reset the view"),
     ("O", "toggle orthographic / perspective"),
     ("1 - 9, Tab, shift + Tab", "switch among the --style stylesheets"),
@@ -29,8 +31,10 @@ BINDINGS = (
     ("left / right arrow", "previous / next frame"),
     ("S", "save a screenshot PNG (its path is printed)"),
     ("F", "show / hide the frames-per-second meter"),
-    ("H", "print this list"),
-    ("Esc, Q", "quit"),
+    ("F11", "fullscreen on / off"),
+    ("H", "show / hide this list (also printed on the terminal)"),
+    ("Esc", "leave fullscreen, close this list"),
+    ("Q", "quit"),
 )
 
 

@@ -1,10 +1,13 @@
 """The window's stylesheets: each `--style` kept live, with its last good Style.
 
 A save reloads the stylesheet; a broken save keeps the last good Style and
-records the error until a later save loads again. The files a stylesheet
+records the error until a later save loads again. A stylesheet that is broken
+from the start shows a neutral style (the built-in `default`) with its error, so
+live editing can begin from a half-written file. The files a stylesheet
 `extends` are watched too, and the watched set follows edits to `extends`.
 """
 import time
+from pathlib import Path
 from typing import Callable, List, Optional, Sequence, Tuple
 
 from molstyle.errors import MolstyleError
@@ -13,24 +16,46 @@ from molstyle.style.model import Style
 from molstyle.window.watcher import POLL_INTERVAL, FileWatcher
 
 RELOADED, BROKEN = "reloaded", "broken"
+NEUTRAL_STYLE = "default"
+
+
+def neutral_style() -> Style:
+    return load_style(NEUTRAL_STYLE)
 
 
 class LiveStyle:
-    """One `--style` argument. The first load must succeed (raises MolstyleError)."""
+    """One `--style` argument. A file that does not load yet shows `neutral()`'s
+    style with its error; without `neutral`, or when the argument names no file
+    and no built-in style at all, the first load raises MolstyleError."""
 
     def __init__(self, spec: str, load: Callable[[str], Style] = load_style,
                  files: Callable[[str], list] = style_files, interval: float = POLL_INTERVAL,
-                 clock: Callable[[], float] = time.monotonic):
+                 clock: Callable[[], float] = time.monotonic,
+                 neutral: Optional[Callable[[], Style]] = neutral_style):
         self.spec = spec
         self._load, self._files = load, files
-        self.style: Style = load(spec)
         self.error: Optional[str] = None
+        self.loaded = True      # False until the stylesheet has loaded once
+        watched = files(spec)   # raises when there is nothing to watch: a typo, not an edit
+        try:
+            self.style: Style = load(spec)
+        except MolstyleError as error:
+            if neutral is None:
+                raise
+            self.style, self.error, self.loaded = neutral(), str(error), False
         self.reloads = 0
-        self.watcher = FileWatcher(files(spec), interval, clock)
+        self.watcher = FileWatcher(watched, interval, clock)
 
     @property
     def name(self) -> str:
-        return self.style.name
+        return self.style.name if self.loaded else Path(self.spec).stem
+
+    def error_line(self) -> Optional[str]:
+        """The error strip's text, or None."""
+        if not self.error:
+            return None
+        showing = "the last good style" if self.loaded else f"the neutral '{NEUTRAL_STYLE}' style"
+        return f"STYLE ERROR: {self.error} (showing {showing} until the next good save)"
 
     def poll(self) -> Optional[str]:
         """RELOADED, BROKEN (a new error) or None, when no watched file changed."""
@@ -50,7 +75,7 @@ class LiveStyle:
         self._rewatch()
         if style == self.style and self.error is None:
             return None   # saved unchanged, or a save seen twice (mid-write, then complete)
-        self.style, self.error = style, None
+        self.style, self.error, self.loaded = style, None, True
         self.reloads += 1
         return RELOADED
 
@@ -95,6 +120,15 @@ class StyleSet:
             if event:
                 events.append((i, event))
         return events
+
+    def error_line(self) -> Optional[str]:
+        """The current style's error, else the first other stylesheet's, naming it."""
+        if self.current.error:
+            return self.current.error_line()
+        for i, live in enumerate(self.styles):
+            if live.error:
+                return f"STYLE {i + 1} ({live.name}): {live.error_line()}"
+        return None
 
     def next_poll_in(self) -> float:
         return min(live.watcher.next_poll_in() for live in self.styles)

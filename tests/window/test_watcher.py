@@ -5,6 +5,7 @@ import os
 import pytest
 
 from molstyle.errors import MolstyleError
+from molstyle.style.loader import load_style
 from molstyle.window.styles import BROKEN, RELOADED, LiveStyle, StyleSet
 from molstyle.window.watcher import FileWatcher
 from tests.window.files import save
@@ -161,11 +162,37 @@ def test_the_watched_set_follows_edits_to_extends(tmp_path):
     assert live.poll() == RELOADED and live.style.shaders["s"].properties["steps"] == 8
 
 
-def test_a_stylesheet_that_never_loaded_is_an_error(tmp_path):
+def test_a_stylesheet_broken_from_the_start_shows_the_neutral_style_and_its_error(tmp_path):
+    bad = tmp_path / "bad.json"
+    bad.write_text("{")
+    live = LiveStyle(str(bad), interval=0.0)
+    assert live.style == load_style("default") and not live.loaded and live.name == "bad"
+    assert "bad.json" in live.error and "neutral 'default' style" in live.error_line()
+    save(bad, stylesheet(steps=3))
+    assert live.poll() == RELOADED and live.loaded and live.error is None
+    assert live.style.shaders["s"].properties["steps"] == 3 and live.name == "bad"
+
+
+def test_without_a_neutral_style_or_a_file_the_first_load_is_an_error(tmp_path):
     bad = tmp_path / "bad.json"
     bad.write_text("{")
     with pytest.raises(MolstyleError, match="bad.json"):
-        LiveStyle(str(bad))
+        LiveStyle(str(bad), neutral=None)
+    with pytest.raises(MolstyleError, match="no such file"):
+        LiveStyle(str(tmp_path / "missing.json"))
+
+
+def test_the_error_line_names_whichever_stylesheet_failed(tmp_path):
+    good, bad = tmp_path / "good.json", tmp_path / "bad.json"
+    good.write_text(stylesheet(steps=2))
+    bad.write_text('{"camera": {"bgcolor": 3}}')
+    styles = StyleSet([str(good), str(bad)], interval=0.0)
+    line = styles.error_line()
+    assert line.startswith("STYLE 2 (bad): STYLE ERROR: ") and "bad.json" in line
+    styles.select(1)
+    assert styles.error_line().startswith("STYLE ERROR: ") and "bgcolor" in styles.error_line()
+    save(bad, stylesheet(steps=4))
+    assert styles.poll() == [(1, RELOADED)] and styles.error_line() is None
 
 
 def test_style_set_selects_and_cycles(tmp_path):

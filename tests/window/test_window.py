@@ -217,11 +217,13 @@ def test_f_shows_the_fps_meter_and_draws_continuously(window):
     assert (shown(window)[corner] == WHITE).all() and not window.step()
 
 
-def test_h_prints_the_keys_and_esc_quits(window):
+def test_h_prints_the_keys_esc_does_not_quit_and_q_does(window):
     press(window, window.glfw.KEY_H)
     assert "rotate" in window.out.getvalue()
-    assert not window.should_close
-    press(window, window.glfw.KEY_ESCAPE)
+    press(window, window.glfw.KEY_ESCAPE)   # closes the help
+    press(window, window.glfw.KEY_ESCAPE)   # nothing left to close: a hint, no quit
+    assert not window.should_close and "press Q to quit" in window.err.getvalue()
+    press(window, window.glfw.KEY_Q)
     assert window.should_close
 
 

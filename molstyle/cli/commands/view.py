@@ -32,8 +32,11 @@ def run(args) -> int:
     check_display()   # say at once that no window can open, before reading anything
     molecule = read_molecule(args.molecule)
     styles = StyleSet(args.style or ["default"])
-    for warning in list(molecule.warnings) + [w for s in styles.styles for w in s.style.warnings]:
+    for warning in list(molecule.warnings) + [w for s in styles.styles for w in s.style.warnings if s.loaded]:
         print(f"molview: warning: {warning}", file=sys.stderr)
+    for live in styles.styles:   # a broken stylesheet opens anyway, to be edited live
+        if live.error:
+            print(f"molview: error: {live.error} (showing a neutral style until it loads)", file=sys.stderr)
     with Window(molecule, styles, size=size, view=view, frame=args.frame, screenshot_dir=folder,
                 geometry=args.geometry) as window:
         return window.run()
