@@ -6,7 +6,6 @@ page is plain HTML with relative image paths, so the folder can be zipped,
 served or opened from disk. Everything renders in one GL context.
 """
 import html
-import re
 import sys
 import time
 from dataclasses import dataclass
@@ -14,11 +13,12 @@ from pathlib import Path
 from typing import List, Optional, Sequence, Tuple
 from urllib.parse import quote
 
+from molstyle import naming
 from molstyle.errors import MolstyleError
 from molstyle.molecule import read_molecule
 from molstyle.molecule.model import Molecule
-from molstyle.molecule.readers import EXTENSIONS
-from molstyle.resources import molecules_dir
+from molstyle.molecule.samples import resolve_molecule, sample_files
+from molstyle.naming import molecule_labels
 from molstyle.style.loader import load_style
 from molstyle.style.model import Style
 from molstyle.style.sources import builtin_names, resolve
@@ -36,32 +36,22 @@ class Column:
 
 @dataclass(frozen=True)
 class Row:
-    """One molecule, named by its file."""
+    """One molecule, named by its file; `label` is MOLECULE in its image names (naming.py)."""
     name: str
     molecule: Molecule
+    label: str = ""
 
 
 # -- what to show -----------------------------------------------------------------------
 
 def default_molecule_files() -> List[Path]:
     """The bundled sample molecules, in name order."""
-    suffixes = set(EXTENSIONS)
-    return sorted(p for p in molecules_dir().iterdir()
-                  if p.is_file() and _suffix(p.name) in suffixes)
-
-
-def _suffix(name: str) -> str:
-    stem = name[:-3] if name.lower().endswith(".gz") else name
-    return Path(stem).suffix.lower()
+    return sample_files()
 
 
 def molecule_path(text: str) -> Path:
-    """A molecule argument: a file, or the name of a bundled sample ("caffeine.xyz")."""
-    path = Path(text)
-    if path.is_file() or path.parent != Path("."):
-        return path
-    bundled = molecules_dir() / text
-    return bundled if bundled.is_file() else path
+    """A molecule argument: a file, or the name of a bundled sample (molecule/samples.py)."""
+    return resolve_molecule(text)
 
 
 def load_columns(styles: Optional[Sequence[str]] = None) -> List[Column]:
@@ -77,7 +67,8 @@ def load_columns(styles: Optional[Sequence[str]] = None) -> List[Column]:
 
 def load_rows(molecules: Optional[Sequence[str]] = None) -> List[Row]:
     paths = [molecule_path(m) for m in molecules] if molecules else default_molecule_files()
-    rows = [Row(path.name, read_molecule(path)) for path in paths]
+    labels = molecule_labels([path.name for path in paths])
+    rows = [Row(path.name, read_molecule(path), label) for path, label in zip(paths, labels)]
     _check_unique([r.name for r in rows], "molecule")
     return rows
 
@@ -92,12 +83,8 @@ def _check_unique(names: Sequence[str], what: str) -> None:
 # -- rendering --------------------------------------------------------------------------
 
 def image_name(row: Row, column: Column) -> str:
-    """A file name for one cell, unique per (molecule file, style)."""
-    return f"{_slug(row.name)}__{_slug(column.name)}.png"
-
-
-def _slug(text: str) -> str:
-    return re.sub(r"[^A-Za-z0-9_.-]+", "-", text).strip("-") or "x"
+    """MOLECULE-STYLE.png (naming.py), unique per (molecule file, style)."""
+    return f"{naming.stem(row.label or molecule_labels([row.name])[0], column.name)}.png"
 
 
 def render_gallery(columns: Sequence[Column], rows: Sequence[Row], out_dir: Path,

@@ -7,6 +7,7 @@ from pathlib import Path
 from typing import List, Sequence
 
 from molstyle.errors import MolstyleError
+from molstyle.molecule.samples import resolve_molecule
 from molstyle.resources import molecules_dir
 
 
@@ -41,6 +42,9 @@ def find_molecule(name_or_path: str) -> MoleculeCase:
     candidate = molecules_dir() / file_name
     if candidate.is_file():
         return MoleculeCase(_stem(file_name), candidate)
+    candidate = resolve_molecule(name_or_path)   # any bundled sample, as every command takes it
+    if candidate.is_file():
+        return MoleculeCase(_stem(candidate.name), candidate)
     known = ", ".join(MOLECULES)
     raise MolstyleError(f"molecule {name_or_path!r}: no such file, and not one of the reference "
                         f"set ({known}) in {molecules_dir()}")

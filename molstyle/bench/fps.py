@@ -8,6 +8,7 @@ files; the styles are default, education, scientific, advertisement plus any
 --style given. Each case renders N frames headless with the camera turning a
 fixed angle per frame, the styles of one molecule interleaved (see sampler.py).
 """
+import argparse
 import datetime
 import os
 import platform
@@ -20,13 +21,14 @@ QUICK = {"frames": 4, "warmup": 1, "size": "192x144", "large_frames": 2}
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("molecules", nargs="*", metavar="MOLECULE",
-                        help="reference-set names or files (default: the whole reference set: "
-                             f"{', '.join(cases.MOLECULES)})")
-    parser.add_argument("--style", action="append", default=[], metavar="STYLE",
+    from molstyle.cli.options import ListAction
+    parser.add_argument("molecules", nargs="*", action=ListAction, metavar="MOLECULE",
+                        help="reference-set names, bundled samples or files, as A B or A,B (default: "
+                             f"the whole reference set: {', '.join(cases.MOLECULES)})")
+    parser.add_argument("--style", action=ListAction, default=[], metavar="STYLE",
                         help="another style (name or stylesheet path) to compare; repeatable")
-    parser.add_argument("--styles", default=None, metavar="A,B,...",
-                        help=f"replace the style list (default {','.join(cases.STYLES)}); "
+    parser.add_argument("--styles", nargs="+", action=ListAction, default=None, metavar="STYLE",
+                        help=f"replace the style list, as A B or A,B (default {','.join(cases.STYLES)}); "
                              f"'{cases.REFERENCE_STYLE}' is always added, as the reference")
     parser.add_argument("--frames", type=int, default=100, help="frames measured per case (default 100)")
     parser.add_argument("--large-frames", type=int, default=20,
@@ -44,13 +46,16 @@ def add_arguments(parser) -> None:
     parser.add_argument("--no-profile", action="store_true", help="no GL timer queries (no per-pass times)")
     parser.add_argument("--geometry", choices=("auto", "mesh", "impostor"), default=None,
                         help="meshes or ray-cast impostors for every style (default: as each style says)")
-    parser.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
+    parser.add_argument("-q", "--quiet", action="store_true",
+                        help="no progress, warnings or notes on stderr (errors still print)")
+    parser.add_argument("--no-progress", action="store_true", help=argparse.SUPPRESS)   # the old spelling
     parser.add_argument("--quick", action="store_true",
                         help=f"smoke run: {QUICK['frames']} frames at {QUICK['size']}, "
                              f"molecules {', '.join(cases.QUICK_MOLECULES)} unless given")
 
 
 def run(args) -> int:
+    args.no_progress = args.no_progress or args.quiet
     if args.quick:
         args.frames, args.warmup = QUICK["frames"], QUICK["warmup"]
         args.size, args.large_frames = QUICK["size"], QUICK["large_frames"]
@@ -72,7 +77,7 @@ def benchmark(args) -> dict:
 
     size = parse_size(args.size)
     molecules = cases.molecule_cases(args.molecules or list(cases.MOLECULES))
-    only = [s.strip() for s in args.styles.split(",") if s.strip()] if args.styles else ()
+    only = tuple(args.styles or ())
     names = cases.style_names(args.style, only)
     styles = {cases.style_label(n): _with_geometry(load_style(n), args.geometry) for n in names}
     loaded = [(m, cases.read_molecule(m.path)) for m in molecules]

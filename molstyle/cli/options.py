@@ -1,5 +1,8 @@
-"""Command-line values shared by the commands that render: size, view angles."""
+"""Command-line values shared by the commands: size, view angles, lists, --quiet."""
+import argparse
+import os
 import re
+import sys
 from typing import Tuple
 
 from molstyle.errors import MolstyleError
@@ -32,9 +35,10 @@ def parse_angles(text: str) -> Tuple[float, float, float]:
 def add_render_options(parser, several_styles: bool = False) -> None:
     """several_styles: the window takes --style more than once (switched with keys 1-9)."""
     if several_styles:
-        parser.add_argument("--style", action="append", default=None, metavar="STYLE",
+        parser.add_argument("--style", action=ListAction, default=None, metavar="STYLE",
                             help="built-in style name (see `molview styles`) or stylesheet path; "
-                                 "give it several times and switch with keys 1-9 and Tab (default: default)")
+                                 "give it several times (or A,B) and switch with keys 1-9 and Tab "
+                                 "(default: default)")
     else:
         parser.add_argument("--style", default="default",
                             help="built-in style name (see `molview styles`) or stylesheet path")
@@ -47,3 +51,51 @@ def add_render_options(parser, several_styles: bool = False) -> None:
     parser.add_argument("--geometry", choices=("auto", "mesh", "impostor"), default=None,
                         help="atoms and bonds as triangle meshes or ray-cast impostors, whatever "
                              "the style's representation.geometry says (auto: by atom count)")
+
+
+# -- lists: one way everywhere ---------------------------------------------------------
+
+def split_list(values) -> list:
+    """`A B`, `A,B` and `A,B C` all mean [A, B, (C)]; a value that is an existing file
+    is kept whole (a path may hold a comma)."""
+    items = []
+    for value in values:
+        if os.path.exists(value) or "," not in value:
+            items.append(value)
+        else:
+            items += [part.strip() for part in value.split(",") if part.strip()]
+    return items
+
+
+class ListAction(argparse.Action):
+    """A list option: `--styles A B`, `--styles A,B` and `--styles A --styles B` give [A, B]."""
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        values = [values] if isinstance(values, str) else list(values)
+        previous = getattr(namespace, self.dest, None)
+        kept = list(previous) if previous and previous is not self.default else []
+        setattr(namespace, self.dest, kept + split_list(values))
+
+
+# -- --quiet: no progress, warnings or notes on stderr ---------------------------------
+
+QUIET_HELP = "no progress, warnings or notes on stderr (errors still print)"
+_quiet = [False]
+
+
+def set_quiet(quiet: bool) -> None:
+    _quiet[0] = bool(quiet)
+
+
+def is_quiet() -> bool:
+    return _quiet[0]
+
+
+def note(text: str) -> None:
+    """A line for the user on stderr (`molview: ...`), unless --quiet."""
+    if not _quiet[0]:
+        print(f"molview: {text}", file=sys.stderr, flush=True)
+
+
+def warn(text: str) -> None:
+    note(f"warning: {' '.join(str(text).split())}")

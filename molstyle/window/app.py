@@ -13,6 +13,7 @@ from typing import Optional
 import moderngl
 import numpy as np
 
+from molstyle import naming
 from molstyle.errors import MolstyleError
 from molstyle.molecule.model import Molecule
 from molstyle.providers.camera import View
@@ -256,9 +257,8 @@ class Window:
         from molstyle.render.headless import save_png
         if self._texture is None or self.dirty or self.renderer.render_scale < 1.0:
             self.draw(capture=True)   # full quality, whatever the view is doing
-        stem = f"{self._molecule_name()}-{self.styles.current.name}"
-        path = next(p for p in (self.screenshot_dir / f"{stem}-{n:03d}.png" for n in range(1, 100000))
-                    if not p.exists())
+        path = naming.numbered(self.screenshot_dir, naming.stem(self._molecule_name(), self.styles.current.name),
+                               ".png")
         save_png(self.renderer.read_pixels(self._texture), path)
         print(path, file=self.out, flush=True)
         return path

@@ -1,7 +1,7 @@
 """`molview gallery`: every style on every molecule, as PNGs and an index.html contact sheet."""
 from pathlib import Path
 
-from molstyle.cli.options import parse_angles, parse_size
+from molstyle.cli.options import ListAction, QUIET_HELP, parse_angles, parse_size
 from molstyle.errors import MolstyleError
 
 NAME = "gallery"
@@ -9,17 +9,18 @@ HELP = "render every style on every molecule into PNGs and one index.html contac
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("--styles", nargs="+", metavar="STYLE",
-                        help="built-in style names or stylesheet paths (default: every built-in style)")
-    parser.add_argument("--molecules", nargs="+", metavar="MOLECULE",
-                        help="molecule files, or names of the bundled samples like caffeine.xyz "
-                             "(default: every bundled sample)")
+    parser.add_argument("--styles", nargs="+", action=ListAction, metavar="STYLE",
+                        help="built-in style names or stylesheet paths, as A B or A,B "
+                             "(default: every built-in style)")
+    parser.add_argument("--molecules", nargs="+", action=ListAction, metavar="MOLECULE",
+                        help="molecule files, or names of the bundled samples like caffeine.xyz, "
+                             "as A B or A,B (default: every bundled sample)")
     parser.add_argument("-o", "--output", required=True, metavar="DIR",
                         help="folder for the images and index.html (made if missing)")
     parser.add_argument("--size", default="320x240", help="size of each image WIDTHxHEIGHT (default 320x240)")
     parser.add_argument("--view", default="0,0,0", metavar="X,Y,Z",
                         help="rotate every molecule by these angles in degrees about x, y, z")
-    parser.add_argument("--quiet", action="store_true", help="no progress bar on stderr")
+    parser.add_argument("-q", "--quiet", action="store_true", help=QUIET_HELP)
 
 
 def run(args) -> int:

@@ -4,8 +4,8 @@ Scripts use `--json` to check a file: keys format, atoms, bonds, frames,
 elements (symbol -> count) and bbox, plus a few more. Warnings go to stderr.
 """
 import json
-import sys
 
+from molstyle.cli.options import warn
 from molstyle.molecule import read_molecule
 
 NAME = "info"
@@ -13,14 +13,15 @@ HELP = "show a molecule file's format, atoms, bonds, frames, elements and boundi
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("file", metavar="FILE", help="molecule file (.xyz .extxyz .pdb .cif .sdf .mol, or .gz)")
+    parser.add_argument("file", metavar="MOLECULE", help="molecule file (.xyz .extxyz .pdb .cif .sdf .mol, or .gz) "
+                                                         "or a bundled sample's name (caffeine, 4hhb.pdb)")
     parser.add_argument("--json", action="store_true", help="print one JSON object instead of text")
 
 
 def run(args) -> int:
     molecule = read_molecule(args.file)
     for warning in molecule.warnings:
-        print(f"molview: warning: {warning}", file=sys.stderr)
+        warn(warning)
     summary = summarize(molecule)
     print(json.dumps(summary) if args.json else as_text(summary))
     return 0

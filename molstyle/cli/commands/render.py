@@ -1,8 +1,8 @@
 """`molview render`: a molecule in a style to a PNG, headless through EGL."""
-import sys
 from pathlib import Path
 
-from molstyle.cli.options import add_render_options, parse_angles, parse_size
+from molstyle.cli.options import add_render_options, is_quiet, parse_angles, parse_size, warn
+from molstyle.cli.progress import Elapsed
 from molstyle.errors import MolstyleError
 
 NAME = "render"
@@ -10,7 +10,8 @@ HELP = "render a molecule to a PNG without a window (headless EGL)"
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("molecule", help="molecule file (XYZ, PDB, mmCIF, SDF/MOL; .gz too)")
+    parser.add_argument("molecule", help="molecule file (XYZ, PDB, mmCIF, SDF/MOL; .gz too) "
+                                         "or a bundled sample's name (caffeine, 4hhb.pdb)")
     parser.add_argument("-o", "--output", required=True, help="PNG file to write")
     add_render_options(parser)
     parser.add_argument("--supersample", type=int, default=1, metavar="N",
@@ -26,10 +27,11 @@ def run(args) -> int:
         raise MolstyleError(f"-o {args.output}: the output must be a .png file")
     if output.parent and not output.parent.exists():
         raise MolstyleError(f"-o {args.output}: folder {output.parent} does not exist")
-    warnings = render_to_png(args.molecule, args.style, output, size=size, angles=angles,
-                             frame=args.frame, orthographic=args.orthographic,
-                             geometry=args.geometry, supersample=args.supersample)
+    with Elapsed(f"rendering {output}", f"rendered {output}", enabled=not is_quiet()):
+        warnings = render_to_png(args.molecule, args.style, output, size=size, angles=angles,
+                                 frame=args.frame, orthographic=args.orthographic,
+                                 geometry=args.geometry, supersample=args.supersample)
     for warning in warnings:
-        print(f"molview: warning: {warning}", file=sys.stderr)
+        warn(warning)
     print(output)
     return 0

@@ -2,7 +2,7 @@
 import sys
 from pathlib import Path
 
-from molstyle.cli.options import add_render_options, parse_angles, parse_size
+from molstyle.cli.options import ListAction, add_render_options, is_quiet, parse_angles, parse_size, warn
 from molstyle.errors import MolstyleError
 
 NAME = "view"
@@ -10,8 +10,11 @@ HELP = "open the molecule in a window; stylesheets reload live when saved"
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("molecule", help="molecule file (XYZ, PDB, mmCIF, SDF/MOL; .gz too)")
+    parser.add_argument("molecule", help="molecule file (XYZ, PDB, mmCIF, SDF/MOL; .gz too) "
+                                         "or a bundled sample's name (caffeine, 4hhb.pdb)")
     add_render_options(parser, several_styles=True)
+    parser.add_argument("--styles", nargs="+", action=ListAction, dest="style", metavar="STYLE",
+                        help="several styles at once: --styles A B or --styles A,B (as --style A --style B)")
     parser.add_argument("--screenshots", default=".", metavar="FOLDER",
                         help="where S saves screenshots (default: the current folder)")
 
@@ -33,10 +36,26 @@ def run(args) -> int:
     molecule = read_molecule(args.molecule)
     styles = StyleSet(args.style or ["default"])
     for warning in list(molecule.warnings) + [w for s in styles.styles for w in s.style.warnings if s.loaded]:
-        print(f"molview: warning: {warning}", file=sys.stderr)
+        warn(warning)
     for live in styles.styles:   # a broken stylesheet opens anyway, to be edited live
         if live.error:
             print(f"molview: error: {live.error} (showing a neutral style until it loads)", file=sys.stderr)
+    err = _ErrorsOnly(sys.stderr) if is_quiet() else sys.stderr
     with Window(molecule, styles, size=size, view=view, frame=args.frame, screenshot_dir=folder,
-                geometry=args.geometry) as window:
+                geometry=args.geometry, err=err) as window:
         return window.run()
+
+
+class _ErrorsOnly:
+    """--quiet for the window: its error lines pass, its notes (reloaded, hints) do not."""
+
+    def __init__(self, stream):
+        self.stream = stream
+
+    def write(self, text: str) -> int:
+        if "error:" in text:
+            self.stream.write(text)
+        return len(text)
+
+    def flush(self) -> None:
+        self.stream.flush()

@@ -11,6 +11,7 @@ from molstyle.errors import MolstyleError
 from molstyle.molecule.model import Molecule
 from molstyle.molecule.readers import pdb, sdf, xyz
 from molstyle.molecule.readers.common import fail, read_text, split_lines
+from molstyle.molecule.samples import resolve_molecule, suggestion
 
 FRAME_POLICIES = ("all", "first")  # every frame / model, or only the first
 
@@ -28,8 +29,10 @@ def read_molecule(path, frame_policy: str = "all") -> Molecule:
     """The molecule in `path` (.xyz, .extxyz, .pdb, .cif, .sdf, .mol, each optionally .gz)."""
     if frame_policy not in FRAME_POLICIES:
         raise MolstyleError(f"frame policy {frame_policy!r}: expected one of {', '.join(FRAME_POLICIES)}")
-    path = Path(path)
+    path = resolve_molecule(path)   # a file, or a bundled sample's name ("caffeine", "4hhb")
     source = str(path)
+    if not path.exists() and path.parent == Path("."):
+        raise fail(source, "no such file, and no bundled sample of that name" + suggestion(path))
     text = read_text(path)
     kind = detect_format(path.name, text)
     if kind is None:
