@@ -18,6 +18,12 @@ from molstyle.style.sections import (LIST_SECTIONS, MAX_SHADERS, NAME_LENGTH,
 
 DRAFT = "https://json-schema.org/draft/2020-12/schema"
 SCHEMA_FILE = Path(__file__).with_name("stylesheet.schema.json")
+# The schema's identity, and what a stylesheet's "$schema" names: an absolute ID,
+# so a copied stylesheet still names it (a relative path breaks when the file
+# moves). It is an identifier, not a download: editors map it to the shipped file
+# (`molview schema --path`; README "Editors"). Change it here only, with the files.
+SCHEMA_ID = "https://molstyle.invalid/schemas/stylesheet-1.json"
+HEX_COLOR = "^#([0-9a-fA-F]{3}|[0-9a-fA-F]{6})$"
 
 
 def _object(properties: dict, **extra) -> dict:
@@ -58,7 +64,7 @@ def build_schema() -> dict:
     defs["selection"] = selection_schema()
     defs.update({s.__name__: _section(s) for s in OBJECT_SECTIONS + LIST_SECTIONS})
     top = {
-        "$schema": {"type": "string", "description": "where editors find this schema"},
+        "$schema": {"type": "string", "description": f"the schema this file follows: {SCHEMA_ID}"},
         "description": {"type": "string", "maxLength": 300, "description": "one line about the style"},
         "extends": {"type": "string", "minLength": 1, "maxLength": 1024,
                     "description": "a built-in style name or a .json path relative to this file; "
@@ -71,11 +77,38 @@ def build_schema() -> dict:
     for s in LIST_SECTIONS:
         top[s.key] = {"type": "array", "maxItems": s.max_items, "items": {"$ref": f"#/$defs/{s.__name__}"},
                       "description": s.summary}
-    return {"$schema": DRAFT, "title": "molstyle stylesheet", **_object(top), "$defs": defs}
+    return {"$schema": DRAFT, "$id": SCHEMA_ID, "title": "molstyle stylesheet", **_object(top), "$defs": defs}
+
+
+def editor_schema() -> dict:
+    """The schema as published (`molview schema`, the shipped file): every colour
+    form the loader accepts, "#rrggbb" and 0-1 floats included. The loader itself
+    validates with build_schema(), after coerce.py has read those forms as 0-255
+    channels (with a warning), so its messages stay about one form."""
+    return _with_colour_forms(build_schema())
+
+
+def _is_colour(node) -> bool:
+    items = node.get("items", {}) if isinstance(node, dict) else {}
+    return isinstance(node, dict) and node.get("type") == "array" and node.get("minItems") == 3 \
+        and node.get("maxItems") == 3 and items == {"type": "integer", "minimum": 0, "maximum": 255}
+
+
+def _with_colour_forms(node):
+    if isinstance(node, list):
+        return [_with_colour_forms(n) for n in node]
+    if not isinstance(node, dict):
+        return node
+    if _is_colour(node):
+        channels = {key: node[key] for key in ("type", "items", "minItems", "maxItems")}
+        unit = {**channels, "items": {"type": "number", "minimum": 0, "maximum": 1}}
+        extra = {key: value for key, value in node.items() if key not in channels}
+        return {"anyOf": [channels, {"type": "string", "pattern": HEX_COLOR}, unit], **extra}
+    return {key: _with_colour_forms(value) for key, value in node.items()}
 
 
 def schema_text() -> str:
-    return json.dumps(build_schema(), indent=2) + "\n"
+    return json.dumps(editor_schema(), indent=2) + "\n"
 
 
 @lru_cache(maxsize=1)

@@ -54,6 +54,15 @@ def resolve(name_or_path) -> Source:
     raise StylesheetError([Problem(text, f"{reason} (built-in styles: {', '.join(builtin_names())})")])
 
 
+def resolve_builtin(name: str) -> Source:
+    """A built-in style by name only (`molview styles --path NAME`): never a file."""
+    found = _builtin(str(name))
+    if found:
+        return found
+    raise StylesheetError([Problem(str(name), "no built-in style of that name" + did_you_mean(str(name), builtin_names())
+                                   + f" (built-in styles: {', '.join(builtin_names())})")])
+
+
 def resolve_extends(value: str, parent: Source, problem) -> Source:
     """The stylesheet an `extends` value in `parent` names; `problem(message)` reports."""
     is_json = value.lower().endswith(".json")

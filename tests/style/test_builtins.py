@@ -6,6 +6,7 @@ import pytest
 
 from molstyle.resources import stylesheets_dir
 from molstyle.style.loader import load_style
+from molstyle.style.schema import SCHEMA_FILE, SCHEMA_ID
 from molstyle.style.sources import builtin_names
 
 REPO = Path(__file__).resolve().parents[2]
@@ -17,15 +18,19 @@ def test_the_built_in_styles_are_there():
 
 
 @pytest.mark.parametrize("name", sorted(EXPECTED))
-def test_built_in_style_loads_without_warnings(name):
+def test_built_in_style_loads_without_warnings(name, tmp_path):
     style = load_style(name)
     assert style.name == name
     assert style.warnings == ()
     assert style.description and "\n" not in style.description
     raw = json.loads((stylesheets_dir() / f"{name}.json").read_text())
-    assert raw["$schema"].endswith("stylesheet.schema.json")
-    # Editors resolve "$schema" from the file; it points at the shipped schema in the checkout.
-    assert (REPO / "stylesheets" / raw["$schema"]).resolve() == REPO / "molstyle" / "style" / "stylesheet.schema.json"
+    # "$schema" names the schema by its $id, not by a relative path, so a copy
+    # (`molview styles --print NAME > mine.json`) anywhere still names it
+    assert raw["$schema"] == SCHEMA_ID == json.loads(SCHEMA_FILE.read_text())["$id"]
+    copy = tmp_path / "elsewhere" / "mine.json"
+    copy.parent.mkdir()
+    copy.write_text((stylesheets_dir() / f"{name}.json").read_text())
+    assert load_style(str(copy)).warnings == ()
 
 
 def _object_shaders(style):

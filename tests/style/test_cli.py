@@ -9,7 +9,7 @@ import pytest
 from molstyle.cli.commands.shaders import markdown
 from molstyle.cli.main import main
 from molstyle.shading.registry import registry
-from molstyle.style.schema import build_schema
+from molstyle.style.schema import editor_schema
 from molstyle.style.sources import builtin_names
 
 from tests.style.style_helpers import at
@@ -85,7 +85,7 @@ def test_shaders_markdown_is_the_committed_page(capsys):
 
 def test_schema_prints_the_schema(capsys):
     assert main(["schema"]) == 0
-    assert json.loads(capsys.readouterr().out) == build_schema()
+    assert json.loads(capsys.readouterr().out) == editor_schema()
 
 
 @pytest.mark.parametrize("command", ["validate", "styles", "shaders", "schema"])

@@ -2,11 +2,14 @@
 import json
 
 import jsonschema
+
+from molstyle.style.loader import load_style_text
+from molstyle.style.problems import StylesheetError
 import pytest
 
 from molstyle.resources import stylesheets_dir
 from molstyle.shading.registry import registry
-from molstyle.style.schema import SCHEMA_FILE, build_schema, schema_text
+from molstyle.style.schema import SCHEMA_FILE, SCHEMA_ID, build_schema, editor_schema, schema_text
 
 
 def test_schema_is_valid_draft_2020_12():
@@ -45,7 +48,8 @@ def test_shader_properties_come_from_the_declarations(name):
 
 
 def _validator():
-    return jsonschema.Draft202012Validator(build_schema())
+    """What an editor checks with: the published schema."""
+    return jsonschema.Draft202012Validator(editor_schema())
 
 
 def test_properties_are_checked_against_the_named_shader():
@@ -61,3 +65,31 @@ def test_built_in_files_pass_the_plain_schema(name):
     """An editor that only knows the schema file agrees with the loader on the built-ins."""
     doc = json.loads((stylesheets_dir() / f"{name}.json").read_text())
     assert list(_validator().iter_errors(doc)) == []
+
+
+COLOUR_FORMS = [[255, 136, 0], "#ff8800", "#f80", [1.0, 0.5, 0.0], [255.0, 136.0, 0.0]]
+
+
+@pytest.mark.parametrize("colour", COLOUR_FORMS)
+def test_the_published_schema_accepts_every_colour_form_the_loader_accepts(colour):
+    doc = {"camera": {"bgcolor": colour},
+           "shaders": [{"name": "t", "shader": "toon", "properties": {"outline_color": colour}}],
+           "representation": {"element_colors": {"C": colour}},
+           "mapping": {"atom": "t", "connector": "t"}}
+    assert list(_validator().iter_errors(doc)) == []
+    style = load_style_text(json.dumps(doc))   # the loader takes it too (with a warning but the first)
+    assert style.camera.bgcolor in ((255, 136, 0), (255, 128, 0))
+    assert len(style.warnings) == (0 if json.dumps(colour) == "[255, 136, 0]" else 3)
+
+
+@pytest.mark.parametrize("colour", ["#ff880", "red", [256, 0, 0], [1.5, 0.2, 0.0], [1, 2]])
+def test_the_published_schema_rejects_what_the_loader_rejects(colour):
+    doc = {"camera": {"bgcolor": colour}}
+    assert list(_validator().iter_errors(doc)) != []
+    with pytest.raises(StylesheetError):
+        load_style_text(json.dumps(doc))
+
+
+def test_the_schema_has_an_id_and_stylesheets_may_name_it():
+    assert editor_schema()["$id"] == SCHEMA_ID == build_schema()["$id"]
+    assert load_style_text(json.dumps({"$schema": SCHEMA_ID})).warnings == ()
