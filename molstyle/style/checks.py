@@ -35,6 +35,22 @@ def file_problems(document: Document) -> List[Problem]:
     return problems
 
 
+def shaderless_problems(documents) -> List[Problem]:
+    """Instances without `shader` that no extended stylesheet gives one (see merge.py)."""
+    shaders = ", ".join(registry())
+    problems = []
+    for depth, doc in enumerate(documents):   # child first: the later ones are its parents
+        inherited = [inst.get("name") for parent in documents[depth + 1:]
+                     for inst in parent.data.get("shaders", []) if isinstance(inst, dict)]
+        for i, inst in enumerate(doc.data.get("shaders", [])):
+            if isinstance(inst, dict) and "shader" not in inst:
+                name = inst.get("name")
+                problems.append(doc.problem(("shaders", i), f"shader instance {json.dumps(name)} has no "
+                                f"\"shader\": give one ({shaders}), or the name of an instance of the "
+                                f"stylesheet it extends{did_you_mean(name, inherited)}"))
+    return problems
+
+
 def _shaders_of(kind: str) -> str:
     names = [name for name, cls in registry().items() if cls.kind == kind]
     return ", ".join(names[:-1]) + " or " + names[-1]

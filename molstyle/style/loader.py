@@ -12,10 +12,10 @@ from pathlib import Path
 from typing import List, Tuple, Union
 
 from molstyle.style.build import build_style
-from molstyle.style.checks import file_problems, mapping_problems, unused_instances
+from molstyle.style.checks import file_problems, mapping_problems, shaderless_problems, unused_instances
 from molstyle.style.coerce import repair
 from molstyle.style.document import Document
-from molstyle.style.merge import merge_stylesheets
+from molstyle.style.merge import inherit_shaders, merge_stylesheets
 from molstyle.style.messages import schema_problems
 from molstyle.style.model import Style
 from molstyle.style.problems import Problem, StylesheetError
@@ -97,7 +97,15 @@ def _load(source: Source, document: Document) -> Style:
     layers = _layers(source, document, warnings)
     data = layers[-1][1].data
     for _, child in reversed(layers[:-1]):
+        if inherit_shaders(child.data, data):   # now its properties can be read and checked
+            found, problems = _check_file(child)
+            warnings.extend(w for w in found if w not in warnings)
+            if problems:
+                raise StylesheetError(problems, warnings)
         data = merge_stylesheets(data, child.data)
+    shaderless = shaderless_problems([doc for _, doc in layers])
+    if shaderless:
+        raise StylesheetError(shaderless, warnings)
 
     def problem(path, message):
         # Reported where the value was written: the nearest file that has it.

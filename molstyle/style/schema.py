@@ -54,7 +54,7 @@ def _shader_instance() -> dict:
         "shader": {"type": "string", "enum": names,
                    "description": "the shader it uses: " + ", ".join(names)},
         "properties": {"type": "object", "description": "the shader's parameters"},
-    }, required=["name", "shader"], allOf=dispatch,
+    }, required=["name"], allOf=dispatch,   # "shader" may be left out to override a parent's by name
         description="a named instance of a registered shader")
 
 

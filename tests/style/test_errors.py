@@ -87,7 +87,8 @@ def test_misspelt_shader_name():
 
 def test_instance_needs_name_and_shader():
     message = only_problem({"shaders": [{"name": "a"}]})
-    assert message.startswith('t.json:1:14: shaders[0]: missing "shader": the shader it uses: ')
+    assert message.startswith('t.json:1:14: shaders[0]: shader instance "a" has no "shader": give one (')
+    assert message.endswith("or the name of an instance of the stylesheet it extends")
 
 
 # --- values --------------------------------------------------------------------

@@ -27,7 +27,7 @@ def test_child_merges_over_parent(write):
         "representation": {"element_colors": {"O": [9, 9, 9]}},
     })
     style = load_style(child)
-    assert style.name == "child" and style.description == "parent"
+    assert style.name == "child" and style.description == ""                       # not inherited
     assert style.camera.orthographic and style.camera.bgcolor == (0, 0, 0)          # deep merge
     main = style.shaders["main"].properties
     assert (main["steps"], main["scale"]) == (5, 0.8)                               # merged by name
@@ -146,3 +146,69 @@ def test_extends_chain_is_limited(write, tmp_path):
 def test_style_files_of_an_unknown_name_fails():
     with pytest.raises(StylesheetError, match="no such file"):
         style_files("no-such-style")
+
+
+# -- each rule of README "extends", one by one ------------------------------------------
+
+def test_objects_merge_key_by_key_at_every_depth(write):
+    write("parent.json", PARENT)
+    child = write("child.json", {"extends": "parent.json", "camera": {"bgcolor": [1, 2, 3]},
+                                 "representation": {"element_colors": {"N": [5, 5, 5]}}})
+    style = load_style(child)
+    assert style.camera.orthographic is True and style.camera.bgcolor == (1, 2, 3)
+    assert dict(style.representation.element_colors) == {"C": (1, 1, 1), "O": (2, 2, 2), "N": (5, 5, 5)}
+
+
+def test_lists_replace(write):
+    write("parent.json", {**PARENT, "rules": [{"select": {"element": ["O"]}, "visible": False},
+                                              {"select": {"element": ["C"]}, "color": [1, 2, 3]}]})
+    child = write("child.json", {"extends": "parent.json", "lights": [],
+                                 "rules": [{"select": {"element": ["N"]}, "radius_scale": 2.0}],
+                                 "mapping": {"post_effects": []}})
+    style = load_style(child)
+    assert style.lights == () and style.mapping.post_effects == ()
+    assert len(style.rules) == 1 and style.rules[0].radius_scale == 2.0
+
+
+def test_shaders_merge_by_instance_name_in_the_parents_order(write):
+    write("parent.json", PARENT)
+    child = write("child.json", {"extends": "parent.json",
+                                 "shaders": [{"name": "new", "shader": "ssaoPost"},
+                                             {"name": "edge", "shader": "edgePost",
+                                              "properties": {"sample_distance": 2}}]})
+    style = load_style(child)
+    assert list(style.shaders) == ["main", "edge", "new"]
+    assert style.shaders["edge"].properties["sample_distance"] == 2
+    assert style.shaders["main"].properties["steps"] == 3
+
+
+def test_shader_may_be_left_out_when_overriding_by_name(write):
+    write("parent.json", PARENT)
+    child = write("child.json", {"extends": "parent.json",
+                                 "shaders": [{"name": "main", "properties": {"steps": 6, "outline_color": "#ff0000"}}]})
+    style = load_style(child)
+    main = style.shaders["main"]
+    assert main.shader == "toon" and main.properties["steps"] == 6 and main.properties["scale"] == 0.8
+    assert main.properties["outline_color"] == (255, 0, 0)   # read as the parent's shader's colour
+    assert any("outline_color" in w and "#ff0000" in w for w in style.warnings)
+
+
+def test_a_shaderless_override_is_checked_as_the_parents_shader(write):
+    write("parent.json", PARENT)
+    child = write("child.json", {"extends": "parent.json", "shaders": [{"name": "main", "properties": {"steps": 99}}]})
+    with pytest.raises(StylesheetError, match=r"child.json:\d+:\d+: shaders\[0\].properties.steps: expected a whole"):
+        load_style(child)
+
+
+def test_a_new_instance_without_shader_is_an_error_in_its_file(write):
+    write("parent.json", PARENT)
+    child = write("child.json", {"extends": "parent.json", "shaders": [{"name": "mian"}]})
+    with pytest.raises(StylesheetError, match=r'child.json:\d+:\d+: shaders\[0\]: shader instance "mian" has no "shader".*extends \(did you mean "main"\?\)'):
+        load_style(child)
+
+
+def test_description_is_not_inherited(write):
+    write("parent.json", PARENT)
+    assert load_style(write("a.json", {"extends": "parent.json"})).description == ""
+    assert load_style(write("b.json", {"extends": "parent.json", "description": "mine"})).description == "mine"
+    assert load_style("education-dot").description != load_style("education").description
