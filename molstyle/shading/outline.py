@@ -17,3 +17,9 @@ class HullOutline:
         "hull outline width, in clip-space units (1 = half the image height; 0.02 is a thin line), "
         "the same at every zoom but never more than 0.3 of an atom's radius on screen; "
         "0 disables the hull pass. Bonds get one hull from atom to atom"))
+
+    @classmethod
+    def unseen(cls, values):
+        if values["hull_size"] <= 0:
+            return {"outline_color": "this instance draws no outline (its hull_size is 0)"}
+        return {}

@@ -46,6 +46,12 @@ class ObjectShader(Shader):
     kind = OBJECT
     glsl = ""
 
+    @classmethod
+    def unseen(cls, values: Mapping[str, object]) -> Dict[str, str]:
+        """Property -> why it cannot show with these values (all properties, defaults
+        filled in): the loader warns when a stylesheet sets one of them."""
+        return {}
+
 
 class PostEffect(Shader):
     """An image-space effect. `needs` names the G-buffer inputs it reads.

@@ -24,3 +24,11 @@ class Toon(HullOutline, ObjectShader):
         "dot-product outline where dot(view, normal) <= this (0 disables in practice, 0.5 is a clear rim, as in education-dot); "
         "on bonds the dot is divided by the sine of the view-to-axis angle, so the rim is the same "
         "fraction of the bond's width at every angle and a bond seen end-on does not turn dark"))
+
+    @classmethod
+    def unseen(cls, values):
+        if values["hull_size"] <= 0 and values["outline_bias"] <= 0:
+            return {"outline_color": "this instance draws no outline (its hull_size is 0 and its "
+                                     "outline_bias is 0: set hull_size to about 0.02 or outline_bias "
+                                     "to about 0.5 for one)"}
+        return {}

@@ -98,3 +98,33 @@ def unused_instances(data: dict) -> List[str]:
     used = {mapping.get("atom", DEFAULT_INSTANCE), mapping.get("connector", DEFAULT_INSTANCE),
             *mapping.get("post_effects", []), *rule_instances(data.get("rules", []))}
     return [inst["name"] for inst in data.get("shaders", []) if inst["name"] not in used]
+
+
+def unseen_warnings(data: dict, documents) -> List[str]:
+    """A warning for each property a stylesheet sets that its instance cannot show
+    (the shader's `unseen`), naming where visible lines come from if anywhere."""
+    instances = {inst["name"]: inst for inst in data.get("shaders", [])}
+    edges = [json.dumps(name) for name in data.get("mapping", {}).get("post_effects", [])
+             if instances.get(name, {}).get("shader") == "edgePost"]
+    source = (f"; the lines you see come from the edgePost instance {', '.join(edges)} in "
+              f"mapping.post_effects (its edge_color is their colour)") if edges else ""
+    warnings = []
+    for inst in data.get("shaders", []):
+        cls, given = registry()[inst["shader"]], inst.get("properties", {})
+        if cls.kind != OBJECT:
+            continue
+        for prop, why in cls.unseen({**cls.defaults(), **given}).items():
+            if prop in given:
+                doc, path = _owner(documents, inst["name"], prop)
+                warnings.append(str(doc.problem(path, f"no effect: {why}{source}",
+                                                at_key=True).as_warning()))
+    return warnings
+
+
+def _owner(documents, name: str, prop: str):
+    """The nearest file (child first) that sets `prop` on instance `name`, and its path there."""
+    for doc in documents:
+        for i, inst in enumerate(doc.data.get("shaders", [])):
+            if inst.get("name") == name and prop in inst.get("properties", {}):
+                return doc, ("shaders", i, "properties", prop)
+    return documents[0], ("shaders",)

@@ -12,7 +12,8 @@ from pathlib import Path
 from typing import List, Tuple, Union
 
 from molstyle.style.build import build_style
-from molstyle.style.checks import file_problems, mapping_problems, shaderless_problems, unused_instances
+from molstyle.style.checks import (file_problems, mapping_problems, shaderless_problems,
+                                   unseen_warnings, unused_instances)
 from molstyle.style.coerce import repair
 from molstyle.style.document import Document
 from molstyle.style.merge import inherit_shaders, merge_stylesheets
@@ -115,6 +116,7 @@ def _load(source: Source, document: Document) -> Style:
     problems = schema_problems(Document("", document.file, data)) or mapping_problems(data, problem)
     if problems:
         raise StylesheetError(problems, warnings)
+    warnings.extend(w for w in unseen_warnings(data, [doc for _, doc in layers]) if w not in warnings)
     top_names = {inst.get("name") for inst in document.data.get("shaders", [])}
     for name in unused_instances(data):
         if name in top_names:

@@ -100,7 +100,7 @@ def test_valid_stylesheets_load_with_their_values(doc):
         got = getattr(style.camera, key)
         assert (list(got) if isinstance(got, tuple) else got) == value
     assert len(style.lights) == len(doc.get("lights", []))
-    assert all("warning: shader instance" in w for w in style.warnings)
+    assert all("warning: shader instance" in w or ": no effect: " in w for w in style.warnings)
 
 
 JSON_VALUES = st.recursive(

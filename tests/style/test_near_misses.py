@@ -47,7 +47,7 @@ def test_hex_colour(written, read):
 
 
 def test_colour_as_zero_to_one_floats():
-    text, style = loaded(toon(outline_color=[1.0, 0.5, 0]))
+    text, style = loaded(toon(outline_color=[1.0, 0.5, 0], hull_size=0.02))
     assert style.shaders["t"].properties["outline_color"] == (255, 128, 0)
     assert style.warnings == (at(text, "[1.0") + ": warning: shaders[0].properties.outline_color: [1.0, 0.5, 0] "
                               "read as 0-1 values, that is [255, 128, 0] (colours are 0-255)",)

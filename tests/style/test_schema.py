@@ -73,7 +73,7 @@ COLOUR_FORMS = [[255, 136, 0], "#ff8800", "#f80", [1.0, 0.5, 0.0], [255.0, 136.0
 @pytest.mark.parametrize("colour", COLOUR_FORMS)
 def test_the_published_schema_accepts_every_colour_form_the_loader_accepts(colour):
     doc = {"camera": {"bgcolor": colour},
-           "shaders": [{"name": "t", "shader": "toon", "properties": {"outline_color": colour}}],
+           "shaders": [{"name": "t", "shader": "toon", "properties": {"outline_color": colour, "hull_size": 0.02}}],
            "representation": {"element_colors": {"C": colour}},
            "mapping": {"atom": "t", "connector": "t"}}
     assert list(_validator().iter_errors(doc)) == []
