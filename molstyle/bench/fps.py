@@ -55,7 +55,10 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
+    from molstyle.cli.options import trailing_molecules
     args.no_progress = args.no_progress or args.quiet
+    if args.styles and not args.molecules:   # `--styles A B 4hhb`: the list took the molecules
+        args.styles, args.molecules = trailing_molecules(args.styles)
     if args.quick:
         args.frames, args.warmup = QUICK["frames"], QUICK["warmup"]
         args.size, args.large_frames = QUICK["size"], QUICK["large_frames"]

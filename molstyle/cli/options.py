@@ -99,3 +99,20 @@ def note(text: str) -> None:
 
 def warn(text: str) -> None:
     note(f"warning: {' '.join(str(text).split())}")
+
+
+def trailing_molecules(values: list) -> tuple:
+    """(styles, molecules): `--styles A B caffeine.xyz` hands argparse the molecule
+    as one more style (a list option takes every word after it); the words at the
+    end that name a molecule (a sample, or a file that is no .json) are given back."""
+    from molstyle.molecule.samples import is_sample
+    from molstyle.style.sources import builtin_names
+    styles, molecules = list(values or []), []
+    while styles:
+        last = styles[-1]
+        stem = last[:-5] if last.lower().endswith(".json") else last
+        named_style = stem in builtin_names() or last.lower().endswith(".json")
+        if named_style or not (is_sample(last) or os.path.isfile(last) or "." in os.path.basename(last)):
+            break
+        molecules.insert(0, styles.pop())
+    return styles, molecules

@@ -2,7 +2,8 @@
 import sys
 from pathlib import Path
 
-from molstyle.cli.options import ListAction, add_render_options, is_quiet, parse_angles, parse_size, warn
+from molstyle.cli.options import (ListAction, add_render_options, is_quiet, parse_angles, parse_size,
+                                  trailing_molecules, warn)
 from molstyle.errors import MolstyleError
 
 NAME = "view"
@@ -10,8 +11,8 @@ HELP = "open the molecule in a window; stylesheets reload live when saved"
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("molecule", help="molecule file (XYZ, PDB, mmCIF, SDF/MOL; .gz too) "
-                                         "or a bundled sample's name (caffeine, 4hhb.pdb)")
+    parser.add_argument("molecule", nargs="?", help="molecule file (XYZ, PDB, mmCIF, SDF/MOL; .gz too) "
+                                                    "or a bundled sample's name (caffeine, 4hhb.pdb)")
     add_render_options(parser, several_styles=True)
     parser.add_argument("--styles", nargs="+", action=ListAction, dest="style", metavar="STYLE",
                         help="several styles at once: --styles A B or --styles A,B (as --style A --style B)")
@@ -27,6 +28,11 @@ def run(args) -> int:
     from molstyle.window.display import check_display
     from molstyle.window.styles import StyleSet
 
+    if args.molecule is None:   # `--styles A B caffeine`: the list took the molecule
+        args.style, found = trailing_molecules(args.style)
+        if len(found) != 1:
+            raise MolstyleError("the window needs one MOLECULE (a file or a bundled sample's name)")
+        args.molecule = found[0]
     size = parse_size(args.size)
     view = View(rotation=rotation_matrix(*parse_angles(args.view)), orthographic=args.orthographic)
     folder = Path(args.screenshots)
