@@ -34,11 +34,13 @@ def pick(camera: Camera, positions: np.ndarray, radii: np.ndarray, visible: np.n
          x: float, y: float, size: Tuple[float, float]) -> Optional[int]:
     """The index of the nearest visible atom the ray through (x, y) hits, or None."""
     origin, direction = pixel_ray(camera, x, y, size)
-    centers = positions @ camera.view[:3, :3].T + camera.view[:3, 3]   # view space
-    offset = centers - origin
-    along = offset @ direction                        # ray parameter of the closest approach
+    # float32 as the renderer draws; a contiguous float32 matrix keeps numpy on its fast path
+    rotation = np.ascontiguousarray(camera.view[:3, :3].T, np.float32)
+    shift = (camera.view[:3, 3] - origin).astype(np.float32)
+    offset = np.asarray(positions, np.float32) @ rotation + shift   # view space, from the ray's origin
+    along = offset @ direction.astype(np.float32)    # ray parameter of the closest approach
     miss2 = np.einsum("ij,ij->i", offset, offset) - along * along
-    r2 = np.asarray(radii, np.float64) ** 2
+    r2 = np.asarray(radii, np.float32) ** 2
     hit = visible & (miss2 <= r2)
     if not hit.any():
         return None

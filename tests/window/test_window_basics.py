@@ -205,3 +205,25 @@ def test_the_error_strip_shows_for_whichever_style_failed(xvfb, tmp_path):
         assert win.styles.error_line().startswith("STYLE 2 (bad): ")
         press(win, win.glfw.KEY_2)
         assert win.styles.index == 1 and banner_pixels(win.draw(capture=True)) > 500
+
+
+def test_molview_with_a_half_written_stylesheet_opens_the_window(xvfb, tmp_path):
+    """The command line: the error is printed, and the window opens instead of exit 2."""
+    import os
+    import subprocess
+    import sys
+    import time
+    broken = tmp_path / "half.json"
+    broken.write_text('{"shaders": [')
+    process = subprocess.Popen([sys.executable, "-m", "molstyle", "--style", str(broken), "--size", "64x48",
+                                "water"], stderr=subprocess.PIPE, stdout=subprocess.DEVNULL, text=True,
+                               env={**os.environ, "DISPLAY": xvfb}, cwd=tmp_path)
+    try:
+        first = process.stderr.readline()
+        assert first.startswith("molview: error: ") and "half.json" in first
+        assert "showing a neutral style until it loads" in first
+        time.sleep(1.0)
+        assert process.poll() is None, "the window stays open for live editing"
+    finally:
+        process.terminate()
+        process.wait(timeout=10)
