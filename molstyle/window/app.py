@@ -24,10 +24,9 @@ from molstyle.window.controls import Controls
 from molstyle.window.banner import ErrorBanner
 from molstyle.window.display import open_window, suspend_egl_context
 from molstyle.window.fpsmeter import FpsCounter, FpsOverlay
-from molstyle.window.gestures import CLICK, DOUBLE, ClickTracker, Fullscreen
-from molstyle.window.overlay import (CENTER, HELP_INK, HELP_PAPER, LABEL_INK, LABEL_PAPER, TOP_RIGHT,
-                                     TextOverlay)
-from molstyle.window.picking import Picker, atom_info, centred_on
+from molstyle.window.gestures import Fullscreen
+from molstyle.window.overlay import TextOverlays
+from molstyle.window.pointer import CLICK, DOUBLE, Pointer
 from molstyle.window.styles import BROKEN, StyleSet
 
 PLAYBACK_FPS = 15.0         # molecule frames per second while playing
@@ -71,13 +70,9 @@ class Window:
         self.overlay = FpsOverlay(self.ctx)
         self.banner = ErrorBanner(self.ctx)
         self.show_fps = False
-        self.label = TextOverlay(self.ctx, TOP_RIGHT, LABEL_INK, LABEL_PAPER)   # the picked atom
-        self.help_overlay = TextOverlay(self.ctx, CENTER, HELP_INK, HELP_PAPER)
+        self.texts = TextOverlays(self.ctx)   # the picked atom's label, the key list (H)
         self.show_help = False
-        self.picker, self.clicks = Picker(molecule), ClickTracker()
-        self.hovered: Optional[int] = None    # the atom under the pointer
-        self.selected: Optional[int] = None   # the atom last clicked
-        self._hover_at = None                 # a pointer position not yet picked
+        self.pointer = Pointer(molecule)    # the atom pointed at, clicked, double-clicked
         self.fullscreen = Fullscreen(self.glfw, self.handle)
         self.playing = False
         self._next_frame_at = 0.0
@@ -103,7 +98,8 @@ class Window:
         else:
             self.glfw.poll_events()
         self._poll_styles()
-        self._update_hover()
+        if self.pointer.update(self.renderer, self.glfw.get_window_size(self.handle)):
+            self.dirty = True
         self._advance_playback()
         if self.adaptive.full_frame_due(self.clock()):
             self.dirty = True    # the view came to rest: one frame at full quality
@@ -145,22 +141,14 @@ class Window:
         error = self.styles.error_line()
         if error:
             self.banner.draw(self.renderer, self.ctx.screen, self.fb_size, error, self.pixel_ratio)
-        self._draw_text_overlays()
+        self.texts.draw(self.renderer, self.ctx.screen, self.fb_size, self.pixel_ratio, self.pointer.label(),
+                        controls.BINDINGS if self.show_help else None)
         pixels = self._read_screen() if capture else None
         self.glfw.swap_buffers(self.handle)
         self.fps.frame(start, self.clock())
         self.adaptive.frame_done(scale, self.clock() - start, self.clock())
         self.dirty = False
         return pixels
-
-    def _draw_text_overlays(self) -> None:
-        atom = self.hovered if self.hovered is not None else self.selected
-        if atom is not None:
-            self.label.draw(self.renderer, self.ctx.screen, self.fb_size,
-                            [atom_info(self.molecule, atom).label()], self.pixel_ratio)
-        if self.show_help:
-            lines = ["Keys and mouse (H or Esc closes this)", ""] + list(controls.BINDINGS)
-            self.help_overlay.draw(self.renderer, self.ctx.screen, self.fb_size, lines, self.pixel_ratio)
 
     def _read_screen(self) -> np.ndarray:
         width, height = self.fb_size
@@ -288,35 +276,22 @@ class Window:
     # -- picking ----------------------------------------------------------------------
 
     def atom_at(self, position) -> Optional[int]:
-        return self.picker.atom_at(self.renderer, *position, self.glfw.get_window_size(self.handle))
-
-    def _update_hover(self) -> None:
-        if self._hover_at is None:
-            return
-        atom, self._hover_at = self.atom_at(self._hover_at), None
-        if atom != self.hovered:
-            self.hovered = atom
-            self.dirty = True
+        return self.pointer.atom_at(self.renderer, position, self.glfw.get_window_size(self.handle))
 
     def click(self, position) -> None:
         """A click names the atom under the pointer on stdout and in the label."""
-        self.selected = self.atom_at(position)
-        if self.selected is not None:
-            x, y, z = self.molecule.positions(self.renderer.frame_index)[self.selected]
-            print(f"atom: {atom_info(self.molecule, self.selected).label()} at ({x:.3f}, {y:.3f}, {z:.3f})",
-                  file=self.out, flush=True)
+        line = self.pointer.click(self.renderer, position, self.glfw.get_window_size(self.handle))
+        if line:
+            print(line, file=self.out, flush=True)
         self.dirty = True
 
     def centre_on_atom(self, position) -> None:
         """A double-click pans the view so that the atom under the pointer is at the centre."""
-        atom = self.atom_at(position)
-        if atom is None:
-            return
-        camera = self.renderer.camera()
-        framed = camera.radius * self.renderer.style.camera.margin / max(self.controls.view.zoom, 1e-6)
-        point = self.molecule.positions(self.renderer.frame_index)[atom]
-        self.controls.view = centred_on(self.controls.view, camera, point, framed)
-        self._set_view()
+        view = self.pointer.centred(self.renderer, self.controls.view, position,
+                                    self.glfw.get_window_size(self.handle))
+        if view is not None:
+            self.controls.view = view
+            self._set_view()
 
     def quit(self) -> None:
         self.glfw.set_window_should_close(self.handle, True)
@@ -384,13 +359,11 @@ class Window:
         names = {g.MOUSE_BUTTON_LEFT: "left", g.MOUSE_BUTTON_RIGHT: "right", g.MOUSE_BUTTON_MIDDLE: "middle"}
         if action == g.PRESS and button in names:
             self.controls.press(names[button], bool(mods & g.MOD_SHIFT), self._cursor)
-            if button == g.MOUSE_BUTTON_LEFT:
-                self.clicks.press(self._cursor)
-            self.dirty = self.dirty or self.hovered is not None
-            self.hovered = self._hover_at = None   # a drag hides the label
+            if self.pointer.pressed(self._cursor, button == g.MOUSE_BUTTON_LEFT):
+                self.dirty = True   # a drag hides the label
         elif action == g.RELEASE:
             self.controls.release()
-            gesture = self.clicks.release(self._cursor, self.clock()) if button == g.MOUSE_BUTTON_LEFT else None
+            gesture = self.pointer.released(self._cursor, button == g.MOUSE_BUTTON_LEFT, self.clock())
             if gesture == CLICK:
                 self.click(self._cursor)
             elif gesture == DOUBLE:
@@ -398,8 +371,7 @@ class Window:
 
     def on_cursor_pos(self, handle, x, y) -> None:
         self._cursor = (float(x), float(y))
-        if self.controls.drag is None:
-            self._hover_at = self._cursor   # picked once per step, not per event
+        self.pointer.moved(self._cursor, dragging=self.controls.drag is not None)
         window_size = self.glfw.get_window_size(self.handle)
         self._set_view(self.controls.move(self._cursor, window_size, self._pan_scale(window_size)))
 
@@ -428,8 +400,7 @@ class Window:
         self.glfw.make_context_current(self.handle)
         self.overlay.release()
         self.banner.release()
-        self.label.release()
-        self.help_overlay.release()
+        self.texts.release()
         self.renderer.release()
         self.ctx.release()
         self.glfw.destroy_window(self.handle)

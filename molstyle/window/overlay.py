@@ -90,3 +90,23 @@ class TextOverlay:
             self._texture.release()
             self._texture = None
             self._key = None
+
+
+class TextOverlays:
+    """The window's two boxes: the picked atom's label (top right) and the key list (centre)."""
+
+    def __init__(self, ctx: moderngl.Context):
+        self.label = TextOverlay(ctx, TOP_RIGHT, LABEL_INK, LABEL_PAPER)
+        self.help = TextOverlay(ctx, CENTER, HELP_INK, HELP_PAPER)
+
+    def draw(self, renderer, screen, fb_size, pixel_ratio: float, label: Optional[str], keys=None) -> None:
+        """`keys`: (input, action) pairs to list, or None for no list."""
+        if label:
+            self.label.draw(renderer, screen, fb_size, [label], pixel_ratio)
+        if keys is not None:
+            self.help.draw(renderer, screen, fb_size,
+                           ["Keys and mouse (H or Esc closes this)", "", *keys], pixel_ratio)
+
+    def release(self) -> None:
+        self.label.release()
+        self.help.release()

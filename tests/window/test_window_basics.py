@@ -78,14 +78,14 @@ def label_shown(win) -> int:
 def test_hovering_an_atom_shows_its_label(window):
     assert label_shown(window) == 0
     mouse_to(window, 1)
-    assert step_until(window, lambda: window.hovered == 1), "the oxygen is under the pointer"
+    assert step_until(window, lambda: window.pointer.hovered == 1), "the oxygen is under the pointer"
     assert label_shown(window) > 200
-    assert window.label._key[0] == ("O OG SER12 chain A atom 2",)
+    assert window.texts.label._key[0] == ("O OG SER12 chain A atom 2",)
     mouse_to(window, 2)
-    assert step_until(window, lambda: window.hovered == 2)
-    assert window.label._key[0] == ("N GLY13 chain B atom 3",)
+    assert step_until(window, lambda: window.pointer.hovered == 2)
+    assert window.texts.label._key[0] == ("N GLY13 chain B atom 3",)
     xdotool("mousemove", "--window", window.glfw.get_x11_window(window.handle), 3, SIZE[1] - 3)
-    assert step_until(window, lambda: window.hovered is None)
+    assert step_until(window, lambda: window.pointer.hovered is None)
     assert label_shown(window) == 0, "empty space: no label"
 
 
@@ -94,7 +94,7 @@ def test_clicking_an_atom_prints_it(window):
     assert step_until(window, lambda: "atom:" in window.out.getvalue())
     line = window.out.getvalue().strip()
     assert line == "atom: N GLY13 chain B atom 3 at (-2.400, -1.200, 0.500)"
-    assert window.selected == 2
+    assert window.pointer.selected == 2
 
 
 def test_double_clicking_an_atom_centres_the_view_on_it(window):
@@ -108,7 +108,7 @@ def test_double_clicking_an_atom_centres_the_view_on_it(window):
     width, height = window.glfw.get_window_size(window.handle)
     assert abs(before[0] - width / 2) > 20, "the oxygen started away from the centre"
     assert (x, y) == (pytest.approx(width / 2, abs=1e-6), pytest.approx(height / 2, abs=1e-6))
-    window.hovered = window.selected = None   # no label over the picture
+    window.pointer.hovered = window.pointer.selected = None   # no label over the picture
     image = window.draw(capture=True)
     red, green, blue = image[height // 2, width // 2].astype(int)
     assert red > 150 and green < 100 and blue < 100, "the oxygen's red is at the centre"
