@@ -51,7 +51,8 @@ class Elapsed:
             if self._drawn:
                 self.stream.write("\n")   # the error line starts on a line of its own
         elif seconds >= self.after:
-            self.stream.write(f"\rmolview: {self.done} in {seconds:.1f} s" + " " * 8 + "\n")
+            over = ("\r", " " * 8) if self._drawn else ("", "")   # over the counter's line
+            self.stream.write(f"{over[0]}molview: {self.done} in {seconds:.1f} s{over[1]}\n")
         self.stream.flush()
 
 

@@ -123,7 +123,7 @@ def test_a_render_over_the_threshold_reports_its_time(tmp_path, monkeypatch, cap
     out = tmp_path / "x.png"
     assert main(["render", "water", "--size", "48x32", "-o", str(out)]) == 0
     err = capsys.readouterr().err
-    assert err.startswith(f"\rmolview: rendered {out} in ") and err.rstrip().endswith(" s")
+    assert err.startswith(f"molview: rendered {out} in ") and err.endswith(" s\n") and err.count("\n") == 1
     assert main(["render", "water", "--size", "48x32", "-o", str(out), "--quiet"]) == 0
     assert capsys.readouterr().err == ""
 
