@@ -58,3 +58,15 @@ def test_validate_shows_the_warning_and_passes(tmp_path, capsys):
     assert main(["validate", str(path)]) == 0
     captured = capsys.readouterr()
     assert "outline_color: no effect" in captured.err and "1 warning(s)" in captured.out
+
+
+def test_validate_quiet_prints_errors_only(tmp_path, capsys):
+    warned, broken = tmp_path / "warned.json", tmp_path / "broken.json"
+    warned.write_text(json.dumps({"extends": "education",
+                                  "shaders": [{"name": "school", "properties": {"outline_color": [9, 9, 9]}}]}))
+    broken.write_text('{"camera": {"bgcolor": "red"}}')
+    assert main(["validate", "--quiet", str(warned)]) == 0
+    assert capsys.readouterr() == ("", "")
+    assert main(["validate", "-q", str(warned), str(broken)]) == 2
+    captured = capsys.readouterr()
+    assert captured.out == "" and captured.err.count("\n") == 1 and "broken.json" in captured.err

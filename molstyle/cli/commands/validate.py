@@ -18,16 +18,19 @@ def add_arguments(parser):
                         help="stylesheet files (or built-in style names)")
 
 
-def _check(name) -> bool:
+def _check(name, quiet: bool = False) -> bool:
+    """quiet: the errors only (no warnings, no `ok` lines); the exit status says the rest."""
     try:
         style = load_style(name)
     except StylesheetError as error:
-        for line in error.warnings + error.errors:
+        for line in ([] if quiet else error.warnings) + error.errors:
             print(line, file=sys.stderr)
         return False
     except MolstyleError as error:
         print(error, file=sys.stderr)
         return False
+    if quiet:
+        return True
     for line in style.warnings:
         print(line, file=sys.stderr)
     print(f"{name}: ok" + (f", {len(style.warnings)} warning(s)" if style.warnings else ""))
@@ -35,5 +38,5 @@ def _check(name) -> bool:
 
 
 def run(args) -> int:
-    results = [_check(name) for name in args.files]
+    results = [_check(name, getattr(args, "quiet", False)) for name in args.files]
     return 0 if all(results) else 2
