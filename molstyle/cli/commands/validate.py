@@ -23,7 +23,7 @@ def _check(name, quiet: bool = False) -> bool:
     try:
         style = load_style(name)
     except StylesheetError as error:
-        for line in ([] if quiet else error.warnings) + error.errors:
+        for line in ([] if quiet else list(error.warnings)) + list(error.errors):
             print(line, file=sys.stderr)
         return False
     except MolstyleError as error:
