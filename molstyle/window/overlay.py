@@ -56,8 +56,8 @@ def _fit(measure, font, line: str, limit: float) -> str:
 def placement(anchor: str, box: Tuple[int, int], fb_size: Tuple[int, int], margin: int):
     """The GL viewport (x, y from the bottom, w, h) for a box of (w, h) at `anchor`."""
     w, h = box
-    if anchor == CENTER:
-        return (max(0, (fb_size[0] - w) // 2), max(0, (fb_size[1] - h) // 2), w, h)
+    if anchor == CENTER:   # taller than the window: its top shows, the rest is cut
+        return (max(0, (fb_size[0] - w) // 2), (fb_size[1] - h) // 2 if h <= fb_size[1] else fb_size[1] - h, w, h)
     x = margin if anchor == TOP_LEFT else max(0, fb_size[0] - margin - w)
     return (x, max(0, fb_size[1] - margin - h), w, h)
 

@@ -103,3 +103,23 @@ def test_clicks_and_double_clicks():
     assert clicks.release((10, 10), now=1.0) == CLICK, "too late for a double-click"
     clicks.press((10, 10))
     assert clicks.release((40, 10), now=1.1) is None, "a drag is no click"
+
+
+def test_text_boxes_are_placed_inside_the_window():
+    from molstyle.window.overlay import CENTER, TOP_LEFT, TOP_RIGHT, placement
+    assert placement(TOP_RIGHT, (50, 20), (200, 100), 8) == (142, 72, 50, 20)
+    assert placement(TOP_LEFT, (50, 20), (200, 100), 8) == (8, 72, 50, 20)
+    assert placement(CENTER, (50, 20), (200, 100), 8) == (75, 40, 50, 20)
+    assert placement(CENTER, (50, 300), (200, 100), 8) == (75, -200, 50, 300), "too tall: the top shows"
+
+
+def test_a_text_box_is_cut_to_the_width_and_keeps_columns():
+    from molstyle.window.overlay import text_box
+    image = text_box(["a rather long line of text that cannot fit in the box"], 1, (255, 255, 255), (0, 0, 0), 100)
+    assert image.shape[1] <= 100
+    table = text_box([("x", "first"), ("longer key", "second")], 1, (255, 255, 255), (0, 0, 0), 400)
+    ink = (table == 255).all(axis=2)
+    half = ink.shape[0] // 2
+    rows = [ink[:half], ink[half:]]
+    second_column_starts = [int(np.argmax(r.any(axis=0)[40:])) + 40 for r in rows]
+    assert second_column_starts[0] == second_column_starts[1], "the actions line up"
