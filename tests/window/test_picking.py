@@ -121,5 +121,5 @@ def test_a_text_box_is_cut_to_the_width_and_keeps_columns():
     ink = (table == 255).all(axis=2)
     half = ink.shape[0] // 2
     rows = [ink[:half], ink[half:]]
-    second_column_starts = [int(np.argmax(r.any(axis=0)[40:])) + 40 for r in rows]
+    second_column_starts = [int(np.argmax(r.any(axis=0)[70:])) + 70 for r in rows]   # past "longer key"
     assert second_column_starts[0] == second_column_starts[1], "the actions line up"
