@@ -118,7 +118,7 @@ def test_a_text_box_is_cut_to_the_width_and_keeps_columns():
     image = text_box(["a rather long line of text that cannot fit in the box"], 1, (255, 255, 255), (0, 0, 0), 100)
     assert image.shape[1] <= 100
     table = text_box([("x", "first"), ("longer key", "second")], 1, (255, 255, 255), (0, 0, 0), 400)
-    ink = (table == 255).all(axis=2)
+    ink = (table > 128).all(axis=2)   # the font is anti-aliased
     half = ink.shape[0] // 2
     rows = [ink[:half], ink[half:]]
     second_column_starts = [int(np.argmax(r.any(axis=0)[70:])) + 70 for r in rows]   # past "longer key"
