@@ -122,4 +122,5 @@ def test_a_text_box_is_cut_to_the_width_and_keeps_columns():
     half = ink.shape[0] // 2
     rows = [ink[:half], ink[half:]]
     second_column_starts = [int(np.argmax(r.any(axis=0)[70:])) + 70 for r in rows]   # past "longer key"
-    assert second_column_starts[0] == second_column_starts[1], "the actions line up"
+    assert min(second_column_starts) > 70 and abs(second_column_starts[0] - second_column_starts[1]) <= 1, \
+        "the actions line up (to the anti-aliased pixel)"
