@@ -76,7 +76,7 @@ def markdown() -> str:
            "(one of the names below) and `properties` (any of that shader's properties; "
            "the rest take their defaults). `mapping.atom` and `mapping.connector` name object "
            "shader instances, `mapping.post_effects` lists post effect instances, applied in order. "
-           "Colours are `[r, g, b]` with 0-255 channels.", ""]
+           "Colours are `[r, g, b]` with 0-255 channels (`\"#rrggbb\"` is read too, with a warning).", ""]
     for title, kind, summary, rows in _groups():
         out += [f"## {title}", "", f"*{kind}.* {summary}", "",
                 "| property | type | default | range | description |",
