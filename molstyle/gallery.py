@@ -4,11 +4,10 @@ A style designer compares styles side by side: one column per style (its name,
 description and stylesheet text under the header), one row per molecule. The
 page is plain HTML with relative image paths, so the folder can be zipped,
 served or opened from disk. Everything renders in one GL context. Image names
-are slugs of the molecule and style names, made unique (`a b.xyz` and `a-b.xyz`
+are MOLECULE-STYLE.png (naming.py), made unique (`a b.xyz` and `a-b.xyz`
 get two files), and every file is written whole or not at all (fileio).
 """
 import html
-import re
 import sys
 import time
 from dataclasses import dataclass
@@ -16,12 +15,12 @@ from pathlib import Path
 from typing import Dict, List, Optional, Sequence, Tuple
 from urllib.parse import quote
 
-from molstyle import fileio
+from molstyle import fileio, naming
 from molstyle.errors import MolstyleError, printable
 from molstyle.molecule import read_molecule
 from molstyle.molecule.model import Molecule
-from molstyle.molecule.readers import EXTENSIONS
-from molstyle.resources import molecules_dir
+from molstyle.molecule.samples import resolve_molecule, sample_files
+from molstyle.naming import molecule_labels
 from molstyle.style.loader import load_style
 from molstyle.style.model import Style
 from molstyle.style.sources import builtin_names, resolve
@@ -39,33 +38,23 @@ class Column:
 
 @dataclass(frozen=True)
 class Row:
-    """One molecule, named by its file."""
+    """One molecule, named by its file; `label` is MOLECULE in its image names (naming.py)."""
     name: str
     molecule: Molecule
     path: Optional[Path] = None
+    label: str = ""
 
 
 # -- what to show -----------------------------------------------------------------------
 
 def default_molecule_files() -> List[Path]:
     """The bundled sample molecules, in name order."""
-    suffixes = set(EXTENSIONS)
-    return sorted(p for p in molecules_dir().iterdir()
-                  if p.is_file() and _suffix(p.name) in suffixes)
-
-
-def _suffix(name: str) -> str:
-    stem = name[:-3] if name.lower().endswith(".gz") else name
-    return Path(stem).suffix.lower()
+    return sample_files()
 
 
 def molecule_path(text: str) -> Path:
-    """A molecule argument: a file, or the name of a bundled sample ("caffeine.xyz")."""
-    path = Path(text)
-    if path.is_file() or path.parent != Path("."):
-        return path
-    bundled = molecules_dir() / text
-    return bundled if bundled.is_file() else path
+    """A molecule argument: a file, or the name of a bundled sample (molecule/samples.py)."""
+    return resolve_molecule(text)
 
 
 def load_columns(styles: Optional[Sequence[str]] = None) -> List[Column]:
@@ -81,7 +70,8 @@ def load_columns(styles: Optional[Sequence[str]] = None) -> List[Column]:
 
 def load_rows(molecules: Optional[Sequence[str]] = None) -> List[Row]:
     paths = [molecule_path(m) for m in molecules] if molecules else default_molecule_files()
-    rows = [Row(path.name, read_molecule(path), path) for path in paths]
+    labels = molecule_labels([path.name for path in paths])
+    rows = [Row(path.name, read_molecule(path), path, label) for path, label in zip(paths, labels)]
     _check_unique([r.name for r in rows], "molecule")
     return rows
 
@@ -95,12 +85,26 @@ def _check_unique(names: Sequence[str], what: str) -> None:
 
 # -- rendering --------------------------------------------------------------------------
 
+def image_name(row: Row, column: Column) -> str:
+    """MOLECULE-STYLE.png (naming.py) for one cell on its own."""
+    return f"{naming.stem(row.label or molecule_labels([row.name])[0], column.name)}.png"
+
+
 def image_names(rows: Sequence[Row], columns: Sequence[Column]) -> Dict[Tuple[int, int], str]:
-    """(row index, column index) -> file name, distinct for every cell even where
-    two names slug alike ("a b.xyz", "a-b.xyz") or differ only in case."""
-    row_slugs, column_slugs = _unique_slugs(r.name for r in rows), _unique_slugs(c.name for c in columns)
-    return {(i, j): f"{row_slug}__{column_slug}.png"
-            for i, row_slug in enumerate(row_slugs) for j, column_slug in enumerate(column_slugs)}
+    """(row index, column index) -> MOLECULE-STYLE.png (naming.py), distinct for every
+    cell even where two names slug alike ("a b.xyz", "a-b.xyz") or differ only in case."""
+    row_slugs = _unique_slugs(r.label or molecule_labels([r.name])[0] for r in rows)
+    column_slugs = _unique_slugs(c.name for c in columns)
+    names, taken = {}, set()
+    for i, row_slug in enumerate(row_slugs):
+        for j, column_slug in enumerate(column_slugs):
+            base, n = naming.stem(row_slug, column_slug), 1
+            while (base if n == 1 else f"{base}-{n}").lower() in taken:   # "a-b"+"c" and "a"+"b-c"
+                n += 1
+            name = base if n == 1 else f"{base}-{n}"
+            taken.add(name.lower())
+            names[i, j] = f"{name}.png"
+    return names
 
 
 def _unique_slugs(names) -> List[str]:
@@ -117,7 +121,7 @@ def _unique_slugs(names) -> List[str]:
 
 
 def _slug(text: str) -> str:
-    return re.sub(r"[^A-Za-z0-9_.-]+", "-", text).strip("-.") or "x"
+    return naming.slug(text).strip("-.") or "x"   # no hidden files (".x")
 
 
 def output_files(out_dir: Path, rows: Sequence[Row], columns: Sequence[Column]) -> List[Path]:

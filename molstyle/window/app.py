@@ -13,7 +13,7 @@ from typing import Optional
 import moderngl
 import numpy as np
 
-from molstyle import fileio
+from molstyle import fileio, naming
 from molstyle.errors import MolstyleError, printable
 from molstyle.molecule.model import Molecule
 from molstyle.providers.camera import View
@@ -24,6 +24,9 @@ from molstyle.window.controls import Controls
 from molstyle.window.banner import ErrorBanner
 from molstyle.window.display import open_window, suspend_egl_context
 from molstyle.window.fpsmeter import FpsCounter, FpsOverlay
+from molstyle.window.gestures import Fullscreen
+from molstyle.window.overlay import TextOverlays
+from molstyle.window.pointer import CLICK, DOUBLE, Pointer
 from molstyle.window.styles import BROKEN, StyleSet
 
 PLAYBACK_FPS = 15.0         # molecule frames per second while playing
@@ -67,6 +70,10 @@ class Window:
         self.overlay = FpsOverlay(self.ctx)
         self.banner = ErrorBanner(self.ctx)
         self.show_fps = False
+        self.texts = TextOverlays(self.ctx)   # the picked atom's label, the key list (H)
+        self.show_help = False
+        self.pointer = Pointer(molecule)    # the atom pointed at, clicked, double-clicked
+        self.fullscreen = Fullscreen(self.glfw, self.handle)
         self.playing = False
         self._next_frame_at = 0.0
         self._texture: Optional[moderngl.Texture] = None
@@ -93,6 +100,8 @@ class Window:
             self.glfw.poll_events()
         self._poll_styles()
         if self.editor is not None and self.editor.poll():
+            self.dirty = True
+        if self.pointer.update(self.renderer, self.glfw.get_window_size(self.handle)):
             self.dirty = True
         self._advance_playback()
         if self.adaptive.full_frame_due(self.clock()):
@@ -132,12 +141,13 @@ class Window:
         self.renderer.present(self._texture, self.ctx.screen)
         if self.show_fps:
             self.overlay.draw(self.renderer, self.ctx.screen, self.fb_size, self.fps.fps, self.pixel_ratio)
-        error = self.styles.current.error
+        error = self.styles.error_line()
         if error:
-            self.banner.draw(self.renderer, self.ctx.screen, self.fb_size,
-                             f"STYLE ERROR: {error} (showing the last good style)", self.pixel_ratio)
+            self.banner.draw(self.renderer, self.ctx.screen, self.fb_size, error, self.pixel_ratio)
+        self.texts.draw(self.renderer, self.ctx.screen, self.fb_size, self.pixel_ratio, self.pointer.label(),
+                        controls.BINDINGS if self.show_help else None)
         if self.editor is not None:
-            self.editor.draw()
+            self.editor.draw()   # the panel over everything else
         pixels = self._read_screen() if capture else None
         self.glfw.swap_buffers(self.handle)
         self.fps.frame(start, self.clock())
@@ -241,7 +251,7 @@ class Window:
         from molstyle.render.headless import png_writer
         if self._texture is None or self.dirty or self.renderer.render_scale < 1.0:
             self.draw(capture=True)   # full quality, whatever the view is doing
-        stem = f"{self._molecule_name()}-{self.styles.current.name}".replace("/", "-").replace("\0", "-")
+        stem = naming.stem(self._molecule_name(), self.styles.current.name)   # MOLECULE-STYLE-NNN.png
         pixels = self.renderer.read_pixels(self._texture)
         try:
             # a new file only, never through a link planted in the folder
@@ -269,6 +279,45 @@ class Window:
     def print_help(self) -> None:
         print(controls.key_help(), file=self.out, flush=True)
 
+    def toggle_help(self) -> None:
+        """H: the key list over the picture (and on the terminal, to copy from)."""
+        self.show_help = not self.show_help
+        if self.show_help:
+            self.print_help()
+        self.dirty = True
+
+    def toggle_fullscreen(self) -> None:
+        self.fullscreen.toggle()
+        self.dirty = True
+
+    def escape(self) -> None:
+        """Esc closes what is open (fullscreen, then the help); it never quits: Q does."""
+        if self.fullscreen.leave() or self.show_help:
+            self.show_help = False
+            self.dirty = True
+        else:
+            print("molview: press Q to quit", file=self.err, flush=True)
+
+    # -- picking ----------------------------------------------------------------------
+
+    def atom_at(self, position) -> Optional[int]:
+        return self.pointer.atom_at(self.renderer, position, self.glfw.get_window_size(self.handle))
+
+    def click(self, position) -> None:
+        """A click names the atom under the pointer on stdout and in the label."""
+        line = self.pointer.click(self.renderer, position, self.glfw.get_window_size(self.handle))
+        if line:
+            print(line, file=self.out, flush=True)
+        self.dirty = True
+
+    def centre_on_atom(self, position) -> None:
+        """A double-click pans the view so that the atom under the pointer is at the centre."""
+        view = self.pointer.centred(self.renderer, self.controls.view, position,
+                                    self.glfw.get_window_size(self.handle))
+        if view is not None:
+            self.controls.view = view
+            self._set_view()
+
     def quit(self) -> None:
         self.glfw.set_window_should_close(self.handle, True)
 
@@ -286,10 +335,14 @@ class Window:
             name += f" [frame {self.renderer.frame_index + 1}/{self.molecule.n_frames}]"
         style = live.name if len(self.styles) == 1 else \
             f"{live.name} ({self.styles.index + 1}/{len(self.styles)})"
+        orthographic = self.controls.view.orthographic
+        if orthographic is None:
+            orthographic = self.renderer.style.camera.orthographic
         fps = self.fps.fps
         errors = [s.error for s in self.styles.styles if s.error][:1]
         tail = [f"STYLE ERROR: {_shorten(e, MAX_ERROR_IN_TITLE)}" for e in errors]
-        return (name, style), (f"{fps:.0f} fps" if fps is not None else "- fps"), tuple(tail)
+        head = (name, style, "orthographic" if orthographic else "perspective")
+        return head, (f"{fps:.0f} fps" if fps is not None else "- fps"), tuple(tail)
 
     def _update_title(self) -> None:
         """Changes of molecule, style or error show at once; FPS changes twice a second."""
@@ -336,13 +389,21 @@ class Window:
         names = {g.MOUSE_BUTTON_LEFT: "left", g.MOUSE_BUTTON_RIGHT: "right", g.MOUSE_BUTTON_MIDDLE: "middle"}
         if action == g.PRESS and button in names:
             self.controls.press(names[button], bool(mods & g.MOD_SHIFT), self._cursor)
+            if self.pointer.pressed(self._cursor, button == g.MOUSE_BUTTON_LEFT):
+                self.dirty = True   # a drag hides the label
         elif action == g.RELEASE:
             self.controls.release()
+            gesture = self.pointer.released(self._cursor, button == g.MOUSE_BUTTON_LEFT, self.clock())
+            if gesture == CLICK:
+                self.click(self._cursor)
+            elif gesture == DOUBLE:
+                self.centre_on_atom(self._cursor)
 
     def on_cursor_pos(self, handle, x, y) -> None:
         self._cursor = (float(x), float(y))
         if self.editor is not None and self.editor.on_cursor(x, y):
             return
+        self.pointer.moved(self._cursor, dragging=self.controls.drag is not None)
         window_size = self.glfw.get_window_size(self.handle)
         self._set_view(self.controls.move(self._cursor, window_size, self._pan_scale(window_size)))
 
@@ -377,6 +438,7 @@ class Window:
         self.glfw.make_context_current(self.handle)
         self.overlay.release()
         self.banner.release()
+        self.texts.release()
         if self.editor is not None:
             self.editor.release()
         self.renderer.release()
@@ -397,7 +459,7 @@ def _key_action(g, key, scancode, mods):
     """(method name, arguments...) for a key, or None. Letters and digits go by the
     character the keyboard layout gives, so Q quits on an AZERTY keyboard too."""
     shift = bool(mods & g.MOD_SHIFT)
-    named = {g.KEY_ESCAPE: ("quit",), g.KEY_TAB: ("cycle_style", -1 if shift else 1),
+    named = {g.KEY_ESCAPE: ("escape",), g.KEY_F11: ("toggle_fullscreen",), g.KEY_TAB: ("cycle_style", -1 if shift else 1),
              g.KEY_SPACE: ("toggle_playing",), g.KEY_LEFT: ("step_frame", -1),
              g.KEY_RIGHT: ("step_frame", 1)}
     if key in named:
@@ -411,7 +473,7 @@ def _key_action(g, key, scancode, mods):
     if len(char) == 1 and char in "123456789":
         return ("select_style", int(char) - 1)
     letters = {"r": ("reset_view",), "o": ("toggle_orthographic",), "s": ("screenshot",),
-               "f": ("toggle_fps",), "h": ("print_help",), "q": ("quit",), "e": ("toggle_editor",)}
+               "f": ("toggle_fps",), "h": ("toggle_help",), "q": ("quit",), "e": ("toggle_editor",)}
     return letters.get(char)
 
 

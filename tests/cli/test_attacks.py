@@ -168,7 +168,7 @@ def test_gallery_output_problems_are_found_before_rendering(tmp_path, capsys, mo
     if case == "index is a folder":
         (out / "index.html").mkdir(parents=True)
     if case == "image is a folder":
-        (out / "water.xyz__default.png").mkdir(parents=True)
+        (out / "water-default.png").mkdir(parents=True)
     code, captured = gallery(capsys, "--styles", "default", "--molecules", "water.xyz", "-o", out)
     assert code == 2 and "Traceback" not in captured.err and captured.err.count("\n") == 1, captured.err
     assert captured.err.startswith(f"molview: error: -o {out}")

@@ -97,7 +97,8 @@ def test_a_stylesheet_whose_name_is_not_utf8(xvfb, tmp_path):
         assert "STYLE ERROR" in title(win) and "style\\udcff" in win.styles.current.error
         press(win, win.glfw.KEY_S)
         shot = win.out.getvalue().strip()
-        assert shot.endswith("-001.png") and "\\udcff" in shot
+        # naming.py (#17): the odd character becomes "-" in the file name, so the path prints as it is
+        assert shot.endswith("-style-001.png") and os.path.isfile(shot)
     finally:
         win.close()
 

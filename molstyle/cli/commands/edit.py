@@ -1,8 +1,7 @@
 """`molview edit STYLESHEET MOLECULE`: the window with the style editor panel open."""
-import sys
 from pathlib import Path
 
-from molstyle.cli.options import parse_angles, parse_size
+from molstyle.cli.options import parse_angles, parse_size, warn
 from molstyle.errors import MolstyleError
 
 NAME = "edit"
@@ -12,7 +11,8 @@ HELP = "open the molecule in a window with the style editor panel (docs/editor.m
 def add_arguments(parser) -> None:
     parser.add_argument("stylesheet", help="the stylesheet to edit: a file (a new .json file is created "
                         "empty) or a built-in style (read-only: save it as a new file)")
-    parser.add_argument("molecule", help="molecule file (XYZ, PDB, mmCIF, SDF/MOL; .gz too)")
+    parser.add_argument("molecule", help="molecule file (XYZ, PDB, mmCIF, SDF/MOL; .gz too) "
+                                         "or a bundled sample's name (caffeine, 4hhb.pdb)")
     parser.add_argument("--size", default="1280x800", help="window size WxH (default 1280x800)")
     parser.add_argument("--view", default="0,0,0", help="initial rotation X,Y,Z in degrees")
 
@@ -32,8 +32,8 @@ def run(args) -> int:
     check_display()
     molecule = read_molecule(args.molecule)
     styles = StyleSet([args.stylesheet])
-    for warning in list(molecule.warnings) + list(styles.current.style.warnings):
-        print(f"molview: warning: {warning}", file=sys.stderr)
+    for warning in list(molecule.warnings) + (list(styles.current.style.warnings) if styles.current.loaded else []):
+        warn(warning)
     with Window(molecule, styles, size=size, view=view) as window:
         window.toggle_editor()
         return window.run()

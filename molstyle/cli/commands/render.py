@@ -1,17 +1,19 @@
 """`molview render`: a molecule in a style to a PNG, headless through EGL."""
-import sys
 from pathlib import Path
 
-from molstyle.cli.options import add_render_options, parse_angles, parse_size, whole_number
+from molstyle.cli.options import add_render_options, is_quiet, parse_angles, parse_size, warn, whole_number
 from molstyle.cli.outputs import check_output_file
+from molstyle.cli.progress import Elapsed
 from molstyle.errors import MolstyleError
+from molstyle.molecule.samples import resolve_molecule
 
 NAME = "render"
 HELP = "render a molecule to a PNG without a window (headless EGL)"
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("molecule", help="molecule file (XYZ, PDB, mmCIF, SDF/MOL; .gz too)")
+    parser.add_argument("molecule", help="molecule file (XYZ, PDB, mmCIF, SDF/MOL; .gz too) "
+                                         "or a bundled sample's name (caffeine, 4hhb.pdb)")
     parser.add_argument("-o", "--output", required=True, help="PNG file to write")
     add_render_options(parser)
     parser.add_argument("--supersample", type=whole_number, default=1, metavar="N",
@@ -27,14 +29,15 @@ def run(args) -> int:
         raise MolstyleError(f"-o {args.output}: the output must be a .png file")
     if output.parent and not output.parent.exists():
         raise MolstyleError(f"-o {args.output}: folder {output.parent} does not exist")
-    check_output_file(output, f"-o {args.output}", inputs=[args.molecule, args.style])
+    check_output_file(output, f"-o {args.output}", inputs=[resolve_molecule(args.molecule), args.style])
     try:
-        warnings = render_to_png(args.molecule, args.style, output, size=size, angles=angles,
-                                 frame=args.frame, orthographic=args.orthographic,
-                                 geometry=args.geometry, supersample=args.supersample)
+        with Elapsed(f"rendering {output}", f"rendered {output}", enabled=not is_quiet()):
+            warnings = render_to_png(args.molecule, args.style, output, size=size, angles=angles,
+                                     frame=args.frame, orthographic=args.orthographic,
+                                     geometry=args.geometry, supersample=args.supersample)
     except RenderValueError as error:   # the library's parameter is this command's option
         raise MolstyleError(f"--{error.name} {error.value}: {error.problem}") from None
     for warning in warnings:
-        print(f"molview: warning: {warning}", file=sys.stderr)
+        warn(warning)
     print(output)
     return 0

@@ -2,7 +2,8 @@
 import sys
 from pathlib import Path
 
-from molstyle.cli.options import add_render_options, parse_angles, parse_size
+from molstyle.cli.options import (ListAction, add_render_options, is_quiet, parse_angles, parse_size,
+                                  trailing_molecules, warn)
 from molstyle.errors import MolstyleError
 
 NAME = "view"
@@ -10,8 +11,11 @@ HELP = "open the molecule in a window; stylesheets reload live when saved"
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("molecule", help="molecule file (XYZ, PDB, mmCIF, SDF/MOL; .gz too)")
+    parser.add_argument("molecule", nargs="?", help="molecule file (XYZ, PDB, mmCIF, SDF/MOL; .gz too) "
+                                                    "or a bundled sample's name (caffeine, 4hhb.pdb)")
     add_render_options(parser, several_styles=True)
+    parser.add_argument("--styles", nargs="+", action=ListAction, dest="style", metavar="STYLE",
+                        help="several styles at once: --styles A B or --styles A,B (as --style A --style B)")
     parser.add_argument("--screenshots", default=".", metavar="FOLDER",
                         help="where S saves screenshots (default: the current folder)")
 
@@ -24,6 +28,11 @@ def run(args) -> int:
     from molstyle.window.display import check_display
     from molstyle.window.styles import StyleSet
 
+    if args.molecule is None:   # `--styles A B caffeine`: the list took the molecule
+        args.style, found = trailing_molecules(args.style)
+        if len(found) != 1:
+            raise MolstyleError("the window needs one MOLECULE (a file or a bundled sample's name)")
+        args.molecule = found[0]
     size = parse_size(args.size)
     view = View(rotation=rotation_matrix(*parse_angles(args.view)), orthographic=args.orthographic)
     folder = Path(args.screenshots)
@@ -32,8 +41,27 @@ def run(args) -> int:
     check_display()   # say at once that no window can open, before reading anything
     molecule = read_molecule(args.molecule)
     styles = StyleSet(args.style or ["default"])
-    for warning in list(molecule.warnings) + [w for s in styles.styles for w in s.style.warnings]:
-        print(f"molview: warning: {warning}", file=sys.stderr)
+    for warning in list(molecule.warnings) + [w for s in styles.styles for w in s.style.warnings if s.loaded]:
+        warn(warning)
+    for live in styles.styles:   # a broken stylesheet opens anyway, to be edited live
+        if live.error:
+            print(f"molview: error: {live.error} (showing a neutral style until it loads)", file=sys.stderr)
+    err = _ErrorsOnly(sys.stderr) if is_quiet() else sys.stderr
     with Window(molecule, styles, size=size, view=view, frame=args.frame, screenshot_dir=folder,
-                geometry=args.geometry) as window:
+                geometry=args.geometry, err=err) as window:
         return window.run()
+
+
+class _ErrorsOnly:
+    """--quiet for the window: its error lines pass, its notes (reloaded, hints) do not."""
+
+    def __init__(self, stream):
+        self.stream = stream
+
+    def write(self, text: str) -> int:
+        if "error:" in text:
+            self.stream.write(text)
+        return len(text)
+
+    def flush(self) -> None:
+        self.stream.flush()
