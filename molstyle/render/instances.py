@@ -17,6 +17,7 @@ import numpy as np
 from molstyle.molecule import elements
 from molstyle.molecule.model import Molecule
 from molstyle.molecule.selection import select
+from molstyle.providers import framing
 from molstyle.providers.camera import Bounds
 from molstyle.style.model import Representation, Rule
 
@@ -62,14 +63,19 @@ def atom_colors(molecule: Molecule, rep: Representation) -> np.ndarray:
     return srgb_to_linear(colors)
 
 
-def bounds(molecule: Molecule, radii: np.ndarray) -> Bounds:
-    """A sphere around every atom of every frame, so the camera holds still in playback."""
+def bounds(molecule: Molecule, radii: np.ndarray, visible: Optional[np.ndarray] = None) -> Bounds:
+    """A sphere around every atom of every frame, so the camera holds still in playback;
+    the visible atoms to frame, and a crystal's default orientation."""
     frames = molecule.frames
     low = frames.min(axis=(0, 1)) - radii.max(initial=0.0)
     high = frames.max(axis=(0, 1)) + radii.max(initial=0.0)
     center = (low + high) / 2.0
     reach = np.linalg.norm(frames - center, axis=2).max(initial=0.0) + radii.max(initial=0.0)
-    return Bounds(center=center.astype(np.float64), radius=float(max(reach, 0.5)))
+    mask = np.ones(molecule.n_atoms, bool) if visible is None or not visible.any() else visible
+    points, point_radii = framing.fit_points(frames, mask, radii)
+    orientation = None if molecule.cell is None else framing.crystal_orientation(molecule.cell)
+    return Bounds(center=center.astype(np.float64), radius=float(max(reach, 0.5)),
+                  points=points, radii=point_radii, orientation=orientation)
 
 
 @dataclass(frozen=True)
@@ -133,7 +139,8 @@ def build_geometry(molecule: Molecule, rep: Representation, atom_shader: str,
     bonds, outlines = {}, {}
     if rep.bond_radius > 0 and molecule.n_bonds:
         bonds, outlines = _bond_groups(positions, molecule.bonds, styling, rep)
-    return SceneGeometry(atoms, bonds, bounds(molecule, styling.radii), outlines, styling.radii)
+    return SceneGeometry(atoms, bonds, bounds(molecule, styling.radii, styling.visible), outlines,
+                         styling.radii)
 
 
 def _bond_groups(positions, pairs, styling: AtomStyling, rep: Representation):

@@ -328,8 +328,7 @@ class Window:
 
     def _pan_scale(self, window_size) -> float:
         camera = self.renderer.camera()
-        framed = camera.radius * self.renderer.style.camera.margin / max(self.controls.view.zoom, 1e-6)
-        return controls.pan_per_unit(camera.viewport_height, framed, window_size[1])
+        return controls.pan_per_unit(camera.viewport_height, camera.pan_unit, window_size[1])
 
     # -- the end ----------------------------------------------------------------------
 

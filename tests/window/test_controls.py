@@ -111,8 +111,7 @@ def test_panning_moves_the_centre_with_the_mouse(orthographic, zoom):
         return np.array([(ndc[0] + 1) * width / 2, (1 - ndc[1]) * height / 2])
 
     cam = CameraProvider(settings).camera(bounds, width / height, view)
-    framed = bounds.radius * settings.margin / zoom
-    scale = controls.pan_per_unit(cam.viewport_height, framed, height)
+    scale = controls.pan_per_unit(cam.viewport_height, cam.pan_unit, height)
     moved = controls.pan(view, 25.0, -10.0, scale)
     assert np.allclose(centre_on_screen(moved) - centre_on_screen(view), [25.0, -10.0], atol=1e-6)
 
