@@ -5,9 +5,14 @@ from typing import Tuple
 from molstyle.errors import MolstyleError
 
 MIN_SIDE, MAX_SIDE = 16, 8192
+DEFAULT_SIZE = "1024x768"
+VIEW_HELP = ("turn the molecule by these angles in degrees: first about the screen's x axis (right), "
+             "then about its y axis (up), then about its z axis (toward you), starting from the "
+             "default orientation (the file's axes; for crystals the clinographic view)")
 
 
 def parse_size(text: str) -> Tuple[int, int]:
+    text = DEFAULT_SIZE if text is None else text
     match = re.fullmatch(r"\s*(\d+)\s*[xX×]\s*(\d+)\s*", text or "")
     if match:
         width, height = int(match.group(1)), int(match.group(2))
@@ -18,7 +23,9 @@ def parse_size(text: str) -> Tuple[int, int]:
 
 
 def parse_angles(text: str) -> Tuple[float, float, float]:
-    """`--view X,Y,Z`: rotations in degrees about the x, y and z axes."""
+    """`--view X,Y,Z`: rotations in degrees about the x, then y, then z axes (None: none)."""
+    if text is None:
+        return 0.0, 0.0, 0.0
     parts = (text or "").split(",")
     try:
         values = [float(p) for p in parts]
@@ -27,6 +34,14 @@ def parse_angles(text: str) -> Tuple[float, float, float]:
     if not 1 <= len(values) <= 3 or any(v != v or abs(v) == float("inf") for v in values):
         raise MolstyleError(f"--view {text!r}: expected up to three angles in degrees, like 30,45,0")
     return tuple(values + [0.0] * (3 - len(values)))
+
+
+def frame_index(number, n_frames: int, source: str) -> int:
+    """`--frame N` (from 1; None: 1) as an index from 0, or one clear error."""
+    number = 1 if number is None else int(number)
+    if not 1 <= number <= n_frames:
+        raise MolstyleError(f"--frame {number}: {source} has frames 1 to {n_frames} (counted from 1)")
+    return number - 1
 
 
 def add_render_options(parser, several_styles: bool = False) -> None:
@@ -38,10 +53,10 @@ def add_render_options(parser, several_styles: bool = False) -> None:
     else:
         parser.add_argument("--style", default="default",
                             help="built-in style name (see `molview styles`) or stylesheet path")
-    parser.add_argument("--size", default="1024x768", help="image size WIDTHxHEIGHT (default 1024x768)")
-    parser.add_argument("--view", default="0,0,0", metavar="X,Y,Z",
-                        help="rotate the molecule by these angles in degrees about x, y, z")
-    parser.add_argument("--frame", type=int, default=0, help="frame (model) number, from 0")
+    parser.add_argument("--size", default=None, help=f"image size WIDTHxHEIGHT (default {DEFAULT_SIZE})")
+    parser.add_argument("--view", default=None, metavar="X,Y,Z", help=VIEW_HELP)
+    parser.add_argument("--frame", type=int, default=None, metavar="N",
+                        help="frame (model) number, counted from 1 as in the window's title (default 1)")
     parser.add_argument("--orthographic", action="store_true", default=None,
                         help="orthographic projection whatever the style says")
     parser.add_argument("--geometry", choices=("auto", "mesh", "impostor"), default=None,

@@ -1,4 +1,5 @@
 """Rendering without a window: a molecule and a style to pixels or a PNG file."""
+from dataclasses import replace
 from pathlib import Path
 from typing import List, Tuple
 
@@ -15,21 +16,27 @@ from molstyle.style.loader import load_style
 
 
 def render_array(molecule, style, size=(1024, 768), angles=(0.0, 0.0, 0.0), frame=0,
-                 orthographic=None, ctx=None, geometry=None, supersample=1) -> np.ndarray:
+                 orthographic=None, ctx=None, geometry=None, supersample=1, view=None) -> np.ndarray:
     """(H, W, 3) uint8 of one molecule in one style (in the process's context if none given).
 
-    `supersample` N renders N times larger (pixel-sized properties scale with it)
-    and averages each N x N block: anti-aliased stills.
+    `frame` is an index from 0 (users count frames from 1). `view` (a camera View)
+    replaces `angles`; `orthographic` overrides either. `supersample` N renders N
+    times larger (pixel-sized properties scale with it) and averages each N x N
+    block: anti-aliased stills.
     """
     if not 0 <= frame < molecule.n_frames:
-        raise MolstyleError(f"--frame {frame}: {molecule.source} has frames 0 to {molecule.n_frames - 1}")
+        raise MolstyleError(f"--frame {frame + 1}: {molecule.source} has frames 1 to {molecule.n_frames} "
+                            "(counted from 1)")
     n = int(supersample)
     if n < 1 or max(size) * n > MAX_SIDE:
         raise MolstyleError(f"--supersample {supersample}: needs a whole number from 1 to {MAX_SIDE // max(size)} at {size[0]}x{size[1]}")
     renderer = Renderer(ctx or headless_context(), molecule, style, size=(size[0] * n, size[1] * n),
                         pixel_ratio=float(n), geometry=geometry)
     try:
-        renderer.set_view(View(rotation=rotation_matrix(*angles), orthographic=orthographic))
+        view = view or View(rotation=rotation_matrix(*angles))
+        if orthographic is not None:
+            view = replace(view, orthographic=orthographic)
+        renderer.set_view(view)
         renderer.set_frame(frame)
         return downsample(renderer.render_image(), n)
     finally:

@@ -39,7 +39,8 @@ class Window:
         self.out, self.err = out or sys.stdout, err or sys.stderr
         self.clock = clock
         if not 0 <= frame < molecule.n_frames:
-            raise MolstyleError(f"--frame {frame}: {molecule.source} has frames 0 to {molecule.n_frames - 1}")
+            raise MolstyleError(f"--frame {frame + 1}: {molecule.source} has frames 1 to {molecule.n_frames} "
+                                "(counted from 1)")
         self._restore_egl = suspend_egl_context()
         try:
             self.glfw, self.handle = open_window(size, "molview", visible)

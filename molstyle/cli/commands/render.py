@@ -2,7 +2,8 @@
 import sys
 from pathlib import Path
 
-from molstyle.cli.options import add_render_options, parse_angles, parse_size
+from molstyle.cli.options import add_render_options
+from molstyle.cli.viewopts import add_view_options, view_from_args
 from molstyle.errors import MolstyleError
 
 NAME = "render"
@@ -13,23 +14,30 @@ def add_arguments(parser) -> None:
     parser.add_argument("molecule", help="molecule file (XYZ, PDB, mmCIF, SDF/MOL; .gz too)")
     parser.add_argument("-o", "--output", required=True, help="PNG file to write")
     add_render_options(parser)
+    add_view_options(parser)
     parser.add_argument("--supersample", type=int, default=1, metavar="N",
                         help="render N times larger and average down: smooth edges for stills (default 1, as the window)")
 
 
 def run(args) -> int:
-    from molstyle.render.headless import render_to_png  # imports GL only when rendering
-    size = parse_size(args.size)
-    angles = parse_angles(args.view)
+    from molstyle.molecule import read_molecule
+    from molstyle.render.headless import render_array, save_png  # imports GL only when rendering
+    from molstyle.style.loader import load_style
     output = Path(args.output)
     if output.suffix.lower() != ".png":
         raise MolstyleError(f"-o {args.output}: the output must be a .png file")
     if output.parent and not output.parent.exists():
         raise MolstyleError(f"-o {args.output}: folder {output.parent} does not exist")
-    warnings = render_to_png(args.molecule, args.style, output, size=size, angles=angles,
-                             frame=args.frame, orthographic=args.orthographic,
-                             geometry=args.geometry, supersample=args.supersample)
-    for warning in warnings:
+    if args.size is not None:
+        from molstyle.cli.options import parse_size
+        parse_size(args.size)   # a bad size is reported before anything is read
+    molecule = read_molecule(args.molecule)
+    style = load_style(args.style)
+    view, frame, size = view_from_args(args, molecule, style)
+    image = render_array(molecule, style, size=size, frame=frame, view=view, geometry=args.geometry,
+                         supersample=args.supersample)
+    save_png(image, output)
+    for warning in list(molecule.warnings) + list(getattr(style, "warnings", ())):
         print(f"molview: warning: {warning}", file=sys.stderr)
     print(output)
     return 0

@@ -34,6 +34,7 @@ def run(args) -> int:
     styles = StyleSet(args.style or ["default"])
     for warning in list(molecule.warnings) + [w for s in styles.styles for w in s.style.warnings]:
         print(f"molview: warning: {warning}", file=sys.stderr)
-    with Window(molecule, styles, size=size, view=view, frame=args.frame, screenshot_dir=folder,
+    frame = (1 if args.frame is None else args.frame) - 1   # counted from 1, as in the title
+    with Window(molecule, styles, size=size, view=view, frame=frame, screenshot_dir=folder,
                 geometry=args.geometry) as window:
         return window.run()
