@@ -11,14 +11,14 @@ VIEW_HELP = ("turn the molecule by these angles in degrees: first about the scre
              "default orientation (the file's axes; for crystals the clinographic view)")
 
 
-def parse_size(text: str) -> Tuple[int, int]:
+def parse_size(text: str, option: str = "--size") -> Tuple[int, int]:
     text = DEFAULT_SIZE if text is None else text
     match = re.fullmatch(r"\s*(\d+)\s*[xX×]\s*(\d+)\s*", text or "")
     if match:
         width, height = int(match.group(1)), int(match.group(2))
         if MIN_SIDE <= width <= MAX_SIDE and MIN_SIDE <= height <= MAX_SIDE:
             return width, height
-    raise MolstyleError(f"--size {text!r}: expected WIDTHxHEIGHT with each side "
+    raise MolstyleError(f"{option} {text!r}: expected WIDTHxHEIGHT with each side "
                         f"{MIN_SIDE} to {MAX_SIDE} pixels, like 1024x768")
 
 

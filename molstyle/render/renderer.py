@@ -117,6 +117,13 @@ class Renderer:
         aspect = self.size[0] / self.size[1]
         return self.camera_provider.camera(self._drawables_bounds, aspect, self.view)
 
+    def resolved_view(self, view: Optional[View] = None) -> View:
+        """The view (default: the current one) with its whole rotation, centre and
+        extent filled in, as the camera fits them now: a front end keeps it so that
+        turning the molecule does not rescale it."""
+        aspect = self.size[0] / self.size[1]
+        return self.camera_provider.resolve(self._drawables_bounds, aspect, view or self.view)
+
     def depth_range(self, camera: Camera) -> Tuple[float, float]:
         """The molecule's own front and back as view distances (for DoF)."""
         key = (camera.view.tobytes(), self.frame_index)

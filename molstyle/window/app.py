@@ -31,6 +31,9 @@ MAX_ERROR_IN_TITLE = 160    # characters
 
 
 class Window:
+    still_size = None          # (W, H) of a Shift+S still; None: twice the window's size
+    still_supersample = 2      # its supersampling
+
     def __init__(self, molecule: Molecule, styles: StyleSet, size=(1024, 768), view: View = View(),
                  frame: int = 0, screenshot_dir: Path = Path("."), visible: bool = True,
                  out=None, err=None, clock=time.monotonic, geometry=None):
@@ -59,6 +62,7 @@ class Window:
             self.glfw.terminate()
             self._restore_egl()
             raise
+        view = self.renderer.resolved_view(view)   # framing fixed now: turning does not rescale
         self.controls = Controls(view)
         self.renderer.set_view(view)
         self.renderer.set_frame(frame)
@@ -235,12 +239,26 @@ class Window:
         from molstyle.render.headless import save_png
         if self._texture is None or self.dirty or self.renderer.render_scale < 1.0:
             self.draw(capture=True)   # full quality, whatever the view is doing
-        stem = f"{self._molecule_name()}-{self.styles.current.name}"
+        stem = self.file_stem()
         path = next(p for p in (self.screenshot_dir / f"{stem}-{n:03d}.png" for n in range(1, 100000))
                     if not p.exists())
         save_png(self.renderer.read_pixels(self._texture), path)
         print(path, file=self.out, flush=True)
         return path
+
+    def save_view(self) -> Path:
+        """The current view as MOLECULE-STYLE-NNN.view.json, with its `molview render` line."""
+        from molstyle.window.stills import save_current_view
+        return save_current_view(self)
+
+    def save_still(self):
+        """The current view rendered off screen at still_size and still_supersample."""
+        from molstyle.window.stills import save_still
+        return save_still(self, self.clock)
+
+    def file_stem(self) -> str:
+        """MOLECULE-STYLE: what screenshots, stills and views are named after."""
+        return f"{self._molecule_name()}-{self.styles.current.name}"
 
     def print_help(self) -> None:
         print(controls.key_help(), file=self.out, flush=True)
@@ -370,7 +388,9 @@ def _key_action(g, key, scancode, mods):
         char = chr(key).lower()   # no layout information: glfw's codes are US ASCII
     if len(char) == 1 and char in "123456789":
         return ("select_style", int(char) - 1)
-    letters = {"r": ("reset_view",), "o": ("toggle_orthographic",), "s": ("screenshot",),
+    if char == "s" and shift:
+        return ("save_still",)
+    letters = {"v": ("save_view",), "r": ("reset_view",), "o": ("toggle_orthographic",), "s": ("screenshot",),
                "f": ("toggle_fps",), "h": ("print_help",), "q": ("quit",)}
     return letters.get(char)
 

@@ -28,6 +28,8 @@ BINDINGS = (
     ("space", "play / pause (multi-frame molecules)"),
     ("left / right arrow", "previous / next frame"),
     ("S", "save a screenshot PNG (its path is printed)"),
+    ("shift + S", "save a poster still: the view rendered off screen at --still-size, --still-supersample"),
+    ("V", "save the view as a .view.json and print the `molview render` line that redraws it"),
     ("F", "show / hide the frames-per-second meter"),
     ("H", "print this list"),
     ("Esc, Q", "quit"),

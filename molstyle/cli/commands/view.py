@@ -1,8 +1,10 @@
 """`molview view` (also plain `molview [--style S ...] MOLECULE`): the interactive window."""
 import sys
+from dataclasses import replace
 from pathlib import Path
 
-from molstyle.cli.options import add_render_options, parse_angles, parse_size
+from molstyle.cli.options import add_render_options, frame_index, parse_angles, parse_size
+from molstyle.cli.stillopts import add_still_options, still_options
 from molstyle.errors import MolstyleError
 
 NAME = "view"
@@ -13,7 +15,10 @@ def add_arguments(parser) -> None:
     parser.add_argument("molecule", help="molecule file (XYZ, PDB, mmCIF, SDF/MOL; .gz too)")
     add_render_options(parser, several_styles=True)
     parser.add_argument("--screenshots", default=".", metavar="FOLDER",
-                        help="where S saves screenshots (default: the current folder)")
+                        help="where S saves screenshots, shift+S stills and V views (default: the current folder)")
+    add_still_options(parser)
+    parser.add_argument("--view-file", metavar="FILE",
+                        help="open at a saved view (V writes one; docs/views.md)")
 
 
 def run(args) -> int:
@@ -24,8 +29,13 @@ def run(args) -> int:
     from molstyle.window.display import check_display
     from molstyle.window.styles import StyleSet
 
-    size = parse_size(args.size)
-    view = View(rotation=rotation_matrix(*parse_angles(args.view)), orthographic=args.orthographic)
+    from molstyle.views.document import ViewDocument, load_view
+    document = load_view(args.view_file) if args.view_file else ViewDocument()
+    size = parse_size(args.size) if args.size is not None or document.size is None else document.size
+    view = document.view.rotated(rotation_matrix(*parse_angles(args.view)))
+    if args.orthographic is not None:
+        view = replace(view, orthographic=args.orthographic)
+    still = still_options(args)
     folder = Path(args.screenshots)
     if not folder.is_dir():
         raise MolstyleError(f"--screenshots {args.screenshots}: no such folder")
@@ -34,7 +44,9 @@ def run(args) -> int:
     styles = StyleSet(args.style or ["default"])
     for warning in list(molecule.warnings) + [w for s in styles.styles for w in s.style.warnings]:
         print(f"molview: warning: {warning}", file=sys.stderr)
-    frame = (1 if args.frame is None else args.frame) - 1   # counted from 1, as in the title
+    frame = frame_index(args.frame if args.frame is not None else document.frame, molecule.n_frames,
+                        molecule.source)   # counted from 1, as in the title
     with Window(molecule, styles, size=size, view=view, frame=frame, screenshot_dir=folder,
                 geometry=args.geometry) as window:
+        window.still_size, window.still_supersample = still
         return window.run()
