@@ -38,6 +38,17 @@ def load_style_text(text: str, source: str = "<stylesheet>") -> Style:
     return _load(Source(path, path.stem or "stylesheet", source), Document(text, source))
 
 
+def load_style_data(data, source: str = "<style dict>", name: str = "custom") -> Style:
+    """A stylesheet given as Python data (what json.load gives). Messages name
+    `source` and the JSON path, as for a file (there is no line or column);
+    `extends` resolves from the current folder."""
+    try:
+        plain = json.loads(json.dumps(data, allow_nan=False))
+    except (TypeError, ValueError) as error:
+        raise StylesheetError([Problem(source, f"not JSON data ({error})")]) from None
+    return _load(Source(Path(source), name, source), Document("", source, plain))
+
+
 def style_files(name_or_path: Union[str, Path]) -> List[Path]:
     """The stylesheet file and every file it extends, for a watcher to watch.
 
