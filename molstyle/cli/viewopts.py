@@ -20,10 +20,9 @@ def add_view_options(parser) -> None:
                         help="a saved view (the window's V key writes one; docs/views.md): rotation, "
                              "zoom, centre, projection, frame and size; other options override it")
     parser.add_argument("--zoom", type=float, metavar="Z", help="magnify Z times (default 1: the fitted framing)")
-    centre = parser.add_mutually_exclusive_group()
-    centre.add_argument("--center", metavar="X,Y,Z",
+    parser.add_argument("--center", metavar="X,Y,Z",
                         help="the point at the image centre, turned about, in the file's coordinates (ångström)")
-    centre.add_argument("--center-on", metavar="SELECTION",
+    parser.add_argument("--center-on", metavar="SELECTION",
                         help='centre on the atoms a selection picks, in the rules\' selection syntax as JSON, '
                              'like \'{"residue": ["HEM"], "chain": ["A"]}\' (docs/rules.md)')
     parser.add_argument("--fit", action="store_true", help=FIT_HELP)
@@ -48,6 +47,8 @@ def view_from_args(args, molecule, style) -> Tuple[object, int, Tuple[int, int]]
             raise MolstyleError(f"--zoom {args.zoom:g}: expected a number above 0, like 1.5")
         view = replace(view, zoom=args.zoom)
     aspect = size[0] / size[1]
+    if args.center is not None and args.center_on is not None:
+        raise MolstyleError("--center and --center-on: give one or the other")
     selection = resolve.parse_selection(args.center_on) if args.center_on else None
     if args.center is not None:
         view = replace(view, center=resolve.center_point(args.center), pan=(0.0, 0.0),
