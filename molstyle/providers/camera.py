@@ -105,14 +105,15 @@ class CameraProvider:
 
     def _fit(self, bounds: Bounds, aspect: float, rotation, ortho: bool, view: View) -> framing.Fit:
         margin = self.settings.margin if view.margin is None else view.margin
-        key = (id(bounds), aspect, rotation.tobytes(), ortho, margin, self.settings.fov,
+        key = (aspect, rotation.tobytes(), ortho, margin, self.settings.fov,
                None if view.center is None else tuple(view.center))
-        if self._fitted[0] != key:
+        cached_bounds, cached_key = self._fitted[0] or (None, None)
+        if cached_bounds is not bounds or cached_key != key:
             points, radii = bounds.points, bounds.radii
             if points is None or not len(points):
                 points, radii = np.asarray(bounds.center)[None], np.array([bounds.radius])
             center = None if view.center is None else np.asarray(view.center, np.float64)
-            self._fitted = (key, framing.fit(points, radii, rotation, aspect, math.radians(self.settings.fov) / 2.0,
+            self._fitted = ((bounds, key), framing.fit(points, radii, rotation, aspect, math.radians(self.settings.fov) / 2.0,
                                              margin, ortho, center))
         return self._fitted[1]
 

@@ -76,11 +76,11 @@ def test_the_fit_is_computed_once_per_rotation():
     bounds = Bounds(np.zeros(3), 20.0, points, np.full(500, 0.5))
     first = provider.camera(bounds, 1.0)
     assert provider.camera(bounds, 1.0).resolved.extent == first.resolved.extent
-    key = provider._fitted[0]
+    key = provider._fitted[0][1]
     provider.camera(bounds, 1.0, View(zoom=2.0))          # zoom and pan do not refit
-    assert provider._fitted[0] == key
+    assert provider._fitted[0][1] == key
     turned = provider.camera(bounds, 1.0, View(rotation=rotation_matrix(0, 40, 0)))
-    assert provider._fitted[0] != key and turned.resolved.center != first.resolved.center
+    assert provider._fitted[0][1] != key and turned.resolved.center != first.resolved.center
 
 
 def face_normals(cell):

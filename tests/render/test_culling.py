@@ -6,6 +6,8 @@ post effects), 4HHB and 9BHH (impostors) whole, zoomed in until the frustum cuts
 them, turning, in orthographic, at a reduced render scale, and with the depth
 pre-pass (and so the occlusion test) forced on and off.
 """
+from dataclasses import replace
+
 import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
@@ -115,7 +117,8 @@ def test_hemoglobin_rotation_sweep(gl_ctx, hemoglobin, occlusion):
 def test_reduced_render_scale_drops_subpixel_instances(gl_ctx, hemoglobin, scale, most):
     pair = renderers(gl_ctx, hemoglobin, "default", size=(320, 240))
     try:
-        total, drawn, _ = assert_same(pair, View(rotation=rotation_matrix(0, 20, 0)), scale=scale)
+        # zoom 0.7: the molecule at 65 % of the height, as small as a bounding sphere framed it
+        total, drawn, _ = assert_same(pair, View(rotation=rotation_matrix(0, 20, 0), zoom=0.7), scale=scale)
     finally:
         release(pair)
     assert drawn < most * total    # at 80x60, most half-bonds cover no pixel centre
@@ -230,14 +233,16 @@ def test_culling_is_skipped_where_it_keeps_almost_everything(gl_ctx, hemoglobin)
     renderer = Renderer(gl_ctx, hemoglobin, load_style("default"), size=(320, 240))
     try:
         renderer._drawables.use_prepass = False
-        renderer.set_view(View(rotation=rotation_matrix(0, 10, 0)))
+        # framing fixed as the window fixes it: turning keeps the projection
+        start = renderer.resolved_view(View(rotation=rotation_matrix(0, 10, 0)))
+        renderer.set_view(start)
         renderer.render_frame()
         total, drawn, _ = renderer._culling.drawn()
         assert drawn > culling.WORTH_KEEPING_AT_MOST * total
-        renderer.set_view(View(rotation=rotation_matrix(0, 14, 0)))
+        renderer.set_view(replace(start, rotation=rotation_matrix(0, 14, 0)))
         renderer.render_frame()
         assert renderer._culling._skipped and renderer._culling.drawn() == (total, total, total)
-        renderer.set_view(View(rotation=rotation_matrix(0, 14, 0), zoom=4.0))
+        renderer.set_view(replace(start, rotation=rotation_matrix(0, 14, 0), zoom=4.0))
         renderer.render_frame()       # a new projection tests again: the frustum cuts it
         assert renderer._culling.drawn()[1] < 0.5 * total
     finally:

@@ -33,8 +33,10 @@ def make_style(rules=(), heme_shader="basic", heme_props=None, protein_props=Non
                  representation=Representation(), rules=tuple(rules))
 
 
-def render(ctx, mol, style):
+def render(ctx, mol, style, view=None):
     renderer = Renderer(ctx, mol, style, size=SIZE)
+    if view is not None:
+        renderer.set_view(view)
     image = renderer.render_image()
     groups = [(g.shader.instance, g.shader.shader.name, g.connector, g.count)
               for g in renderer._drawables.groups]
@@ -44,9 +46,17 @@ def render(ctx, mol, style):
 
 
 def heme_footprint(ctx, mol):
-    """Pixels the hemes cover when everything else is hidden."""
-    only = make_style([Rule(select=freeze({"not": {"residue": ["HEM"]}}), visible=False)])
-    image, _ = render(ctx, mol, only)
+    """Pixels the hemes cover when everything else is hidden (in the whole molecule's
+    view: the camera frames the visible atoms, here the hemes alone)."""
+    whole = Renderer(ctx, mol, make_style(), size=SIZE)
+    view = whole.resolved_view()
+    whole.release()
+    # the proximal histidines' NE2 keep the heme irons' half-bonds (which a heme rule colours) drawn
+    heme = mol.residue_names == "HEM"
+    linked = [int(i) for pair in mol.bonds if heme[pair[0]] != heme[pair[1]] for i in pair if not heme[i]]
+    keep = {"any": [{"residue": ["HEM"]}, {"index": linked}]}
+    only = make_style([Rule(select=freeze({"not": keep}), visible=False)])
+    image, _ = render(ctx, mol, only, view)
     return foreground(image)
 
 

@@ -15,6 +15,8 @@ SIZE = (160, 120)
 PAIR = molecule(["C", "C"], [[-1.2, 1.2, 1.2], [0.6, -0.6, -0.5]])
 SINGLE = molecule(["C"], [[0, 0, 0]])
 FROM = (-10, 10, 10)
+# centred on the origin, the front sphere keeps to the upper-left quadrant
+CENTRED = View(center=(0.0, 0.0, 0.0))
 
 
 def render(gl_ctx, mol, lights, view=View(), keep=False):
@@ -45,10 +47,11 @@ def test_front_sphere_shadows_the_back_one(gl_ctx, kind):
 
 
 def test_soft_shadow_has_a_wider_penumbra(gl_ctx):
-    plain = lower_right(render(gl_ctx, PAIR, [light(FROM)])).mean(axis=2)
+    plain = lower_right(render(gl_ctx, PAIR, [light(FROM)], CENTRED)).mean(axis=2)
     edges = {}
     for kind in ("hard", "soft"):
-        shadow = plain - lower_right(render(gl_ctx, PAIR, [light(FROM, shadow=kind, strength=1.0)])).mean(axis=2)
+        shadowed = render(gl_ctx, PAIR, [light(FROM, shadow=kind, strength=1.0)], CENTRED)
+        shadow = plain - lower_right(shadowed).mean(axis=2)
         edges[kind] = max(np.abs(np.diff(shadow, axis=0)).max(), np.abs(np.diff(shadow, axis=1)).max())
     assert edges["soft"] < 0.7 * edges["hard"], edges
 
