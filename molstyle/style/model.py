@@ -19,7 +19,7 @@ class CameraSettings:
     orthographic: bool = False
     bgcolor: RGB = (255, 255, 255)
     fov: float = 30.0        # vertical field of view in degrees (perspective)
-    margin: float = 1.1      # the bounding sphere fills 1/margin of the smaller image side
+    margin: float = 1.1      # the atoms' outline fills 1/margin of the image (its tighter direction)
 
 
 @dataclass(frozen=True)

@@ -132,7 +132,7 @@ class CameraSection(Section):
     orthographic = Bool(_CAMERA["orthographic"], help="true: parallel projection (equal atoms look equal at any depth)")
     bgcolor = Color(_CAMERA["bgcolor"], help="background colour [r, g, b], 0-255")
     fov = Float(_CAMERA["fov"], min=5.0, max=120.0, help="vertical field of view in degrees (perspective only)")
-    margin = Float(_CAMERA["margin"], min=1.0, max=4.0, help="framing margin: the molecule fills 1/margin of the smaller image side")
+    margin = Float(_CAMERA["margin"], min=1.0, max=4.0, help="framing margin: the visible atoms' outline fills 1/margin of the image height or width, whichever is tighter")
 
 
 class MappingSection(Section):
