@@ -207,3 +207,23 @@ def test_molecules_scenes_and_images_show_themselves_in_jupyter(caffeine, gl_ctx
     np.testing.assert_array_equal(np.asarray(PILImage.open(__import__("io").BytesIO(data)).convert("RGB")), image)
     assert image[:, :, 0]._repr_png_() is None and "24 atoms" in repr(caffeine) and "education" not in repr(scene)
     scene.close()
+
+
+def test_view_methods_chain_and_copy():
+    view = molstyle.View(rotation=(0, 0, 0)).rotate(0, 90, 0).zoomed(2.0)
+    assert np.allclose(view.rotation @ [1, 0, 0], [0, 0, -1]) and view.zoom == 2.0
+    twin = view.copy().rotate(90, 0, 0)
+    assert not np.allclose(twin.rotation, view.rotation)
+    assert view.reset().zoom == 1.0 and view.oriented and np.array_equal(view.rotation, np.eye(3))
+    with pytest.raises(molstyle.MolstyleError, match="zoom"):
+        view.zoom = 0
+    with pytest.raises(molstyle.MolstyleError, match="center"):
+        view.center = (1, 2)
+    assert molstyle.View.from_dict({"zoom": 3}).zoom == 3.0
+
+
+def test_scene_save_writes_its_picture(caffeine, tmp_path, gl_ctx):
+    with molstyle.Scene(caffeine, size=SIZE, supersample=1) as scene:
+        path = scene.save(tmp_path / "s.png")
+        np.testing.assert_array_equal(pixels(path), scene.render())
+    assert scene.renderer is None   # closed

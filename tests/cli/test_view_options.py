@@ -93,3 +93,15 @@ def test_bad_view_options_are_one_line(tmp_path, capsys, options, message):
     assert main(["render", CAFFEINE, "-o", str(tmp_path / "x.png"), *options]) == 2
     err = capsys.readouterr().err
     assert message in err and err.count("\n") == 1 and err.startswith("molview: error:")
+
+
+@pytest.mark.parametrize("options, message", [
+    (["--still-size", "10x10"], "--still-size '10x10': expected WIDTHxHEIGHT"),
+    (["--still-size", "3840x2160", "--still-supersample", "3"],
+     "--still-supersample 3: needs a whole number from 1 to 2 at 3840x2160"),
+    (["--still-supersample", "0"], "--still-supersample 0"),
+])
+def test_bad_still_options_are_reported_before_the_window_opens(capsys, options, message):
+    assert main(["view", CAFFEINE, *options]) == 2
+    err = capsys.readouterr().err
+    assert message in err and err.count("\n") == 1

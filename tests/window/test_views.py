@@ -123,3 +123,15 @@ def test_frames_count_from_1_in_the_title_the_view_and_render(xvfb, comic, tmp_p
         np.testing.assert_array_equal(np.asarray(Image.open(out).convert("RGB")), image)
         assert main(["render", str(TRAJECTORY), "--frame", str(n + 1), "-o", str(out)]) == 2
     assert f"--frame {n + 1}: {TRAJECTORY} has frames 1 to {n} (counted from 1)" in capsys.readouterr().err
+
+
+def test_a_still_is_twice_the_window_by_default(xvfb, comic, tmp_path):
+    win = open_window(CAFFEINE, comic, tmp_path)
+    try:
+        press(win, win.glfw.KEY_S, win.glfw.MOD_SHIFT)
+        path = tmp_path / win.out.getvalue().strip()
+    finally:
+        win.close()
+    assert path.name == "caffeine-comic-001.png"
+    assert Image.open(path).size == (2 * SIZE[0], 2 * SIZE[1])
+    assert "supersample 2: 640x480 pixels" in win.err.getvalue()
