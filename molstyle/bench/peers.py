@@ -73,14 +73,14 @@ class VtkWorker:
 
 
 def measure(ctx, renderers, worker, frames, warmup, step):
-    from molstyle.bench.sampler import view_for
+    from molstyle.bench.sampler import framed, view_for
     from molstyle.bench.vtk_scene import camera_fields
     ours = [[] for _ in renderers]
     theirs = [[] for _ in renderers]
     for index in range(warmup + frames):
         view = view_for(index, step)
         for i, renderer in enumerate(renderers):
-            renderer.set_view(view)
+            renderer.set_view(framed(renderer, view))
             ms = _timed(ctx, renderer)
             if index >= warmup:
                 ours[i].append(ms)

@@ -7,10 +7,12 @@ clock, so it is the GPU's (llvmpipe's) time as well as ours; the GL timer querie
 add the time per pass.
 """
 import time
-from dataclasses import dataclass, field
+import weakref
+from dataclasses import dataclass, field, replace
 from typing import Callable, Dict, List, Optional
 
 import moderngl
+import numpy as np
 
 from molstyle.providers.camera import View, rotation_matrix
 from molstyle.render.renderer import Renderer
@@ -52,6 +54,18 @@ class Schedule:
 
 def view_for(index: int, step_degrees: float) -> View:
     return View(rotation=rotation_matrix(0, index * step_degrees, 0))
+
+
+_HOMES: "weakref.WeakKeyDictionary[Renderer, View]" = weakref.WeakKeyDictionary()
+
+
+def framed(renderer: Renderer, view: View) -> View:
+    """`view`'s turn on the framing the renderer's first view was fitted to, as the
+    window keeps it: turning between frames refits nothing (a fit is not a frame's work)."""
+    home = _HOMES.get(renderer)
+    if home is None:
+        home = _HOMES[renderer] = renderer.resolved_view(View())
+    return replace(home, rotation=np.asarray(view.rotation) @ home.rotation)
 
 
 def measure_styles(ctx: moderngl.Context, molecule, styles: Dict[str, object], size,
@@ -106,7 +120,7 @@ def _build(ctx, molecule, style, size, profile, sample) -> Optional[Renderer]:
 
 
 def _timed_frame(ctx, renderer: Renderer, view: View, profile: bool):
-    renderer.set_view(view)
+    renderer.set_view(framed(renderer, view))
     start = time.perf_counter()
     renderer.render_frame()
     ctx.finish()

@@ -21,7 +21,8 @@ import numpy as np
 CRYSTAL_TURN_DEG = math.degrees(math.atan(1.0 / 3.0))
 CRYSTAL_TILT_DEG = math.degrees(math.atan(1.0 / 6.0))
 MAX_FIT_POINTS = 400_000   # atoms x frames; a longer trajectory is fitted on evenly spaced frames
-_ITERATIONS = 60
+_ITERATIONS = 100
+_CANDIDATES = 256         # atoms per image edge the perspective solve starts from
 
 
 @dataclass(frozen=True)
@@ -40,7 +41,8 @@ def fit(points: np.ndarray, radii: np.ndarray, rotation: np.ndarray, aspect: flo
     points = np.asarray(points, np.float64).reshape(-1, 3)
     radii = np.broadcast_to(np.asarray(radii, np.float64), points.shape[:1])
     rotation = np.asarray(rotation, np.float64)
-    view = points @ rotation.T                         # x right, y up, z toward the viewer
+    # x right, y up, z toward the viewer (einsum: a BLAS matmul of N x 3 by 3 x 3 is slower here)
+    view = np.einsum("ij,kj->ik", points, rotation)
     low, high = (view - radii[:, None]).min(axis=0), (view + radii[:, None]).max(axis=0)
     fixed = center is not None
     middle = rotation @ np.asarray(center, np.float64) if fixed else (low + high) / 2.0
@@ -56,40 +58,78 @@ def fit(points: np.ndarray, radii: np.ndarray, rotation: np.ndarray, aspect: flo
 
 def _perspective(rel, radii, limit, aspect, fixed, middle):
     """Eye distance (and, unless fixed, the lateral centre) at which the tangent
-    outline's half size is `limit` vertically or `aspect * limit` horizontally."""
+    outline's half size is `limit` vertically or `aspect * limit` horizontally.
+
+    Solved on the atoms that can touch the outline (the outermost ones toward each
+    image edge, ranked for the first estimate of the distance), then checked on all:
+    an atom beyond the outline joins them and the solve repeats, so the answer is
+    exact, and a 100k-atom fit costs a few full passes instead of dozens."""
     depth_front = float((rel[:, 2] + radii).max())
     reach = np.abs(rel[:, :2]).max(axis=0) + radii.max()
     distance = max(reach[1] / limit, reach[0] / (aspect * limit)) + max(depth_front, 0.0)
     shift = np.zeros(2)
+    chosen = _outermost(rel, radii, distance, shift)
+    for _ in range(8):
+        shift, distance = _solve(rel[chosen], radii[chosen], limit, aspect, fixed, depth_front, distance, shift)
+        lo, hi = _tangent_box(rel, radii, distance, shift)
+        lo_c, hi_c = _tangent_box(rel[chosen], radii[chosen], distance, shift)
+        if np.allclose(lo, lo_c, rtol=0, atol=1e-12) and np.allclose(hi, hi_c, rtol=0, atol=1e-12):
+            break
+        chosen = np.union1d(chosen, _outermost(rel, radii, distance, shift))
+    return middle + np.array([shift[0], shift[1], 0.0]), distance
+
+
+def _outermost(rel, radii, distance, shift, count=_CANDIDATES):
+    """Indices of the atoms whose tangents reach furthest toward each image edge."""
+    if len(rel) <= 4 * count:
+        return np.arange(len(rel))
+    ahead = np.maximum(distance - rel[:, 2] - radii, 1e-9)
+    picks = []
+    for axis in (0, 1):
+        across = rel[:, axis] - shift[axis]
+        for sign in (1.0, -1.0):
+            score = (sign * across + radii) / ahead
+            picks.append(np.argpartition(score, -count)[-count:])
+    return np.unique(np.concatenate(picks))
+
+
+def _solve(rel, radii, limit, aspect, fixed, depth_front, distance, shift):
+    shift = np.array(shift, np.float64)
     for _ in range(_ITERATIONS):
         lo, hi = _tangent_box(rel, radii, distance, shift)
-        half = (hi - lo) / 2.0
-        scale = max(half[1] / limit, half[0] / (aspect * limit))
-        move = (hi + lo) / 2.0 * (distance - 0.0) if not fixed else np.zeros(2)
         if fixed:   # about a fixed centre the outline need not be symmetric
             scale = max(max(hi[1], -lo[1]) / limit, max(hi[0], -lo[0]) / (aspect * limit))
+            move = np.zeros(2)
+        else:
+            half = (hi - lo) / 2.0
+            scale = max(half[1] / limit, half[0] / (aspect * limit))
+            move = (hi + lo) / 2.0 * distance
         shift += move
         # screen sizes go as 1 / (eye distance to the atoms): scale the part beyond the front
         new = depth_front + (distance - depth_front) * scale
-        if abs(new - distance) <= 1e-10 * distance and np.abs(move).max(initial=0.0) <= 1e-10 * distance:
-            distance = new
-            break
+        done = abs(new - distance) <= 1e-12 * distance and np.abs(move).max(initial=0.0) <= 1e-12 * distance
         distance = new
-    return middle + np.array([shift[0], shift[1], 0.0]), distance
+        if done:
+            break
+    return shift, distance
 
 
 def _tangent_box(rel, radii, distance, shift):
     """(low, high) tangents of the spheres' outline seen from an eye at `distance`
-    in front of the centre plane, moved sideways by `shift` (x, y)."""
+    in front of the centre plane, moved sideways by `shift` (x, y).
+
+    A sphere at lateral offset c and distance d ahead, radius r, spans the angles
+    atan(c/d) -/+ asin(r/rho); their tangents are (c q -/+ r d) / (d q +/- c r) with
+    q = sqrt(c^2 + d^2 - r^2): no trigonometry, so a 100k-atom fit takes milliseconds."""
     ahead = distance - rel[:, 2]
+    ahead2_r2 = ahead * ahead - radii * radii
     lo, hi = np.empty(2), np.empty(2)
     for axis in (0, 1):
         across = rel[:, axis] - shift[axis]
-        rho = np.hypot(across, ahead)
-        base = np.arctan2(across, ahead)
-        spread = np.arcsin(np.clip(radii / np.maximum(rho, 1e-12), 0.0, 1.0))
-        hi[axis] = math.tan(min(float((base + spread).max()), 1.5))
-        lo[axis] = math.tan(max(float((base - spread).min()), -1.5))
+        q = np.sqrt(np.maximum(across * across + ahead2_r2, 1e-12))
+        rc, rd, cq, dq = radii * across, radii * ahead, across * q, ahead * q
+        hi[axis] = float(((cq + rd) / np.maximum(dq - rc, 1e-9)).max())
+        lo[axis] = float(((cq - rd) / np.maximum(dq + rc, 1e-9)).min())
     return lo, hi
 
 
