@@ -8,7 +8,7 @@ MIN_SIDE, MAX_SIDE = 16, 8192
 DEFAULT_SIZE = "1024x768"
 VIEW_HELP = ("turn the molecule by these angles in degrees: first about the screen's x axis (right), "
              "then about its y axis (up), then about its z axis (toward you), starting from the "
-             "default orientation (the file's axes; for crystals the clinographic view)")
+             "default orientation (the file's axes; for crystals the clinographic view) or a --view-file's")
 
 
 def parse_size(text: str, option: str = "--size") -> Tuple[int, int]:
