@@ -1,7 +1,8 @@
 """molstyle.Scene: one molecule kept on the GPU, rendered again and again cheaply.
 
 The Scene keeps its Renderer: a new view only sets a matrix, a new style of the
-same representation only new uniforms, a new frame only new positions. Each
+same representation only new uniforms, a new frame only new instance buffers
+(programs, targets and the post chain stay). Each
 render() fits the framing to the current rotation (as `molview render` does);
 lock_framing() keeps the current scale and centre for a turntable.
 """
