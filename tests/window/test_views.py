@@ -91,9 +91,11 @@ def test_shift_s_saves_a_still_at_the_chosen_size(xvfb, comic, tmp_path, gl_ctx)
     try:
         drag(win, (80, 60), (100, 40))
         view, style = win.controls.view, win.renderer.style
+        before = shown(win)
         press(win, win.glfw.KEY_S, win.glfw.MOD_SHIFT)
         err, out = win.err.getvalue(), win.out.getvalue().strip()
         assert win.step(), "the window draws again after the still"
+        np.testing.assert_array_equal(shown(win), before)   # and the same picture
     finally:
         win.close()
     assert "rendering a 96x72 still (supersample 2: 192x144 pixels)" in err and "still saved in" in err
@@ -123,6 +125,12 @@ def test_frames_count_from_1_in_the_title_the_view_and_render(xvfb, comic, tmp_p
         np.testing.assert_array_equal(np.asarray(Image.open(out).convert("RGB")), image)
         assert main(["render", str(TRAJECTORY), "--frame", str(n + 1), "-o", str(out)]) == 2
     assert f"--frame {n + 1}: {TRAJECTORY} has frames 1 to {n} (counted from 1)" in capsys.readouterr().err
+
+
+def test_the_key_list_names_v_and_shift_s():
+    from molstyle.window.controls import key_help
+    text = key_help()
+    assert "shift + S" in text and "poster still" in text and "V " in text and ".view.json" in text
 
 
 def test_a_still_is_twice_the_window_by_default(xvfb, comic, tmp_path):
