@@ -23,8 +23,8 @@ from molstyle.cli import commands
 from molstyle.molecule.samples import is_sample, suggestion
 
 DEFAULT_COMMAND = "view"
-# options whose value may start with "-" (`--size -5x10`, `--view -30,0,0`): joined as --size=-5x10
-_SIGNED_VALUES = ("--size", "--view")
+# options whose value may start with "-" (`--size -5x10`, `--view -30,0,0`, `--center -1,2,3`): joined as --size=-5x10
+_SIGNED_VALUES = ("--size", "--view", "--center", "--still-size", "--zoom")
 
 
 class _Parser(argparse.ArgumentParser):

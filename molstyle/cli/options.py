@@ -12,6 +12,10 @@ from typing import Tuple
 from molstyle.errors import MolstyleError
 from molstyle.render.limits import MAX_SIDE, MIN_SIDE
 
+DEFAULT_SIZE = "1024x768"
+VIEW_HELP = ("turn the molecule by these angles in degrees: first about the screen's x axis (right), "
+             "then about its y axis (up), then about its z axis (toward you), starting from the "
+             "default orientation (the file's axes; for crystals the clinographic view) or a --view-file's")
 _WHOLE = re.compile(r"\s*([-+]?\d{1,9})\s*")   # more digits than any count here could use
 
 
@@ -20,17 +24,19 @@ def _shown(text: str, limit: int = 40) -> str:
     return text if len(text) <= limit else text[:limit - 4] + "...'"
 
 
-def parse_size(text: str) -> Tuple[int, int]:
+def parse_size(text: str, option: str = "--size") -> Tuple[int, int]:
+    """`--size WxH` (None: the default size); `option` names the option in the message."""
+    text = DEFAULT_SIZE if text is None else text
     match = re.fullmatch(r"\s*([-+]?\d+)\s*[xX×]\s*([-+]?\d+)\s*", text or "")
     expected = f"expected WIDTHxHEIGHT with each side {MIN_SIDE} to {MAX_SIDE} pixels, like 1024x768"
     if match:
         if any(side.startswith("-") or side.lstrip("+0") == "" for side in match.groups()):
-            raise MolstyleError(f"--size {_shown(text)}: the size must be positive, {expected}")
+            raise MolstyleError(f"{option} {_shown(text)}: the size must be positive, {expected}")
         if all(len(side.lstrip("+0")) <= 5 for side in match.groups()):
             width, height = int(match.group(1)), int(match.group(2))
             if MIN_SIDE <= width <= MAX_SIDE and MIN_SIDE <= height <= MAX_SIDE:
                 return width, height
-    raise MolstyleError(f"--size {_shown(text)}: {expected}")
+    raise MolstyleError(f"{option} {_shown(text)}: {expected}")
 
 
 def whole_number(text: str) -> int:
@@ -42,7 +48,9 @@ def whole_number(text: str) -> int:
 
 
 def parse_angles(text: str) -> Tuple[float, float, float]:
-    """`--view X,Y,Z`: rotations in degrees about the x, y and z axes."""
+    """`--view X,Y,Z`: rotations in degrees about the x, then y, then z axes (None: none)."""
+    if text is None:
+        return 0.0, 0.0, 0.0
     parts = (text or "").split(",")
     try:
         values = [float(p) for p in parts]
@@ -51,6 +59,14 @@ def parse_angles(text: str) -> Tuple[float, float, float]:
     if not 1 <= len(values) <= 3 or any(v != v or abs(v) == float("inf") for v in values):
         raise MolstyleError(f"--view {_shown(text)}: expected up to three angles in degrees, like 30,45,0")
     return tuple(values + [0.0] * (3 - len(values)))
+
+
+def frame_index(number, n_frames: int, source: str) -> int:
+    """`--frame N` (from 1; None: 1) as an index from 0, or one clear error."""
+    number = 1 if number is None else int(number)
+    if not 1 <= number <= n_frames:
+        raise MolstyleError(f"--frame {number}: {source} has frames 1 to {n_frames} (counted from 1)")
+    return number - 1
 
 
 def add_render_options(parser, several_styles: bool = False) -> None:
@@ -63,10 +79,10 @@ def add_render_options(parser, several_styles: bool = False) -> None:
     else:
         parser.add_argument("--style", default="default",
                             help="built-in style name (see `molview styles`) or stylesheet path")
-    parser.add_argument("--size", default="1024x768", help="image size WIDTHxHEIGHT (default 1024x768)")
-    parser.add_argument("--view", default="0,0,0", metavar="X,Y,Z",
-                        help="rotate the molecule by these angles in degrees about x, y, z")
-    parser.add_argument("--frame", type=whole_number, default=0, help="frame (model) number, from 0")
+    parser.add_argument("--size", default=None, help=f"image size WIDTHxHEIGHT (default {DEFAULT_SIZE})")
+    parser.add_argument("--view", default=None, metavar="X,Y,Z", help=VIEW_HELP)
+    parser.add_argument("--frame", type=whole_number, default=None, metavar="N",
+                        help="frame (model) number, counted from 1 as in the window's title (default 1)")
     parser.add_argument("--orthographic", action="store_true", default=None,
                         help="orthographic projection whatever the style says")
     parser.add_argument("--geometry", choices=("auto", "mesh", "impostor"), default=None,

@@ -35,6 +35,9 @@ MAX_ERROR_IN_TITLE = 160    # characters
 
 
 class Window:
+    still_size = None          # (W, H) of a Shift+S still; None: twice the window's size
+    still_supersample = 2      # its supersampling
+
     def __init__(self, molecule: Molecule, styles: StyleSet, size=(1024, 768), view: View = View(),
                  frame: int = 0, screenshot_dir: Path = Path("."), visible: bool = True,
                  out=None, err=None, clock=time.monotonic, geometry=None):
@@ -43,7 +46,8 @@ class Window:
         self.out, self.err = out or sys.stdout, err or sys.stderr
         self.clock = clock
         if not 0 <= frame < molecule.n_frames:
-            raise MolstyleError(f"--frame {frame}: {molecule.source} has frames 0 to {molecule.n_frames - 1}")
+            raise MolstyleError(f"--frame {frame + 1}: {molecule.source} has frames 1 to {molecule.n_frames} "
+                                "(counted from 1)")
         self._restore_egl = suspend_egl_context()
         try:
             self.glfw, self.handle = open_window(size, "molview", visible)
@@ -62,6 +66,7 @@ class Window:
             self.glfw.terminate()
             self._restore_egl()
             raise
+        view = self.renderer.resolved_view(view)   # framing fixed now: turning does not rescale
         self.controls = Controls(view)
         self.renderer.set_view(view)
         self.renderer.set_frame(frame)
@@ -251,17 +256,30 @@ class Window:
         from molstyle.render.headless import png_writer
         if self._texture is None or self.dirty or self.renderer.render_scale < 1.0:
             self.draw(capture=True)   # full quality, whatever the view is doing
-        stem = naming.stem(self._molecule_name(), self.styles.current.name)   # MOLECULE-STYLE-NNN.png
         pixels = self.renderer.read_pixels(self._texture)
         try:
             # a new file only, never through a link planted in the folder
-            path = fileio.create_numbered(self.screenshot_dir, stem, ".png", png_writer(pixels))
+            path = fileio.create_numbered(self.screenshot_dir, self.file_stem(), ".png", png_writer(pixels))
         except OSError as error:
             print(printable(f"molview: error: screenshot not saved in {self.screenshot_dir}: "
                             f"{fileio.reason(error)}"), file=self.err, flush=True)
             return None
         print(printable(str(path)), file=self.out, flush=True)
         return path
+
+    def save_view(self) -> Optional[Path]:
+        """The current view as MOLECULE-STYLE-NNN.view.json, with its `molview render` line."""
+        from molstyle.window.stills import save_current_view
+        return save_current_view(self)
+
+    def save_still(self) -> Optional[Path]:
+        """The current view rendered off screen at still_size and still_supersample."""
+        from molstyle.window.stills import save_still
+        return save_still(self, self.clock)
+
+    def file_stem(self) -> str:
+        """MOLECULE-STYLE (naming.py): what screenshots, stills and views are named after."""
+        return naming.stem(self._molecule_name(), self.styles.current.name)
 
     def toggle_editor(self) -> None:
         """Show or hide the style editor panel (E)."""
@@ -427,8 +445,7 @@ class Window:
 
     def _pan_scale(self, window_size) -> float:
         camera = self.renderer.camera()
-        framed = camera.radius * self.renderer.style.camera.margin / max(self.controls.view.zoom, 1e-6)
-        return controls.pan_per_unit(camera.viewport_height, framed, window_size[1])
+        return controls.pan_per_unit(camera.viewport_height, camera.pan_unit, window_size[1])
 
     # -- the end ----------------------------------------------------------------------
 
@@ -472,7 +489,9 @@ def _key_action(g, key, scancode, mods):
         char = chr(key).lower()   # no layout information: glfw's codes are US ASCII
     if len(char) == 1 and char in "123456789":
         return ("select_style", int(char) - 1)
-    letters = {"r": ("reset_view",), "o": ("toggle_orthographic",), "s": ("screenshot",),
+    if char == "s" and shift:
+        return ("save_still",)
+    letters = {"v": ("save_view",), "r": ("reset_view",), "o": ("toggle_orthographic",), "s": ("screenshot",),
                "f": ("toggle_fps",), "h": ("toggle_help",), "q": ("quit",), "e": ("toggle_editor",)}
     return letters.get(char)
 

@@ -50,12 +50,12 @@ def pick(camera: Camera, positions: np.ndarray, radii: np.ndarray, visible: np.n
     return index if np.isfinite(entry[index]) else None
 
 
-def centred_on(view: View, camera: Camera, point: np.ndarray, framed_radius: float) -> View:
+def centred_on(view: View, camera: Camera, point: np.ndarray, pan_unit: float) -> View:
     """The view panned so that `point` (molecule coordinates) lies on the view axis,
     so it shows at the centre in either projection; rotation and zoom stay."""
     in_view = camera.view[:3, :3] @ np.asarray(point, float) + camera.view[:3, 3]
     px, py = view.pan
-    return replace(view, pan=(px - in_view[0] / framed_radius, py - in_view[1] / framed_radius))
+    return replace(view, pan=(px - in_view[0] / pan_unit, py - in_view[1] / pan_unit))
 
 
 @dataclass(frozen=True)

@@ -67,9 +67,8 @@ class Pointer:
         atom = self.atom_at(renderer, position, window_size)
         if atom is None:
             return None
-        camera = renderer.camera()
-        framed = camera.radius * renderer.style.camera.margin / max(view.zoom, 1e-6)
-        return centred_on(view, camera, self.molecule.positions(renderer.frame_index)[atom], framed)
+        camera = renderer.camera()   # pan is counted in the camera's pan_unit (ångström at the centre)
+        return centred_on(view, camera, self.molecule.positions(renderer.frame_index)[atom], camera.pan_unit)
 
 
 __all__ = ["Pointer", "CLICK", "DOUBLE"]

@@ -1,5 +1,5 @@
 """Dependencies run one way (DESIGN.md §1): molecule <- shading declarations <- style
-<- providers <- render <- front ends (cli, window, gallery, bench). Nothing below
+<- providers <- render <- views <- front ends (cli, window, editor, gallery, bench, api). Nothing below
 imports above; the style loader (and `molview validate`) needs no OpenGL."""
 import ast
 import json
@@ -14,7 +14,11 @@ from tests.conftest import REPO
 PACKAGE = REPO / "molstyle"
 # the rank of each part of the package; a module may import its own rank or lower
 LAYERS = {"errors": 0, "resources": 0, "fileio": 0, "molecule": 1, "shading": 2, "style": 3, "providers": 4,
-          "render": 5, "naming": 6, "cli": 6, "window": 6, "editor": 6, "gallery": 6, "bench": 6, "__main__": 7, "__init__": 7}
+          "render": 5,
+          "views": 6,     # view documents: read the renderer's atom styling; cli, window and api use them
+          "naming": 7, "cli": 7, "window": 7, "editor": 7, "gallery": 7, "bench": 7,
+          "api": 7,       # the Python API: a front end, re-exported only by molstyle/__init__
+          "__main__": 8, "__init__": 8}
 
 
 def part(module: str) -> str:

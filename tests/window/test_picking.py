@@ -75,8 +75,7 @@ def test_empty_space_picks_nothing():
 def test_centring_on_an_atom_puts_it_in_the_middle(orthographic):
     view = View(rotation=rotation_matrix(20, -40, 0), zoom=1.7, pan=(0.3, 0.1))
     cam = camera(orthographic, view)
-    framed = cam.radius * CameraSettings().margin / view.zoom
-    moved = centred_on(view, cam, POSITIONS[2], framed)
+    moved = centred_on(view, cam, POSITIONS[2], cam.pan_unit)   # pan counts in pan_unit (api framing)
     assert moved.zoom == view.zoom and (moved.rotation == view.rotation).all()
     x, y = project(camera(orthographic, moved), POSITIONS[2])
     assert (x, y) == (pytest.approx(SIZE[0] / 2), pytest.approx(SIZE[1] / 2))

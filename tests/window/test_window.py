@@ -198,6 +198,8 @@ def test_a_mouse_drag_in_x_turns_the_molecule(window):
 
 
 def test_s_saves_a_screenshot_and_prints_its_path(window, tmp_path):
+    # the screenshot is the picture alone: no atom label where the pointer was left by an earlier test
+    window.pointer.hovered = window.pointer.selected = None
     image = shown(window)
     press(window, window.glfw.KEY_S)
     path = tmp_path / window.out.getvalue().strip()

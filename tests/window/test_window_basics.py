@@ -98,7 +98,8 @@ def test_clicking_an_atom_prints_it(window):
 
 
 def test_double_clicking_an_atom_centres_the_view_on_it(window):
-    window.controls.view = replace(window.controls.view, zoom=1.5)
+    # zoom 1.1: under the tight framing (api) the oxygen stays inside the window, away from the centre
+    window.controls.view = replace(window.controls.view, zoom=1.1)
     window._set_view()
     window.step()
     before = projected(window, 1)
@@ -112,7 +113,7 @@ def test_double_clicking_an_atom_centres_the_view_on_it(window):
     image = window.draw(capture=True)
     red, green, blue = image[height // 2, width // 2].astype(int)
     assert red > 150 and green < 100 and blue < 100, "the oxygen's red is at the centre"
-    assert window.controls.view.zoom == 1.5
+    assert window.controls.view.zoom == 1.1
 
 
 def test_a_hidden_atom_is_not_picked(xvfb, tmp_path):

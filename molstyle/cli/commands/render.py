@@ -1,9 +1,10 @@
 """`molview render`: a molecule in a style to a PNG, headless through EGL."""
 from pathlib import Path
 
-from molstyle.cli.options import add_render_options, is_quiet, parse_angles, parse_size, warn, whole_number
+from molstyle.cli.options import add_render_options, is_quiet, parse_size, warn, whole_number
 from molstyle.cli.outputs import check_output_file
 from molstyle.cli.progress import Elapsed
+from molstyle.cli.viewopts import add_view_options, view_from_args
 from molstyle.errors import MolstyleError
 from molstyle.molecule.samples import resolve_molecule
 
@@ -16,28 +17,34 @@ def add_arguments(parser) -> None:
                                          "or a bundled sample's name (caffeine, 4hhb.pdb)")
     parser.add_argument("-o", "--output", required=True, help="PNG file to write")
     add_render_options(parser)
+    add_view_options(parser)
     parser.add_argument("--supersample", type=whole_number, default=1, metavar="N",
                         help="render N times larger and average down: smooth edges for stills (default 1, as the window)")
 
 
 def run(args) -> int:
-    from molstyle.render.headless import RenderValueError, render_to_png  # GL only when rendering
-    size = parse_size(args.size)
-    angles = parse_angles(args.view)
+    from molstyle.molecule import read_molecule
+    from molstyle.render.headless import RenderValueError, render_array, save_png  # GL only when rendering
+    from molstyle.style.loader import load_style
     output = Path(args.output)
     if output.suffix.lower() != ".png":
         raise MolstyleError(f"-o {args.output}: the output must be a .png file")
     if output.parent and not output.parent.exists():
         raise MolstyleError(f"-o {args.output}: folder {output.parent} does not exist")
+    if args.size is not None:
+        parse_size(args.size)   # a bad size is reported before anything is read
     check_output_file(output, f"-o {args.output}", inputs=[resolve_molecule(args.molecule), args.style])
     try:
         with Elapsed(f"rendering {output}", f"rendered {output}", enabled=not is_quiet()):
-            warnings = render_to_png(args.molecule, args.style, output, size=size, angles=angles,
-                                     frame=args.frame, orthographic=args.orthographic,
-                                     geometry=args.geometry, supersample=args.supersample)
+            molecule = read_molecule(args.molecule)
+            style = load_style(args.style)
+            view, frame, size = view_from_args(args, molecule, style)
+            image = render_array(molecule, style, size=size, frame=frame, view=view, geometry=args.geometry,
+                                 supersample=args.supersample)
+            save_png(image, output)
     except RenderValueError as error:   # the library's parameter is this command's option
         raise MolstyleError(f"--{error.name} {error.value}: {error.problem}") from None
-    for warning in warnings:
+    for warning in list(molecule.warnings) + list(getattr(style, "warnings", ())):
         warn(warning)
     print(output)
     return 0
