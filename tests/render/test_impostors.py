@@ -189,10 +189,14 @@ def test_impostors_cast_the_same_shadows(gl_ctx):
 
 # -- choosing the geometry ------------------------------------------------------------
 
-def test_auto_picks_impostors_for_large_molecules_only():
-    assert choose_geometry("auto", max(AUTO_IMPOSTOR_ATOMS, 1)) == "impostor"
-    assert choose_geometry("auto", 10 ** 6) == "impostor"
+def test_auto_picks_impostors_at_every_size():
+    """Impostors win at every size measured (water to 1M atoms, docs/benchmark.md), so
+    `auto` means impostors from a single atom on; a threshold above 1 fails here."""
+    assert AUTO_IMPOSTOR_ATOMS <= 1
+    for atoms in (1, 3, 24, 60, 10 ** 6):
+        assert choose_geometry("auto", atoms) == "impostor", atoms
     assert choose_geometry("mesh", 10 ** 7) == "mesh"
+    assert choose_geometry("mesh", 1) == "mesh"
     assert choose_geometry("impostor", 1) == "impostor"
     with pytest.raises(ValueError):
         choose_geometry("voxels", 10)

@@ -121,4 +121,5 @@ def test_a_protein_seen_whole_stays_a_picture_not_a_sheet_of_ink(gl_ctx):
                          size=(320, 240), ctx=gl_ctx)
     pixels = image[foreground(image)].astype(int)
     ink = (pixels.max(axis=1) < 40).mean()
-    assert ink < 0.8, f"{ink:.0%} of the protein is ink"  # plain Sobel: 100 %
+    # 68 % when this bound was set; plain Sobel: 100 %. Lines still drawn: over 40 %
+    assert 0.4 < ink < 0.72, f"{ink:.0%} of the protein is ink"
