@@ -7,6 +7,7 @@ Molecules are reference-set names (water, anthracene, nacl, c60, 4hhb, 9bhh) or
 files; the styles are default, education, scientific, advertisement plus any
 --style given. Each case renders N frames headless with the camera turning a
 fixed angle per frame, the styles of one molecule interleaved (see sampler.py).
+The frames are timed without GL timer queries; per-pass times: bench/passes.py.
 """
 import datetime
 import os
@@ -41,7 +42,6 @@ def add_arguments(parser) -> None:
     parser.add_argument("--json", type=Path, default=None, help="write the results as JSON here")
     parser.add_argument("--csv", type=Path, default=None, help="CSV file (default: beside --json)")
     parser.add_argument("--plot", type=Path, default=None, help="box-plot PNG (default: beside --json)")
-    parser.add_argument("--no-profile", action="store_true", help="no GL timer queries (no per-pass times)")
     parser.add_argument("--geometry", choices=("auto", "mesh", "impostor"), default=None,
                         help="meshes or ray-cast impostors for every style (default: as each style says)")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
@@ -127,7 +127,7 @@ def _schedule(args, atoms: int):
     from molstyle.bench.sampler import Schedule
     frames = args.large_frames if atoms > cases.LARGE_ATOMS else args.frames
     return Schedule(frames=max(1, frames), warmup=max(0, args.warmup), step_degrees=args.step,
-                    profile=not args.no_profile, budget_s=args.molecule_seconds,
+                    budget_s=args.molecule_seconds,
                     min_frames=min(max(1, args.min_frames), max(1, frames)))
 
 

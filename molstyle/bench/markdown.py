@@ -9,16 +9,15 @@ from pathlib import Path
 
 def fps_table(result: dict) -> str:
     rows = ["| molecule | atoms | style | frames | FPS median | FPS mean | FPS q1–q3 | min–max "
-            "| × frame time of `default` | mean FPS vs `default` | GPU ms per pass (median) |",
-            "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---|"]
+            "| × frame time of `default` | mean FPS vs `default` |",
+            "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|"]
     for c in result["cases"]:
         f = c["fps"]
-        passes = ", ".join(f"{_label(c, n)} {v['median']:.1f}" for n, v in c["passes_ms"].items())
         rows.append(f"| {c['molecule']} | {c['atoms']} | {c['style']} | {c['frames']} | {f['median']:.2f} "
                     f"| {f['mean']:.2f} | {f['q1']:.2f}–{f['q3']:.2f} | {f['min']:.2f}–{f['max']:.2f} "
-                    f"| {c['ratio_to_reference']:.2f} | {100 * (c['fps_mean_ratio'] - 1):+.0f} % | {passes} |")
+                    f"| {c['ratio_to_reference']:.2f} | {100 * (c['fps_mean_ratio'] - 1):+.0f} % |")
     for e in result.get("errors", []):
-        rows.append(f"| {e['molecule']} | | {e['style']} | failed: {e['error']} | | | | | | | |")
+        rows.append(f"| {e['molecule']} | | {e['style']} | failed: {e['error']} | | | | | | |")
     return "\n".join(rows)
 
 
@@ -56,11 +55,6 @@ def scaling_table(result: dict) -> str:
     for s in result.get("skipped", []):
         rows.append(f"| {s['geometry']} | {s['atoms']} | skipped: {s['why']} | | | |")
     return "\n".join(rows)
-
-
-def _label(case, name):
-    shader = case.get("pass_shaders", {}).get(name)
-    return f"{name} ({shader})" if shader and shader != name else name
 
 
 def main(argv=None) -> int:

@@ -2,7 +2,7 @@
 import csv
 import json
 from pathlib import Path
-from typing import Dict, List
+from typing import Dict
 
 SUMMARY_FIELDS = ("median", "mean", "q1", "q3", "min", "max")
 
@@ -11,20 +11,10 @@ def write_json(result: Dict, path: Path) -> None:
     Path(path).write_text(json.dumps(result, indent=1) + "\n")
 
 
-def pass_names(cases: List[Dict]) -> List[str]:
-    """Every pass that any case timed, in first-seen order."""
-    names: List[str] = []
-    for case in cases:
-        names += [n for n in case["passes_ms"] if n not in names]
-    return names
-
-
 def write_csv(result: Dict, path: Path) -> None:
     cases = result["cases"]
-    passes = pass_names(cases)
     header = (["molecule", "atoms", "style", "frames"] + [f"fps_{f}" for f in SUMMARY_FIELDS]
-              + ["frame_ms_median", "ratio_to_reference", "fps_mean_ratio"]
-              + [f"gpu_{p}_ms" for p in passes])
+              + ["frame_ms_median", "ratio_to_reference", "fps_mean_ratio"])
     with open(path, "w", newline="") as stream:
         writer = csv.writer(stream)
         writer.writerow(header)
@@ -33,37 +23,24 @@ def write_csv(result: Dict, path: Path) -> None:
             row += [f"{case['fps'][f]:.3f}" for f in SUMMARY_FIELDS]
             row += [f"{case['frame_ms']['median']:.3f}", f"{case['ratio_to_reference']:.4f}",
                     f"{case['fps_mean_ratio']:.4f}"]
-            row += [_pass_cell(case, p) for p in passes]
             writer.writerow(row)
 
 
-def _pass_cell(case: Dict, name: str) -> str:
-    found = case["passes_ms"].get(name)
-    return f"{found['median']:.3f}" if found else ""
-
-
 def table(result: Dict) -> str:
-    """A plain-text table: one line per case, GPU ms per pass at the end."""
+    """A plain-text table: one line per case."""
     lines = [f"renderer: {result['renderer']}; {result['size'][0]}x{result['size'][1]}; "
              f"{result['frames']} frames after {result['warmup']} warm-up; "
              f"ratios against '{result['reference_style']}' in the same run",
              f"{'molecule':12s} {'atoms':>7s} {'style':14s} {'FPS med':>8s} {'mean':>7s} "
-             f"{'q1-q3':>13s} {'x frame time':>12s}  GPU ms per pass (median)"]
+             f"{'q1-q3':>13s} {'x frame time':>12s}"]
     for case in result["cases"]:
         fps = case["fps"]
-        passes = ", ".join(f"{_pass_label(case, n)} {v['median']:.1f}"
-                           for n, v in case["passes_ms"].items())
         lines.append(f"{case['molecule']:12s} {case['atoms']:7d} {case['style']:14s} "
                      f"{fps['median']:8.2f} {fps['mean']:7.2f} "
-                     f"{fps['q1']:6.2f}-{fps['q3']:<6.2f} {case['ratio_to_reference']:11.2f}x  {passes}")
+                     f"{fps['q1']:6.2f}-{fps['q3']:<6.2f} {case['ratio_to_reference']:11.2f}x")
     for error in result.get("errors", []):
         lines.append(f"{error['molecule']:12s} {'':7s} {error['style']:14s} FAILED: {error['error']}")
     return "\n".join(lines)
-
-
-def _pass_label(case: Dict, name: str) -> str:
-    shader = case.get("pass_shaders", {}).get(name)
-    return f"{name}({shader})" if shader and shader != name else name
 
 
 def box_plot(result: Dict, path: Path) -> None:

@@ -3,8 +3,9 @@
 One Renderer per style stays alive; each round renders the same view in every
 style (A B C D A B C D ...), so drift of the machine (other work, clocks, heat)
 hits all styles alike. A frame's time is render_frame() plus ctx.finish(), wall
-clock, so it is the GPU's (llvmpipe's) time as well as ours; the GL timer queries
-add the time per pass.
+clock, so it is the GPU's (llvmpipe's) time as well as ours. No GL timer queries:
+they cost a few per cent on effect-heavy styles, so per-pass times are the
+separate tool's (bench/passes.py), never taken in the frames timed here.
 """
 import time
 from dataclasses import dataclass, field
@@ -21,16 +22,7 @@ class StyleSamples:
     """What one style of one molecule measured; `error` set if it could not render."""
     style: str
     frame_ms: List[float] = field(default_factory=list)
-    passes_ms: Dict[str, List[float]] = field(default_factory=dict)
-    pass_shaders: Dict[str, str] = field(default_factory=dict)
     error: Optional[str] = None
-
-    def add_passes(self, results: Dict[str, Optional[float]], frame_ms: float) -> None:
-        # llvmpipe gives garbage for the first query of a context; a pass can't
-        # take longer than its whole frame on the wall clock
-        for name, ms in results.items():
-            if ms is not None and 0.0 <= ms <= frame_ms * 1.05 + 1.0:
-                self.passes_ms.setdefault(name, []).append(ms)
 
 
 @dataclass(frozen=True)
@@ -38,7 +30,6 @@ class Schedule:
     frames: int = 100
     warmup: int = 3
     step_degrees: float = 2.0
-    profile: bool = True
     # seconds for the measured rounds of one molecule (all styles); None: no limit.
     # A slow molecule then measures fewer rounds, never fewer than min_frames.
     budget_s: Optional[float] = None
@@ -67,10 +58,9 @@ def measure_styles(ctx: moderngl.Context, molecule, styles: Dict[str, object], s
     renderers = {}
     try:
         for name, style in styles.items():
-            renderer = _build(ctx, molecule, style, size, schedule.profile, samples[name])
+            renderer = _build(ctx, molecule, style, size, samples[name])
             if renderer is not None:
                 renderers[name] = renderer
-                samples[name].pass_shaders = _pass_shaders(style)
         total = schedule.warmup + schedule.frames
         index = 0
         while index < total:
@@ -78,7 +68,7 @@ def measure_styles(ctx: moderngl.Context, molecule, styles: Dict[str, object], s
             round_ms = 0.0
             for name in list(renderers):
                 try:
-                    ms, passes = _timed_frame(ctx, renderers[name], view, schedule.profile)
+                    ms = _timed_frame(ctx, renderers[name], view)
                 except Exception as error:  # noqa: BLE001 -- an unfinished effect, say
                     samples[name].error = _describe(error)
                     renderers.pop(name).release()
@@ -86,7 +76,6 @@ def measure_styles(ctx: moderngl.Context, molecule, styles: Dict[str, object], s
                 round_ms += ms
                 if index >= schedule.warmup:
                     samples[name].frame_ms.append(ms)
-                    samples[name].add_passes(passes, ms)
                 tick(name, (total - index - 1) * len(renderers))
             if index == max(0, schedule.warmup - 1):   # the last warm-up round sets the pace
                 total = schedule.warmup + schedule.rounds(round_ms / 1000.0)
@@ -97,29 +86,20 @@ def measure_styles(ctx: moderngl.Context, molecule, styles: Dict[str, object], s
     return samples
 
 
-def _build(ctx, molecule, style, size, profile, sample) -> Optional[Renderer]:
+def _build(ctx, molecule, style, size, sample) -> Optional[Renderer]:
     try:
-        return Renderer(ctx, molecule, style, size=size, profile=profile)
+        return Renderer(ctx, molecule, style, size=size, profile=False)
     except Exception as error:  # noqa: BLE001
         sample.error = _describe(error)
         return None
 
 
-def _timed_frame(ctx, renderer: Renderer, view: View, profile: bool):
+def _timed_frame(ctx, renderer: Renderer, view: View) -> float:
     renderer.set_view(view)
     start = time.perf_counter()
     renderer.render_frame()
     ctx.finish()
-    ms = (time.perf_counter() - start) * 1000.0
-    # read after finish(): the queries are done, so reading them costs no stall
-    passes = renderer.timer.results_ms() if profile else {}
-    return ms, passes
-
-
-def _pass_shaders(style) -> Dict[str, str]:
-    """Post-effect pass (instance) name -> its shader, so a designer sees `edge (edgePost)`."""
-    return {name: instance.shader for name, instance in style.shaders.items()
-            if name in tuple(style.mapping.post_effects)}
+    return (time.perf_counter() - start) * 1000.0
 
 
 def _describe(error: Exception) -> str:

@@ -20,11 +20,6 @@ def fps_spread(frame_ms: Sequence[float]) -> Dict[str, float]:
     return spread([1000.0 / ms for ms in frame_ms])
 
 
-def pass_summary(passes_ms: Dict[str, Sequence[float]]) -> Dict[str, Dict[str, float]]:
-    return {name: {"median": float(np.median(ms)), "mean": float(np.mean(ms))}
-            for name, ms in passes_ms.items() if len(ms)}
-
-
 def summarize(samples: StyleSamples, reference: StyleSamples) -> Dict[str, object]:
     """One (molecule, style) case as the JSON reports it."""
     fps = fps_spread(samples.frame_ms)
@@ -38,7 +33,5 @@ def summarize(samples: StyleSamples, reference: StyleSamples) -> Dict[str, objec
         "ratio_to_reference": float(np.median(ratios)),
         # mean FPS relative to the reference's, as the reference app reported it
         "fps_mean_ratio": fps["mean"] / reference_fps,
-        "passes_ms": pass_summary(samples.passes_ms),
-        "pass_shaders": dict(samples.pass_shaders),
         "frame_ms_samples": [round(ms, 3) for ms in samples.frame_ms],
     }

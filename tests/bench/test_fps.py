@@ -51,9 +51,7 @@ def test_every_case_has_the_reported_fields(quick_run):
         fps_ = case["fps"]
         assert fps_["min"] <= fps_["q1"] <= fps_["median"] <= fps_["q3"] <= fps_["max"]
         assert case["frames"] == len(case["frame_ms_samples"]) == fps.QUICK["frames"]
-        assert "scene" in case["passes_ms"]
-        for effect in case["pass_shaders"]:  # every post effect got its own GPU time
-            assert effect in case["passes_ms"]
+        assert "passes_ms" not in case     # no timer queries in timed frames (bench/passes.py has them)
     reference = [c for c in result["cases"] if c["style"] == cases.REFERENCE_STYLE]
     assert all(c["ratio_to_reference"] == 1.0 for c in reference)
 
@@ -65,9 +63,8 @@ def test_every_number_is_finite_and_positive(quick_run):
     assert len(found) > 100
     for path, value in found:
         assert math.isfinite(value), path
-        # a GPU pass that draws nothing (an unused hull pass) may honestly time 0 ns,
-        # and an idle machine has a load average of 0
-        if ".passes_ms." in path or ".load_average" in path:
+        # an idle machine has a load average of 0
+        if ".load_average" in path:
             assert value >= 0, path
         else:
             assert value > 0, path
@@ -85,3 +82,23 @@ def test_box_plot_is_written(quick_run):
     pytest.importorskip("matplotlib")  # the `bench` extra; the benchmark skips the plot without it
     _, folder = quick_run
     assert (folder / "fps.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_timed_frames_take_no_timer_queries(gl_ctx, monkeypatch):
+    """Per-pass GL timer queries cost a few per cent on effect-heavy styles: the FPS
+    loop builds its renderers with the pass timer off."""
+    from molstyle.bench import sampler
+    from molstyle.render import profiler
+    from molstyle.style.loader import load_style
+    seen = []
+    original = profiler.PassTimer.__init__
+
+    def spy(self, ctx, enabled=False):
+        seen.append(enabled)
+        original(self, ctx, enabled)
+    monkeypatch.setattr(profiler.PassTimer, "__init__", spy)
+    molecule = cases.read_molecule(cases.find_molecule("water").path)
+    styles = {"default": load_style("default"), "advertisement": load_style("advertisement")}
+    samples = sampler.measure_styles(gl_ctx, molecule, styles, (64, 48), sampler.Schedule(frames=2, warmup=1))
+    assert all(len(s.frame_ms) == 2 for s in samples.values())
+    assert seen == [False, False]
