@@ -8,10 +8,10 @@ scale from the measured frame times, and each frame is presented, upscaled, into
 a full-size target (as onto the screen) and finished. After the warm-up frames
 let the scale settle, `--frames` frames are timed; then as many at full quality
 (scale 1, the frame the window draws when the view stops). Both in one run, per
-style, interleaved per round so machine drift hits both alike.
+style, interleaved per round so machine drift hits both alike; with --culling
+on,off the two renderers' frames interleave too (A B A B ...).
 """
 import argparse
-import dataclasses
 import datetime
 import json
 import os
@@ -35,32 +35,49 @@ def timed(ctx, renderer, target, scale) -> float:
     return time.perf_counter() - start
 
 
-def measure(ctx, renderer, args):
+class Variant:
+    """One renderer under its own adaptive resolution, with the times it measured."""
+
+    def __init__(self, ctx, renderer, args):
+        from molstyle.window.adaptive import AdaptiveResolution
+        self.renderer = renderer
+        self.adaptive = AdaptiveResolution(budget_s=1.0 / args.target_fps, settle_s=1e9)
+        self.texture = ctx.texture(renderer.size, 4)
+        self.target = ctx.framebuffer(color_attachments=[self.texture])
+        self.moving, self.still, self.scales = [], [], []
+
+    def frame(self, ctx, view, measured: bool) -> None:
+        """One dragged frame at the adaptive scale, then (measured) one at full quality."""
+        self.renderer.set_view(view)
+        self.adaptive.view_changed(0.0)
+        scale = self.adaptive.scale_for_frame(0.0)
+        seconds = timed(ctx, self.renderer, self.target, scale)
+        self.adaptive.frame_done(scale, seconds, 0.0)
+        if measured:
+            self.moving.append(seconds * 1000.0)
+            self.scales.append(scale)
+            self.still.append(timed(ctx, self.renderer, self.target, 1.0) * 1000.0)
+
+    def summary(self) -> dict:
+        from molstyle.bench.stats import spread
+        moving_ms, still_ms = spread(self.moving), spread(self.still)
+        return {"interactive_ms": moving_ms, "interactive_fps": 1000.0 / moving_ms["median"],
+                "scale_median": sorted(self.scales)[len(self.scales) // 2], "scales": self.scales,
+                "full_ms": still_ms, "full_fps": 1000.0 / still_ms["median"]}
+
+    def release(self) -> None:
+        self.target.release()
+        self.texture.release()
+        self.renderer.release()
+
+
+def measure(ctx, variants, args) -> None:
+    """Every variant's frames interleaved (A B A B ...) on the same views."""
     from molstyle.bench.sampler import view_for
-    from molstyle.bench.stats import spread
-    from molstyle.window.adaptive import AdaptiveResolution
-    adaptive = AdaptiveResolution(budget_s=1.0 / args.target_fps, settle_s=1e9)
-    texture = ctx.texture(renderer.size, 4)
-    target = ctx.framebuffer(color_attachments=[texture])
-    moving, still, scales = [], [], []
-    try:
-        for i in range(args.warmup + args.frames):
-            renderer.set_view(view_for(i, args.step))
-            adaptive.view_changed(0.0)
-            scale = adaptive.scale_for_frame(0.0)
-            seconds = timed(ctx, renderer, target, scale)
-            adaptive.frame_done(scale, seconds, 0.0)
-            if i >= args.warmup:
-                moving.append(seconds * 1000.0)
-                scales.append(scale)
-                still.append(timed(ctx, renderer, target, 1.0) * 1000.0)
-    finally:
-        target.release()
-        texture.release()
-    moving_ms, still_ms = spread(moving), spread(still)
-    return {"interactive_ms": moving_ms, "interactive_fps": 1000.0 / moving_ms["median"],
-            "scale_median": sorted(scales)[len(scales) // 2], "scales": scales,
-            "full_ms": still_ms, "full_fps": 1000.0 / still_ms["median"]}
+    for i in range(args.warmup + args.frames):
+        view = view_for(i, args.step)
+        for variant in variants.values():
+            variant.frame(ctx, view, measured=i >= args.warmup)
 
 
 def run(args) -> dict:
@@ -80,20 +97,23 @@ def run(args) -> dict:
             molecule = cases.read_molecule(case.path)
             for style_name in args.styles.split(","):
                 style = load_style(style_name)
-                for culling in args.culling.split(","):   # on, off: one after the other, same run
-                    renderer = Renderer(ctx, molecule, style, size=size, geometry=args.geometry,
-                                        culling=culling == "on")
-                    try:
-                        row = measure(ctx, renderer, args)
-                    finally:
-                        mode = renderer.geometry_mode()
-                        renderer.release()
-                    row.update(molecule=case.path.name, atoms=molecule.n_atoms, style=style_name,
-                               geometry=mode, culling=culling)
+                variants = {}
+                try:
+                    for culling in args.culling.split(","):   # on, off: interleaved, same run
+                        variants[culling] = Variant(ctx, Renderer(ctx, molecule, style, size=size,
+                                                                  geometry=args.geometry,
+                                                                  culling=culling == "on"), args)
+                    measure(ctx, variants, args)
+                    rows = {c: {**v.summary(), "geometry": v.renderer.geometry_mode()} for c, v in variants.items()}
+                finally:
+                    for variant in variants.values():
+                        variant.release()
+                for culling, row in rows.items():
+                    row.update(molecule=case.path.name, atoms=molecule.n_atoms, style=style_name, culling=culling)
                     result["cases"].append(row)
-                    print(f"{case.path.name:14s} {style_name:15s} {mode:8s} culling {culling:3s} interactive "
-                          f"{row['interactive_fps']:6.1f} fps (scale {row['scale_median']:.3f})   full "
-                          f"{row['full_fps']:6.2f} fps", file=sys.stderr, flush=True)
+                    print(f"{case.path.name:14s} {style_name:15s} {row['geometry']:8s} culling {culling:3s} "
+                          f"interactive {row['interactive_fps']:6.1f} fps (scale {row['scale_median']:.3f})   "
+                          f"full {row['full_fps']:6.2f} fps", file=sys.stderr, flush=True)
     finally:
         ctx.release()
     result["load_average"] = [round(v, 2) for v in os.getloadavg()]

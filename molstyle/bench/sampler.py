@@ -109,3 +109,26 @@ def _describe(error: Exception) -> str:
 def round_ratios(samples: StyleSamples, reference: StyleSamples) -> List[float]:
     """Per-round frame-time ratios style/reference (same view, same moment)."""
     return [a / b for a, b in zip(samples.frame_ms, reference.frame_ms) if b > 0]
+
+
+def interleaved(renderers: Dict[str, Renderer], frame: Callable[[str, Renderer, View], float],
+                frames: int, warmup: int = 1, step_degrees: float = 2.0,
+                budget_s: Optional[float] = None, min_frames: int = 1) -> Dict[str, List[float]]:
+    """`frame(label, renderer, view)` -> ms for every variant, round by round (A B A B ...)
+    on the same views, as measure_styles does for styles: what compares variants (mesh
+    and impostor, culling on and off, styles' passes) sees the machine's drift alike.
+    With `budget_s` the measured rounds stop at what fits (never fewer than min_frames)."""
+    times: Dict[str, List[float]] = {label: [] for label in renderers}
+    total, index = warmup + frames, 0
+    while index < total:
+        view = view_for(index, step_degrees)
+        round_ms = 0.0
+        for label, renderer in renderers.items():
+            ms = frame(label, renderer, view)
+            round_ms += ms
+            if index >= warmup:
+                times[label].append(ms)
+        if index == max(0, warmup - 1) and budget_s is not None:
+            total = warmup + Schedule(frames, warmup, step_degrees, budget_s, min_frames).rounds(round_ms / 1000.0)
+        index += 1
+    return times

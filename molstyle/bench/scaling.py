@@ -4,13 +4,14 @@
 
 A real protein (1crn by default) is tiled in a grid to each atom count (tiling.py),
 rendered in the `default` style at 1024x768 with the camera turning per frame.
-Slow cases get fewer frames: after the warm-up frame, a case measures as many
-frames as fit in --case-seconds (at least --min-frames, at most --frames).
+The variants compared (--geometry mesh,impostor; --culling on,off) render
+interleaved, frame after frame on the same views, so drift of a shared machine
+hits them alike: compare them by ratio within one run. After the warm-up round,
+an atom count measures as many rounds as fit in --case-seconds (at least
+--min-frames, at most --frames).
 """
 import argparse
-import dataclasses
 import datetime
-import inspect
 import json
 import math
 import sys
@@ -21,52 +22,39 @@ from molstyle.bench import cases
 from molstyle.bench.tiling import copies_for, tiled
 
 ATOMS = (1_000, 3_000, 10_000, 30_000, 100_000, 300_000, 1_000_000)
-# Geometry modes the renderer may have: "mesh" (instanced icospheres and cylinders)
-# is today's only one. A later mode (say "impostor") is picked up here once
-# Representation has a `geometry` field or Renderer a `geometry` argument.
-KNOWN_MODES = ("mesh", "impostor")
+MODES = ("mesh", "impostor")
 
 
-def available_modes():
-    from molstyle.render.renderer import Renderer
-    from molstyle.style.model import Representation
-    names = {f.name for f in dataclasses.fields(Representation)}
-    takes = "geometry" in names or "geometry" in inspect.signature(Renderer).parameters
-    return list(KNOWN_MODES) if takes else ["mesh"]
+def variants(args):
+    """(geometry, culling) pairs to compare, in the order their frames interleave."""
+    modes = args.geometry.split(",") if args.geometry else list(MODES)
+    cullings = args.culling.split(",") if args.culling else ["on"]
+    return [(mode, culling) for mode in modes for culling in cullings]
 
 
-def make_renderer(ctx, molecule, style, size, mode, culling=None):
-    from molstyle.render.renderer import Renderer
-    from molstyle.style.model import Representation
-    if culling is not None:   # the renderer culls by default; "off" measures without
-        return Renderer(ctx, molecule, style, size=size, geometry=mode, culling=culling == "on")
-    if "geometry" in {f.name for f in dataclasses.fields(Representation)}:
-        rep = dataclasses.replace(style.representation, geometry=mode)
-        return Renderer(ctx, molecule, dataclasses.replace(style, representation=rep), size=size)
-    if "geometry" in inspect.signature(Renderer).parameters:
-        return Renderer(ctx, molecule, style, size=size, geometry=mode)
-    if mode != "mesh":
-        raise ValueError(f"geometry mode {mode!r}: this renderer has only 'mesh'")
-    return Renderer(ctx, molecule, style, size=size)
-
-
-def measure_case(ctx, molecule, style, size, mode, args, culling=None) -> dict:
-    from molstyle.bench.sampler import view_for
+def measure_atoms(ctx, molecule, style, size, args) -> list:
+    """Every variant at one atom count, their frames interleaved (sampler.interleaved)."""
+    from molstyle.bench.sampler import interleaved
     from molstyle.bench.stats import spread
-    start = time.perf_counter()
-    renderer = make_renderer(ctx, molecule, style, size, mode, culling)
-    setup_s = time.perf_counter() - start
+    from molstyle.render.renderer import Renderer
+    renderers, setup = {}, {}
     try:
-        times = []
-        warm = _frame_ms(ctx, renderer, view_for(0, args.step))
-        frames = int(min(args.frames, max(args.min_frames, args.case_seconds * 1000.0 // warm)))
-        for i in range(1, frames + 1):
-            times.append(_frame_ms(ctx, renderer, view_for(i, args.step)))
+        for mode, culling in variants(args):
+            start = time.perf_counter()
+            renderers[(mode, culling)] = Renderer(ctx, molecule, style, size=size, geometry=mode,
+                                                  culling=culling != "off")
+            setup[(mode, culling)] = time.perf_counter() - start
+        times = interleaved(renderers, lambda _, renderer, view: _frame_ms(ctx, renderer, view),
+                            args.frames, warmup=1, step_degrees=args.step, budget_s=args.case_seconds,
+                            min_frames=args.min_frames)
     finally:
-        renderer.release()
-    return {"geometry": mode, "culling": culling or "on", "atoms": molecule.n_atoms, "bonds": molecule.n_bonds,
-            "frames": len(times), "setup_s": setup_s, "warmup_ms": warm,
-            "frame_ms": spread(times), "fps_median": 1000.0 / spread(times)["median"]}
+        for renderer in renderers.values():
+            renderer.release()
+    return [{"geometry": mode, "culling": culling, "atoms": molecule.n_atoms, "bonds": molecule.n_bonds,
+             "frames": len(times[(mode, culling)]), "setup_s": setup[(mode, culling)],
+             "frame_ms": spread(times[(mode, culling)]),
+             "fps_median": 1000.0 / spread(times[(mode, culling)])["median"]}
+            for mode, culling in renderers]
 
 
 def _frame_ms(ctx, renderer, view) -> float:
@@ -85,7 +73,6 @@ def run(args) -> dict:
     base_case = cases.find_molecule(args.protein)
     base = cases.read_molecule(base_case.path)
     style = load_style(args.style)
-    modes = args.geometry.split(",") if args.geometry else available_modes()
     ctx = headless_context()
     result = {"benchmark": "scaling", "renderer": renderer_name(ctx), "size": list(size),
               "style": args.style, "protein": base_case.path.name, "protein_atoms": base.n_atoms,
@@ -94,17 +81,16 @@ def run(args) -> dict:
     started = time.perf_counter()
     for target in _atom_counts(args.atoms):
         molecule = tiled(base, copies_for(target, base))
-        for mode in modes:
-            for culling in (args.culling.split(",") if args.culling else [None]):
-                if time.perf_counter() - started > args.budget:
-                    result["skipped"].append({"atoms": molecule.n_atoms, "geometry": mode,
-                                              "why": f"total budget {args.budget:.0f} s spent"})
-                    continue
-                case = measure_case(ctx, molecule, style, size, mode, args, culling)
-                result["cases"].append(case)
-                print(f"{mode:9s} culling {case['culling']:3s} {case['atoms']:8d} atoms  "
-                      f"{case['frame_ms']['median']:9.1f} ms/frame"
-                      f"  ({case['frames']} frames, setup {case['setup_s']:.1f} s)", file=sys.stderr)
+        if time.perf_counter() - started > args.budget:
+            result["skipped"] += [{"atoms": molecule.n_atoms, "geometry": mode, "culling": culling,
+                                   "why": f"total budget {args.budget:.0f} s spent"}
+                                  for mode, culling in variants(args)]
+            continue
+        for case in measure_atoms(ctx, molecule, style, size, args):
+            result["cases"].append(case)
+            print(f"{case['geometry']:9s} culling {case['culling']:3s} {case['atoms']:8d} atoms  "
+                  f"{case['frame_ms']['median']:9.1f} ms/frame"
+                  f"  ({case['frames']} frames, setup {case['setup_s']:.1f} s)", file=sys.stderr)
     return result
 
 
@@ -145,14 +131,15 @@ def plot(result: dict, path: Path) -> None:
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="bench/scaling.py", description=__doc__.splitlines()[0])
     parser.add_argument("--atoms", default=None, help="atom counts, comma-separated (default 1k to 1M)")
-    parser.add_argument("--geometry", default=None, help="geometry modes (default: all the renderer has)")
+    parser.add_argument("--geometry", default=None, help="geometry modes, comma-separated (default mesh,impostor)")
     parser.add_argument("--protein", default="1crn.pdb", help="the structure to tile (default 1crn.pdb)")
     parser.add_argument("--style", default="default")
     parser.add_argument("--size", default="1024x768")
     parser.add_argument("--culling", default=None, help="on, off or on,off (both, in one run; default on)")
     parser.add_argument("--frames", type=int, default=30, help="at most this many frames per case")
     parser.add_argument("--min-frames", type=int, default=3, help="at least this many frames per case")
-    parser.add_argument("--case-seconds", type=float, default=20.0, help="time per case, after warm-up")
+    parser.add_argument("--case-seconds", type=float, default=20.0,
+                        help="time per atom count (all variants), after warm-up")
     parser.add_argument("--budget", type=float, default=900.0, help="total seconds; later cases skipped")
     parser.add_argument("--step", type=float, default=2.0)
     parser.add_argument("--json", type=Path, default=None)
