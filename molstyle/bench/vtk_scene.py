@@ -14,8 +14,6 @@ import numpy as np
 # the wheel picks its window class at run time; EGL is what works headless here
 os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
 
-REPRESENTATIONS = ("ball-and-stick", "space-filling")
-
 
 def _vtk():
     import vtk  # noqa: PLC0415 -- optional dependency

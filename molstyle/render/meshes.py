@@ -3,8 +3,8 @@ from functools import lru_cache
 
 import numpy as np
 
-# Icosphere subdivision levels: 20 * 4**level triangles (80, 320, 1280, 5120).
-SPHERE_LEVELS = (1, 2, 3, 4)
+# Icosphere subdivision levels 1-4 (sphere_level): 20 * 4**level triangles (80 to 5120);
+# the cylinder's segments per level.
 CYLINDER_SEGMENTS = {1: 8, 2: 12, 3: 20, 4: 32}
 
 
