@@ -38,4 +38,3 @@ def test_another_renderer_gets_the_tolerance(reference, tmp_path, monkeypatch):
     changed[:60, :60] = 255 - changed[:60, :60]                               # a real change
     with pytest.raises(AssertionError, match="is not"):
         golden.check_golden(changed, NAME, regen=False, renderer="Some GPU / 4.6")
-

@@ -88,3 +88,16 @@ def test_loading_a_style_imports_no_opengl(code):
     assert "moderngl" not in loaded
     # the CLI's size limits (render/limits.py, plain numbers) aside, no renderer module
     assert {m for m in loaded if m.startswith("molstyle.render")} <= {"molstyle.render", "molstyle.render.limits"}
+
+
+@pytest.mark.parametrize("options,name", [({"frame": 3}, "frame"), ({"supersample": 0}, "supersample")])
+def test_library_errors_name_no_command_line_flag(gl_ctx, options, name):
+    """render_array is a library call: its errors name its own parameters; `molview
+    render` words them as its options (tests/cli/test_render_cli.py)."""
+    from molstyle.errors import MolstyleError
+    from molstyle.render.headless import render_array
+    from molstyle.style.loader import load_style
+    from tests.scenes import molecule
+    with pytest.raises(MolstyleError) as caught:
+        render_array(molecule(["O"], [[0, 0, 0]]), load_style("default"), size=(32, 24), ctx=gl_ctx, **options)
+    assert str(caught.value).startswith(f"{name} ") and "--" not in str(caught.value)
