@@ -11,9 +11,13 @@ import numpy as np
 from molstyle.molecule.bonds import perceive_bonds
 from molstyle.molecule.elements import symbols as element_symbols
 from molstyle.molecule.model import Molecule
-from molstyle.molecule.readers.common import atomic_numbers, check_positions, fail, split_lines
+from molstyle.molecule.readers.common import (
+    MAX_ATOMS, MAX_COUNT_DIGITS, atomic_numbers, check_positions, count, fail, split_lines)
 
-_KEY_VALUE = re.compile(r"""(\w+)\s*=\s*("[^"]*"|'[^']*'|\S+)""")
+# key=value pairs, in time linear in the comment's length: a key starts only where
+# a word starts, (?=(\w+))\1 takes the whole word without backtracking into it, and
+# an unclosed quote runs to the end instead of being retried from later keys.
+_KEY_VALUE = re.compile(r"""(?<!\w)(?=(\w+))\1\s*=\s*("[^"]*"?|'[^']*'?|\S+)""")
 _PROPERTY_WIDTH = {"S": 1, "R": 1, "I": 1, "L": 1}
 
 
@@ -61,12 +65,12 @@ def read(text: str, source: str, frame_policy: str = "all") -> Molecule:
 def _read_frame(lines, at, source, previous):
     """The frame whose count line is lines[at]; returns it and the index after it."""
     header_line = at + 1
-    count = _atom_count(lines[at], source, header_line, previous)
+    n_atoms = _atom_count(lines[at], source, header_line, previous)
     comment = lines[at + 1] if at + 1 < len(lines) else None
-    body = lines[at + 2:at + 2 + count]
-    if comment is None or len(body) < count:
+    body = lines[at + 2:at + 2 + n_atoms]
+    if comment is None or len(body) < n_atoms:
         found = max(0, len(lines) - at - 2)
-        raise fail(source, f"the file ends after {found} of the {count} atoms that the "
+        raise fail(source, f"the file ends after {found} of the {n_atoms} atoms that the "
                            f"header at line {header_line} announces (truncated?)")
     species, pos = _columns(_comment_keys(comment), source, header_line + 1)
     first_atom_line = header_line + 2
@@ -77,23 +81,23 @@ def _read_frame(lines, at, source, previous):
             raise fail(source, f"expected an atom line 'symbol x y z', found {body[k].strip()!r}",
                        first_atom_line + k)
     positions = _floats([row[pos:pos + 3] for row in rows], body, source, first_atom_line)
-    atom_lines = np.arange(first_atom_line, first_atom_line + count)
+    atom_lines = np.arange(first_atom_line, first_atom_line + n_atoms)
     check_positions(positions, source, atom_lines)
     frame = _Frame(header_line, comment, [row[species] for row in rows], positions, atom_lines)
-    return frame, at + 2 + count
+    return frame, at + 2 + n_atoms
 
 
 def _atom_count(line, source, number, previous) -> int:
     text = line.strip()
-    if not text.isdecimal():
-        if previous is not None and len(text.split()) >= 4:
-            raise fail(source, f"more atom lines than the {len(previous.symbols)} that the header "
-                               f"at line {previous.header_line} announces", number)
-        raise fail(source, f"expected the number of atoms, found {text[:40]!r}", number)
-    count = int(text)
-    if count == 0:
+    if not text.isdecimal() and previous is not None and len(text.split()) >= 4:
+        raise fail(source, f"more atom lines than the {len(previous.symbols)} that the header "
+                           f"at line {previous.header_line} announces", number)
+    atoms = count(text, source, "atoms", number)
+    if atoms == 0:
         raise fail(source, "a frame with 0 atoms", number)
-    return count
+    if atoms > MAX_ATOMS:
+        raise fail(source, f"{atoms} atoms: more than {MAX_ATOMS}, the most molstyle reads", number)
+    return atoms
 
 
 def _floats(table, body, source, first_line) -> np.ndarray:
@@ -121,13 +125,13 @@ def _columns(keys: dict, source: str, line: int):
         return 0, 1
     fields = keys["Properties"].split(":")
     if len(fields) % 3:
-        raise fail(source, f"Properties= needs name:type:count triples, found {keys['Properties']!r}", line)
+        raise fail(source, f"Properties= needs name:type:count triples, found {keys['Properties'][:60]!r}", line)
     columns, at = {}, 0
-    for name, kind, count in zip(fields[0::3], fields[1::3], fields[2::3]):
-        if not count.isdecimal() or kind.upper() not in _PROPERTY_WIDTH:
-            raise fail(source, f"bad Properties= entry {name}:{kind}:{count}", line)
-        columns[name] = (at, kind.upper(), int(count))
-        at += int(count)
+    for name, kind, width in zip(fields[0::3], fields[1::3], fields[2::3]):
+        if not width.isdecimal() or len(width) > MAX_COUNT_DIGITS or kind.upper() not in _PROPERTY_WIDTH:
+            raise fail(source, f"bad Properties= entry {name}:{kind}:{width[:20]}", line)
+        columns[name] = (at, kind.upper(), int(width))
+        at += int(width)
     species, pos = columns.get("species"), columns.get("pos")
     if species is None or pos is None or species[1:] != ("S", 1) or pos[1:] != ("R", 3):
         raise fail(source, "Properties= must have species:S:1 and pos:R:3", line)
@@ -143,7 +147,7 @@ def _lattice(keys: dict, source: str, line: int):
     except ValueError:
         values = []
     if len(values) != 9 or not np.all(np.isfinite(values)):
-        raise fail(source, f"Lattice= needs 9 numbers, found {keys['Lattice']!r}", line)
+        raise fail(source, f"Lattice= needs 9 numbers, found {keys['Lattice'][:60]!r}", line)
     return np.array(values, dtype=np.float64).reshape(3, 3)
 
 
