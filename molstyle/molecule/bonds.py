@@ -6,27 +6,40 @@ linearly with the number of atoms. The cells are as wide as the longest bond
 between two *common* atoms (the radius 98% of atoms do not exceed); the few
 larger atoms (S, P, metals in a protein) look further, over more rings of
 cells. Everything is numpy on whole arrays; there is no loop over atoms.
+
+The work is bounded whatever the file: a cell holding more than
+MAX_ATOMS_PER_CELL atoms is denser than any matter (some 8 atoms per cubic
+ångström; diamond has 0.18), so its atoms get no perceived bonds (with a
+warning) and every atom has at most 27 cells' worth of candidates. Candidate
+pairs are tested in batches of at most MAX_PAIRS_PER_BATCH, so memory stays
+bounded too.
 """
 import math
 
 import numpy as np
 
-from molstyle.molecule.elements import covalent_radii
+from molstyle.molecule.elements import MAX_NUMBER, covalent_radii
 
 HYDROGEN = 1
 COMMON_FRACTION = 0.98
+# Real structures hold a few atoms per cell (a cell is about 2 Å wide), a few tens
+# where conformers or docking poses overlap; beyond this the cell is not matter.
+MAX_ATOMS_PER_CELL = 64
+MAX_PAIRS_PER_BATCH = 1 << 21
 
 
-def perceive_bonds(positions, numbers, tolerance: float = 0.45, min_distance: float = 0.4):
+def perceive_bonds(positions, numbers, tolerance: float = 0.45, min_distance: float = 0.4,
+                   warnings: list = None):
     """Bonds of one conformer: ((B, 2) int32 pairs with i < j, sorted; (B,) int8 orders, all 1).
 
     Atoms closer than min_distance are overlapping sites, not bonded. Unknown
-    elements (number 0) never bond. H-H pairs are bonded only when neither
+    elements (number 0) and dummy atoms never bond. H-H pairs are bonded only when neither
     hydrogen has any other bond (an H2 molecule), not in crowded C-H groups.
+    Atoms in impossibly crowded cells are left unbonded; `warnings` gets a line saying so.
     """
     positions = np.asarray(positions, dtype=np.float64).reshape(-1, 3)
     numbers = np.asarray(numbers).reshape(-1)
-    atoms = np.flatnonzero(numbers > 0)
+    atoms = np.flatnonzero((numbers > 0) & (numbers <= MAX_NUMBER))
     if len(atoms) < 2:
         return _empty()
     radii = covalent_radii(numbers)
@@ -35,6 +48,13 @@ def perceive_bonds(positions, numbers, tolerance: float = 0.45, min_distance: fl
     large_reach = float(radii[atoms].max()) * 2.0 + tolerance
     rings = math.ceil(large_reach / reach)
     grid = CellGrid(positions[atoms], reach, padding=rings)
+    crowded = grid.crowded(MAX_ATOMS_PER_CELL)
+    if crowded.any():
+        _warn_crowded(warnings, int(crowded.sum()), reach)
+        atoms = atoms[~crowded]
+        if len(atoms) < 2:
+            return _empty()
+        grid = CellGrid(positions[atoms], reach, padding=rings)
     test = _BondTest(grid, atoms, positions, radii, tolerance, min_distance)
     pairs = [test(a, b) for a, b in grid.pairs_within()]
     large = np.flatnonzero(radii[atoms[grid.order]] > common)
@@ -43,6 +63,12 @@ def perceive_bonds(positions, numbers, tolerance: float = 0.45, min_distance: fl
     bonds, _ = normalize_bonds(np.concatenate(pairs))  # a large atom's pairs come twice
     bonds = _without_crowded_hydrogen_pairs(bonds, numbers)
     return bonds, np.ones(len(bonds), np.int8)
+
+
+def _warn_crowded(warnings, crowded: int, reach: float):
+    if warnings is not None:
+        warnings.append(f"{crowded} atoms sit more than {MAX_ATOMS_PER_CELL} to a {reach:.2g} Å cube, "
+                        "denser than any matter: no bonds perceived for them")
 
 
 class _BondTest:
@@ -92,6 +118,14 @@ class CellGrid:
         self.bounds = np.append(starts, len(keys))
         self.cell_of_atom = np.repeat(np.arange(len(starts)), np.diff(self.bounds))
 
+    def crowded(self, most: int) -> np.ndarray:
+        """(N,) bool, in the original order: atoms of cells holding more than `most` atoms."""
+        sizes = np.diff(self.bounds)
+        crowded = np.zeros(len(self.order), bool)
+        if sizes.max(initial=0) > most:
+            crowded[self.order] = (sizes > most)[self.cell_of_atom]
+        return crowded
+
     def _key(self, cell):
         return (cell[0] * self.dims[1] + cell[1]) * self.dims[2] + cell[2]
 
@@ -106,12 +140,12 @@ class CellGrid:
         atoms = np.arange(n)
         # Own column: the atoms after this one in its cell, and the cell above.
         _, stop = self._atoms_between(self.keys, self.keys + 1)
-        yield _expand(atoms, atoms + 1, stop[self.cell_of_atom] - atoms - 1)
+        yield from _batches(atoms, atoms + 1, stop[self.cell_of_atom] - atoms - 1)
         # Four neighbour columns (the other half are visited from their side).
         for dx, dy in ((0, 1), (1, -1), (1, 0), (1, 1)):
             centre = self.keys + self._key((dx, dy, 0))
             start, stop = self._atoms_between(centre - 1, centre + 1)
-            yield _expand(atoms, start[self.cell_of_atom], (stop - start)[self.cell_of_atom])
+            yield from _batches(atoms, start[self.cell_of_atom], (stop - start)[self.cell_of_atom])
 
     def pairs_around(self, atoms: np.ndarray, rings: int):
         """Each of `atoms` (sorted indices) with every atom up to `rings` cells away per axis."""
@@ -120,7 +154,20 @@ class CellGrid:
         # All (atom, column) lookups at once: few atoms, many columns.
         centre = (self.keys[self.cell_of_atom[atoms]][:, None] + self._key(columns)).reshape(-1)
         start, stop = self._atoms_between(centre - rings, centre + rings)
-        yield _expand(np.repeat(atoms, columns.shape[1]), start, stop - start)
+        yield from _batches(np.repeat(atoms, columns.shape[1]), start, stop - start)
+
+
+def _batches(atoms, start, length):
+    """_expand in slices of at most about MAX_PAIRS_PER_BATCH pairs (one slice when that is all)."""
+    ends = np.cumsum(length, dtype=np.int64)
+    total = int(ends[-1]) if len(ends) else 0
+    if total <= MAX_PAIRS_PER_BATCH:
+        yield _expand(atoms, start, length)
+        return
+    cuts = np.searchsorted(ends, np.arange(MAX_PAIRS_PER_BATCH, total, MAX_PAIRS_PER_BATCH), "right")
+    edges = np.unique(np.concatenate([[0], cuts, [len(ends)]]))
+    for low, high in zip(edges[:-1], edges[1:]):
+        yield _expand(atoms[low:high], start[low:high], length[low:high])
 
 
 def _expand(atoms, start, length):

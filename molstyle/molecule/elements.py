@@ -9,7 +9,9 @@ The values live in elements.json beside this module:
 Where a source has no value, a radius is taken from the element above in the same
 group (Fr from Cs), or within the lanthanides and actinides from the nearest
 lighter one; a colour from the nearest lighter element (the JSON marks each such
-field). Number 0, symbol "X", is "unknown".
+field). Number 0, symbol "X", is "unknown". Number 119, symbol "Du", is the dummy
+atom a molfile's pseudo-atoms (R#, *, Q ...) become: a row of the same tables
+(small radii, neutral grey), so the renderer draws it like any element.
 """
 import json
 from functools import lru_cache
@@ -18,7 +20,8 @@ from pathlib import Path
 import numpy as np
 
 UNKNOWN = 0
-MAX_NUMBER = 118
+MAX_NUMBER = 118   # the last real element; numbers 1..MAX_NUMBER bond by distance
+DUMMY = 119        # the dummy atom, the tables' last row
 # Isotope symbols files use for hydrogen (PDB, SDF).
 _ALIASES = {"d": 1, "t": 1}
 
@@ -27,7 +30,7 @@ _ALIASES = {"d": 1, "t": 1}
 def _table() -> dict:
     rows = json.loads((Path(__file__).with_name("elements.json")).read_text("utf-8"))["elements"]
     rows.sort(key=lambda row: row["number"])
-    assert [row["number"] for row in rows] == list(range(MAX_NUMBER + 1))
+    assert [row["number"] for row in rows] == list(range(DUMMY + 1))
     table = {
         "symbols": [row["symbol"] for row in rows],
         "colors": np.array([row["color"] for row in rows], dtype=np.uint8),
@@ -61,9 +64,9 @@ def atomic_numbers(symbols) -> np.ndarray:
 
 
 def symbol(number: int) -> str:
-    """Element symbol of an atomic number; 'X' outside 1-118."""
+    """Element symbol of an atomic number ('Du' for DUMMY); 'X' outside the table."""
     number = int(number)
-    return _table()["symbols"][number] if 0 < number <= MAX_NUMBER else "X"
+    return _table()["symbols"][number] if 0 < number <= DUMMY else "X"
 
 
 def symbols(numbers) -> np.ndarray:
@@ -75,7 +78,7 @@ def symbols(numbers) -> np.ndarray:
 def _index(numbers) -> np.ndarray:
     """Atomic numbers as table indices, anything out of range mapped to 'unknown'."""
     numbers = np.asarray(numbers, dtype=np.int64).reshape(-1)
-    return np.where((numbers >= 0) & (numbers <= MAX_NUMBER), numbers, UNKNOWN)
+    return np.where((numbers >= 0) & (numbers <= DUMMY), numbers, UNKNOWN)
 
 
 def element_colors(numbers) -> np.ndarray:

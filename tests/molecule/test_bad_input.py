@@ -1,5 +1,6 @@
 """Bad input ends in one MolstyleError naming the file (and line): never anything else."""
 import gzip
+import re
 
 import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
@@ -65,7 +66,7 @@ def test_bad_file_is_one_line_naming_file_and_line(tmp_path, case):
     assert message.startswith(str(path) + ": ")
     assert words in message
     if line is not None:
-        assert f": line {line}: " in message
+        assert re.search(rf": line {line}(, column \d+)?: ", message)
 
 
 def test_missing_file_and_directory(tmp_path):

@@ -32,8 +32,17 @@ def test_normalize_symbol():
 
 
 def test_out_of_range_numbers_are_unknown():
-    assert symbol(0) == "X" and symbol(119) == "X" and symbol(-3) == "X"
+    assert symbol(0) == "X" and symbol(120) == "X" and symbol(-3) == "X"
     np.testing.assert_array_equal(element_colors([0, 500]), element_colors([0, 0]))
+
+
+def test_the_dummy_atom_is_a_small_neutral_grey_row_of_the_tables():
+    assert elements.DUMMY == elements.MAX_NUMBER + 1
+    assert symbol(elements.DUMMY) == "Du" and atomic_number("du") == elements.DUMMY
+    r, g, b = (int(c) for c in element_colors([elements.DUMMY])[0])
+    assert r == g == b and 128 <= r <= 224 and (r, g, b) != tuple(element_colors([6])[0])
+    assert covalent_radii([elements.DUMMY])[0] < covalent_radii([1])[0]
+    assert vdw_radii([elements.DUMMY])[0] < vdw_radii([1])[0]
 
 
 def test_arrays_have_the_promised_shapes_and_types():

@@ -1,10 +1,14 @@
 """PDB and mmCIF through gemmi; small-molecule CIFs (fractional coordinates) too.
 
-gemmi parses, infers elements missing from atom names, and keeps one conformer
-of alternate locations (the first); gemmi.FlatStructure then hands over every
-atom property as a numpy array, with no per-atom Python work. Models become
-frames when they hold the same atoms. Bonds: perceived from distances in the
-first model (gemmi has no bond table for standard residues), plus CONECT.
+gemmi parses (after pdb_lines has checked the coordinate columns and filled in
+missing elements); gemmi.FlatStructure then hands over every atom property as a
+numpy array, with no per-atom Python work. Of alternate locations we keep the
+first letter of each atom (and every atom without one) -- nothing else is ever
+dropped: gemmi's remove_alternative_conformations() would also delete atoms that
+share a name in a residue (hydrogens all named H) and residues whose number
+repeats in a chain (water boxes numbered past 9999). Models become frames when
+they hold the same atoms. Bonds: perceived from distances in the first model
+(gemmi has no bond table for standard residues), plus CONECT.
 """
 import re
 
@@ -14,7 +18,8 @@ import numpy as np
 from molstyle.molecule.bonds import merge_bonds, perceive_bonds
 from molstyle.molecule.elements import symbols as element_symbols
 from molstyle.molecule.model import Molecule
-from molstyle.molecule.readers.common import check_positions, fail
+from molstyle.molecule.readers.common import MAX_ATOMS, check_positions, fail
+from molstyle.molecule.readers.pdb_lines import check_coordinates, fill_elements
 
 # gemmi's own phrasing of where it stopped, turned into ours.
 _GEMMI_LINE = re.compile(r"^(?:Problem in line|string:)\s*(\d+)\S*[:\s]\s*(.*)$", re.S)
@@ -22,11 +27,16 @@ _GEMMI_ERRORS = (RuntimeError, ValueError, IndexError, TypeError)
 
 
 def read_pdb(text: str, source: str, frame_policy: str = "all") -> Molecule:
+    check_coordinates(text, source)
+    warnings = []
+    text = fill_elements(text, source, warnings)
     try:
         structure = gemmi.read_pdb_string(text)
     except _GEMMI_ERRORS as error:
         raise _wrap(error, source) from None
-    return _from_structure(structure, source, "pdb", frame_policy)
+    molecule = _from_structure(structure, source, "pdb", frame_policy)
+    molecule.warnings[:0] = warnings
+    return molecule
 
 
 def read_cif(text: str, source: str, frame_policy: str = "all") -> Molecule:
@@ -59,17 +69,18 @@ def _wrap(error: Exception, source: str):
 
 
 def _from_structure(structure: gemmi.Structure, source: str, fmt: str, frame_policy: str) -> Molecule:
-    structure.remove_alternative_conformations()
-    flat = gemmi.FlatStructure(structure)
+    flat = _Atoms(gemmi.FlatStructure(structure))
     models = flat.model_num
     if not len(models):
         raise fail(source, "no atoms in the file")
     first = models == models[0]
+    if int(first.sum()) > MAX_ATOMS:
+        raise fail(source, f"{int(first.sum())} atoms: more than {MAX_ATOMS}, the most molstyle reads")
     numbers = flat.elements[first].astype(np.int16)
     _check_elements(numbers, flat, first, source)
     frames, warnings = _model_frames(flat, models, first, frame_policy)
     check_positions(frames, source)
-    bonds, orders = perceive_bonds(frames[0], numbers)
+    bonds, orders = perceive_bonds(frames[0], numbers, warnings=warnings)
     conect, conect_orders = _conect_bonds(structure, flat.serials[first])
     if len(conect):
         bonds, orders = merge_bonds(bonds, orders, conect, conect_orders)
@@ -84,6 +95,44 @@ def _from_structure(structure: gemmi.Structure, source: str, fmt: str, frame_pol
         hetero=flat.het_flags[first] == ord("H"),
         warnings=warnings, bond_source="file+perceived" if len(conect) else "perceived",
     )
+
+
+class _Atoms:
+    """FlatStructure's arrays, less the second and later alternate locations of each atom."""
+
+    FIELDS = ("model_num", "elements", "pos", "atom_names", "residue_names", "resnums",
+              "chain_ids", "charge", "het_flags", "serials")
+
+    def __init__(self, flat):
+        keep = _first_alternates(flat)
+        for name in self.FIELDS:
+            values = getattr(flat, name)
+            setattr(self, name, values if keep is None else values[keep])
+
+
+def _first_alternates(flat):
+    """Mask of the atoms to keep (None: all): no altloc, or the first altloc letter of that atom.
+
+    An atom is its model, chain, residue number, insertion code and name; its
+    first letter is the letter of its first line in the file.
+    """
+    altlocs = flat.altlocs
+    alternate = np.flatnonzero(altlocs)
+    if not len(alternate):
+        return None
+    identity = np.concatenate([
+        flat.model_num[alternate, None].astype(np.int64).view(np.uint8).reshape(len(alternate), -1),
+        flat.chain_ids[alternate].view(np.uint8).reshape(len(alternate), -1),
+        flat.resnums[alternate, None].astype(np.int64).view(np.uint8).reshape(len(alternate), -1),
+        flat.icodes[alternate, None].astype(np.uint8),
+        flat.atom_names[alternate].view(np.uint8).reshape(len(alternate), -1),
+    ], axis=1)
+    rows = np.ascontiguousarray(identity).view(np.dtype((np.void, identity.shape[1]))).reshape(-1)
+    _, first, group = np.unique(rows, return_index=True, return_inverse=True)
+    letters = altlocs[alternate]
+    keep = np.ones(len(altlocs), bool)
+    keep[alternate] = letters == letters[first][group.reshape(-1)]
+    return keep
 
 
 def _strings(table: np.ndarray) -> np.ndarray:

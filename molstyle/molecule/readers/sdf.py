@@ -10,9 +10,10 @@ import re
 import numpy as np
 
 from molstyle.molecule.bonds import normalize_bonds, perceive_bonds
-from molstyle.molecule.elements import symbols as element_symbols
+from molstyle.molecule.elements import DUMMY, symbols as element_symbols
 from molstyle.molecule.model import Molecule
-from molstyle.molecule.readers.common import atomic_numbers, check_positions, fail, split_lines
+from molstyle.molecule.readers.common import (
+    MAX_ATOMS, MAX_COUNT_DIGITS, atomic_numbers, check_positions, count, fail, split_lines)
 
 HEADER_LINES = 3
 # V2000 atom-block charge codes (0 and 4, a radical, mean no charge).
@@ -20,6 +21,10 @@ _CHARGE_CODES = {1: 3, 2: 2, 3: 1, 5: -1, 6: -2, 7: -3}
 # Bond types 1-3 are orders, 4 aromatic; query and special types count as single.
 _ORDERS = {1: 1, 2: 2, 3: 3, 4: 4}
 _INTEGER = re.compile(r"[+-]?\d{1,3}")
+# Pseudo-atoms (R-groups, query atoms, dummies, lone pairs), read as the dummy atom,
+# as RDKit and Open Babel do.
+_PSEUDO_ATOM = re.compile(r"R\d*[#']*|[AQ*XML]H?|DU|LP", re.I)
+_SHOWN = 80  # characters of a bad line quoted in a message
 
 
 class _Table:
@@ -85,12 +90,19 @@ def _v2000_counts(line, source):
     except ValueError:
         fields = line.split()
         if len(fields) < 2 or not (fields[0].isdecimal() and fields[1].isdecimal()):
-            raise fail(source, f"expected the counts line 'aaabbb ... V2000', found {line.strip()!r}",
+            raise fail(source, f"expected the counts line 'aaabbb ... V2000', found {_shown(line)}",
                        HEADER_LINES + 1) from None
-        n_atoms, n_bonds = int(fields[0]), int(fields[1])
+        n_atoms = count(fields[0], source, "atoms", HEADER_LINES + 1)
+        n_bonds = count(fields[1], source, "bonds", HEADER_LINES + 1)
     if n_atoms <= 0 or n_bonds < 0:
         raise fail(source, f"the counts line announces {n_atoms} atoms", HEADER_LINES + 1)
+    _check_size(n_atoms, n_bonds, source, HEADER_LINES + 1)
     return n_atoms, n_bonds
+
+
+def _check_size(n_atoms, n_bonds, source, line):
+    if n_atoms > MAX_ATOMS:
+        raise fail(source, f"{n_atoms} atoms: more than {MAX_ATOMS}, the most molstyle reads", line)
 
 
 def _v2000_atom(line, number, table, source):
@@ -105,13 +117,13 @@ def _v2000_atom(line, number, table, source):
             position = [float(v) for v in fields[0:3]]
             symbol, code = fields[3], (fields[5] if len(fields) > 5 else "0")
         except (ValueError, IndexError):
-            raise fail(source, f"expected an atom line 'x y z symbol ...', found {line.strip()!r}",
+            raise fail(source, f"expected an atom line 'x y z symbol ...', found {_shown(line)}",
                        number) from None
     if len(position) != 3 or not symbol:
-        raise fail(source, f"expected an atom line 'x y z symbol ...', found {line.strip()!r}", number)
+        raise fail(source, f"expected an atom line 'x y z symbol ...', found {_shown(line)}", number)
     table.symbols.append(symbol)
     table.positions.append(position)
-    table.charges.append(_CHARGE_CODES.get(int(code), 0) if code.isdecimal() else 0)
+    table.charges.append(_CHARGE_CODES.get(int(code), 0) if code.isdecimal() and len(code) <= 3 else 0)
     table.lines.append(number)
 
 
@@ -122,9 +134,9 @@ def _v2000_bond(line, number, n_atoms, table, source):
     except ValueError:
         fields = line.split()
         if len(fields) < 3 or not all(f.isdecimal() for f in fields[:3]):
-            raise fail(source, f"expected a bond line 'atom atom type', found {line.strip()!r}",
+            raise fail(source, f"expected a bond line 'atom atom type', found {_shown(line)}",
                        number) from None
-        first, second, kind = (int(f) for f in fields[:3])
+        first, second, kind = (count(f, source, "a bond's fields", number) for f in fields[:3])
     _add_bond(table, first - 1, second - 1, kind, n_atoms, number, source)
 
 
@@ -136,17 +148,32 @@ def _v2000_properties(lines, offset, table, source):
             break
         if line.startswith("M  CHG"):
             charges = [0] * len(table.symbols) if charges is None else charges
-            fields = line.split()[2:]
-            try:
-                pairs = [(int(a), int(v)) for a, v in zip(fields[1::2], fields[2::2])]
-            except ValueError:
-                pairs = None
-            if not pairs or any(not 1 <= a <= len(charges) or abs(v) > 15 for a, v in pairs):
-                raise fail(source, f"bad charge line {line.strip()!r}", offset + k + 1)
-            for atom, value in pairs:
+            for atom, value in _charge_pairs(line, len(charges), source, offset + k + 1):
                 charges[atom - 1] = value
     if charges is not None:
         table.charges = charges
+
+
+def _charge_pairs(line, n_atoms, source, number):
+    """'M  CHGnn8 aaa vvv ...': nn (1-8) pairs of atom and charge, every pair complete."""
+    fields = line[6:].split()
+    numbers = all(_INTEGER.fullmatch(f) for f in fields)
+    entries = int(fields[0]) if numbers and fields and fields[0].isdecimal() else 0
+    if not numbers or not 1 <= entries <= 8 or len(fields) != 1 + 2 * entries:
+        found = (len(fields) - 1) / 2 if fields else 0
+        raise fail(source, f"bad charge line {_shown(line)}: it must announce 1-8 atom/charge pairs "
+                           f"and hold that many (found {found:g} pairs)", number)
+    pairs = [(int(a), int(v)) for a, v in zip(fields[1::2], fields[2::2])]
+    if any(not 1 <= a <= n_atoms or abs(v) > 15 for a, v in pairs):
+        raise fail(source, f"bad charge line {_shown(line)}: an atom outside 1-{n_atoms} "
+                           "or a charge beyond ±15", number)
+    return pairs
+
+
+def _shown(text) -> str:
+    """A line (or V3000 words) as quoted in a message: repr, cut to _SHOWN characters."""
+    text = " ".join(text) if isinstance(text, list) else text.strip()
+    return repr(text if len(text) <= _SHOWN else text[:_SHOWN] + "...")
 
 
 class _V3000:
@@ -199,24 +226,29 @@ class _V3000:
         return table
 
     def _counts(self, words, number):
-        if len(words) < 3 or not (words[1].isdecimal() and words[2].isdecimal()) or words[1] == "0":
-            raise fail(self.source, f"bad COUNTS line {' '.join(words)!r}", number)
-        return int(words[1]), int(words[2])
+        if len(words) < 3 or not (words[1].isdecimal() and words[2].isdecimal()):
+            raise fail(self.source, f"bad COUNTS line {_shown(words)}", number)
+        n_atoms = count(words[1], self.source, "atoms", number)
+        n_bonds = count(words[2], self.source, "bonds", number)
+        if n_atoms == 0:
+            raise fail(self.source, f"bad COUNTS line {_shown(words)}", number)
+        _check_size(n_atoms, n_bonds, self.source, number)
+        return n_atoms, n_bonds
 
     def _atom(self, words, number, table, ids):
         """'index type x y z aamap [CHG=n ...]'"""
         index = None
         try:
-            index, symbol = int(words[0]), words[1]
+            index, symbol = int(words[0][:MAX_COUNT_DIGITS + 1]), words[1]
             position = [float(v) for v in words[2:5]]
         except (ValueError, IndexError):
             position = []
-        if len(position) != 3 or index in ids:
-            raise fail(self.source, f"bad V3000 atom line {' '.join(words)!r}", number)
+        if len(position) != 3 or index in ids or len(words[0]) > MAX_COUNT_DIGITS:
+            raise fail(self.source, f"bad V3000 atom line {_shown(words)}", number)
         options = dict(w.split("=", 1) for w in words[6:] if "=" in w)
         charge = options.get("CHG", "0")
         if not _INTEGER.fullmatch(charge) or abs(int(charge)) > 15:
-            raise fail(self.source, f"bad charge {charge!r}", number)
+            raise fail(self.source, f"bad charge {_shown(charge)}", number)
         ids[index] = len(table.symbols)
         table.symbols.append(symbol)
         table.positions.append(position)
@@ -226,11 +258,11 @@ class _V3000:
     def _bond(self, words, number, table, ids):
         """'index type atom1 atom2 [...]'"""
         if len(words) < 4 or not all(w.isdecimal() for w in words[1:4]):
-            raise fail(self.source, f"bad V3000 bond line {' '.join(words)!r}", number)
-        kind, first, second = (int(w) for w in words[1:4])
+            raise fail(self.source, f"bad V3000 bond line {_shown(words)}", number)
+        kind, first, second = (count(w, self.source, "a bond's fields", number) for w in words[1:4])
         if first not in ids or second not in ids:
             raise fail(self.source, f"bond to an atom that is not in the atom block "
-                                    f"({' '.join(words)!r})", number)
+                                    f"({_shown(words)})", number)
         _add_bond(table, ids[first], ids[second], kind, len(ids), number, self.source)
 
 
@@ -242,7 +274,9 @@ def _add_bond(table, first, second, kind, n_atoms, number, source):
 
 
 def _molecule(table: _Table, source: str) -> Molecule:
-    numbers = atomic_numbers(table.symbols, source, table.lines)
+    pseudo = sorted({s for s in table.symbols if _PSEUDO_ATOM.fullmatch(s)})
+    symbols = ["Du" if _PSEUDO_ATOM.fullmatch(s) else s for s in table.symbols] if pseudo else table.symbols
+    numbers = atomic_numbers(symbols, source, table.lines)
     positions = np.array(table.positions, dtype=np.float64).reshape(-1, 3)
     check_positions(positions, source, table.lines)
     if table.bonds or len(numbers) < 2:
@@ -251,8 +285,14 @@ def _molecule(table: _Table, source: str) -> Molecule:
     else:
         bonds, orders = perceive_bonds(positions, numbers)
         bond_source = "perceived"
+    warnings = []
+    if pseudo:
+        dummies = int((numbers == DUMMY).sum())
+        warnings.append(f"{dummies} pseudo-atom{'s' * (dummies > 1)} ({', '.join(pseudo)}) "
+                        "read as dummy atoms (Du)")
     return Molecule(
         elements=element_symbols(numbers), numbers=numbers,
         frames=positions[None].astype(np.float32), bonds=bonds, bond_orders=orders,
         format="sdf", charges=np.array(table.charges, dtype=np.int8), bond_source=bond_source,
+        warnings=warnings,
     )
