@@ -98,7 +98,12 @@ def _from_structure(structure: gemmi.Structure, source: str, fmt: str, frame_pol
 
 
 class _Atoms:
-    """FlatStructure's arrays, less the second and later alternate locations of each atom."""
+    """FlatStructure's arrays in file order, less the second and later alternate locations.
+
+    gemmi files an atom under an earlier residue of the same chain, name and
+    number (a water box numbered past 9999 starts again at 1); the serials, when
+    they are unique, restore the order of the file.
+    """
 
     FIELDS = ("model_num", "elements", "pos", "atom_names", "residue_names", "resnums",
               "chain_ids", "charge", "het_flags", "serials")
@@ -108,6 +113,21 @@ class _Atoms:
         for name in self.FIELDS:
             values = getattr(flat, name)
             setattr(self, name, values if keep is None else values[keep])
+        order = _file_order(self.model_num, self.serials)
+        if order is not None:
+            for name in self.FIELDS:
+                setattr(self, name, getattr(self, name)[order])
+
+
+def _file_order(models, serials):
+    """The permutation that sorts atoms by (model, serial); None when they are sorted already
+    or when serials repeat (then no order is better than gemmi's)."""
+    key = (models.astype(np.int64) << 32) + serials
+    step = np.diff(key)
+    if (step > 0).all():
+        return None
+    order = np.argsort(key, kind="stable")
+    return order if (np.diff(key[order]) > 0).all() else None
 
 
 def _first_alternates(flat):
@@ -187,7 +207,36 @@ def _conect_bonds(structure, serials):
     return unique.astype(np.int32), orders
 
 
+_CELL_LENGTHS = ("a", "b", "c")
+_CELL_ANGLES = ("alpha", "beta", "gamma")
+
+
+def _check_cell(block, source):
+    """Cell lengths must be positive, angles strictly between 0 and 180 degrees, the volume real."""
+    values = {}
+    for name in _CELL_LENGTHS + _CELL_ANGLES:
+        tag = f"_cell_{'length' if name in _CELL_LENGTHS else 'angle'}_{name}"
+        item = block.find_pair_item(tag) or block.find_pair_item(tag.replace("_cell_", "_cell."))
+        if item is None:
+            continue
+        text, line = item.pair[1], item.line_number
+        value = gemmi.cif.as_number(text)
+        values[name] = value
+        if name in _CELL_LENGTHS and not value > 0:
+            raise fail(source, f"{item.pair[0]} is {text}: a cell length must be a positive number of Å", line)
+        if name in _CELL_ANGLES and not 0 < value < 180:
+            raise fail(source, f"{item.pair[0]} is {text}: a cell angle must lie between 0 and 180 degrees",
+                       line)
+    if all(name in values for name in _CELL_ANGLES):
+        cosines = np.cos(np.radians([values[name] for name in _CELL_ANGLES]))
+        # The metric's determinant; not positive: no parallelepiped has these angles.
+        if 1 - (cosines ** 2).sum() + 2 * cosines.prod() <= 1e-9:
+            raise fail(source, "cell angles {:g}, {:g}, {:g} form no cell (their volume is 0)".format(
+                *(values[name] for name in _CELL_ANGLES)))
+
+
 def _from_small_structure(block, source) -> Molecule:
+    _check_cell(block, source)
     try:
         small = gemmi.make_small_structure_from_block(block)
         sites = small.get_all_unit_cell_sites()
@@ -205,10 +254,11 @@ def _from_small_structure(block, source) -> Molecule:
     fractional = np.array([site.fract.tolist() for site in sites], dtype=np.float64)
     positions = fractional @ lattice
     check_positions(positions, source)
-    bonds, orders = perceive_bonds(positions, numbers)
+    warnings = []
+    bonds, orders = perceive_bonds(positions, numbers, warnings=warnings)
     return Molecule(
         elements=element_symbols(numbers), numbers=numbers,
         frames=positions[None].astype(np.float32), bonds=bonds, bond_orders=orders,
         format="cif", atom_names=np.array([site.label for site in sites]),
-        cell=lattice, bond_source="perceived",
+        cell=lattice, bond_source="perceived", warnings=warnings,
     )

@@ -274,6 +274,7 @@ def _add_bond(table, first, second, kind, n_atoms, number, source):
 
 
 def _molecule(table: _Table, source: str) -> Molecule:
+    warnings = []
     pseudo = sorted({s for s in table.symbols if _PSEUDO_ATOM.fullmatch(s)})
     symbols = ["Du" if _PSEUDO_ATOM.fullmatch(s) else s for s in table.symbols] if pseudo else table.symbols
     numbers = atomic_numbers(symbols, source, table.lines)
@@ -283,9 +284,8 @@ def _molecule(table: _Table, source: str) -> Molecule:
         bonds, orders = normalize_bonds(np.array(table.bonds).reshape(-1, 2), table.orders)
         bond_source = "file"
     else:
-        bonds, orders = perceive_bonds(positions, numbers)
+        bonds, orders = perceive_bonds(positions, numbers, warnings=warnings)
         bond_source = "perceived"
-    warnings = []
     if pseudo:
         dummies = int((numbers == DUMMY).sum())
         warnings.append(f"{dummies} pseudo-atom{'s' * (dummies > 1)} ({', '.join(pseudo)}) "

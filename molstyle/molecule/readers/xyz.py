@@ -50,7 +50,7 @@ def read(text: str, source: str, frame_policy: str = "all") -> Molecule:
     first = frames[0]
     numbers = atomic_numbers(first.symbols, source, first.atom_lines)
     kept, warnings = _consistent_frames(frames)
-    bonds, orders = perceive_bonds(first.positions, numbers)
+    bonds, orders = perceive_bonds(first.positions, numbers, warnings=warnings)
     keys = _comment_keys(first.comment)
     return Molecule(
         elements=element_symbols(numbers), numbers=numbers,
