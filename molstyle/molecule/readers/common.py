@@ -39,11 +39,17 @@ def fail(source: str, message: str, line: int = None, column: int = None) -> Mol
     return MolstyleError(f"{where}: {message}")
 
 
+def quoted(text, most: int = 80) -> str:
+    """Text from a file as a message quotes it: a plain str's repr (never a numpy repr), cut short."""
+    text = " ".join(map(str, text)) if isinstance(text, (list, tuple)) else str(text).strip()
+    return repr(text if len(text) <= most else text[:most] + "...")
+
+
 def count(text: str, source: str, what: str, line: int = None) -> int:
     """A non-negative count written in a file ('24'); anything else is one clear error."""
     text = text.strip()
     if not text.isdecimal():
-        raise fail(source, f"expected the number of {what}, found {text[:40]!r}", line)
+        raise fail(source, f"expected the number of {what}, found {quoted(text, 40)}", line)
     if len(text.lstrip("0")) > MAX_COUNT_DIGITS:
         raise fail(source, f"{what}: {text[:20]}... ({len(text)} digits) is too large", line)
     return int(text)
@@ -161,7 +167,7 @@ def atomic_numbers(symbols, source: str, lines=None) -> np.ndarray:
     if len(unknown):
         atom = int(min(first[unknown]))
         line = None if lines is None else int(lines[atom])
-        raise fail(source, f"unknown element {str(symbols[atom])!r}", line)
+        raise fail(source, f"unknown element {quoted(symbols[atom])}", line)
     return numbers[inverse.reshape(-1)]
 
 

@@ -18,7 +18,7 @@ import numpy as np
 from molstyle.molecule.bonds import merge_bonds, perceive_bonds
 from molstyle.molecule.elements import symbols as element_symbols
 from molstyle.molecule.model import Molecule
-from molstyle.molecule.readers.common import MAX_ATOMS, check_positions, fail
+from molstyle.molecule.readers.common import MAX_ATOMS, check_positions, fail, quoted
 from molstyle.molecule.readers.pdb_lines import check_coordinates, fill_elements
 
 # gemmi's own phrasing of where it stopped, turned into ours.
@@ -170,7 +170,7 @@ def _check_elements(numbers, flat, first, source):
         atom = unknown[0]
         name = _strings(flat.atom_names[first][atom:atom + 1])[0]
         serial = int(flat.serials[first][atom])
-        raise fail(source, f"unknown element for atom {name!r} (serial {serial})")
+        raise fail(source, f"unknown element for atom {quoted(name)} (serial {serial})")
 
 
 def _model_frames(flat, models, first, frame_policy):
@@ -248,7 +248,7 @@ def _from_small_structure(block, source) -> Molecule:
         raise fail(source, "fractional coordinates but no unit cell (_cell_length_a ...)")
     numbers = np.array([site.element.atomic_number for site in sites], dtype=np.int16)
     if (numbers == 0).any():
-        raise fail(source, f"unknown element for site {sites[int(np.argmin(numbers))].label!r}")
+        raise fail(source, f"unknown element for site {quoted(sites[int(np.argmin(numbers))].label)}")
     # gemmi's orthogonalisation matrix has the lattice vectors as columns.
     lattice = np.array(small.cell.orth.mat.tolist(), dtype=np.float64).T
     fractional = np.array([site.fract.tolist() for site in sites], dtype=np.float64)

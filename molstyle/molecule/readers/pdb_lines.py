@@ -11,7 +11,7 @@ import re
 
 import numpy as np
 
-from molstyle.molecule.readers.common import fail
+from molstyle.molecule.readers.common import fail, quoted
 from molstyle.molecule.readers.names import guess_element
 
 _COORDINATES = re.compile(r"^(?:ATOM  |HETATM)[^\n]{24}([^\r\n]{0,24})", re.M)
@@ -42,7 +42,7 @@ def check_coordinates(text: str, source: str) -> None:
             value = field[8 * axis:8 * axis + 8]
             if not _is_number(value):
                 line = text.count("\n", 0, match.start()) + 1
-                what = "blank" if not value.strip() else f"{value.strip()!r}, not a number"
+                what = "blank" if not value.strip() else f"{quoted(value)}, not a number"
                 raise fail(source, f"{_AXES[axis]} coordinate (columns {_FIRST_COLUMN + 8 * axis}-"
                                    f"{_FIRST_COLUMN + 8 * axis + 7}) is {what}", line,
                            _FIRST_COLUMN + 8 * axis)
@@ -77,7 +77,7 @@ def fill_elements(text: str, source: str, warnings: list) -> str:
     text = _NO_ELEMENT.sub(filled, text)
     if unknown:
         name, line = unknown[0]
-        raise fail(source, f"no element column and no element to guess from the atom name {name!r}", line)
+        raise fail(source, f"no element column and no element to guess from the atom name {quoted(name)}", line)
     examples = ", ".join(f"{name} -> {symbol}" for (name, _), symbol in list(guesses.items())[:_EXAMPLES])
     more = ", ..." if len(guesses) > _EXAMPLES else ""
     warnings.append(f"no element columns: elements guessed from atom names ({examples}{more})")

@@ -13,7 +13,7 @@ from molstyle.molecule.bonds import normalize_bonds, perceive_bonds
 from molstyle.molecule.elements import DUMMY, symbols as element_symbols
 from molstyle.molecule.model import Molecule
 from molstyle.molecule.readers.common import (
-    MAX_ATOMS, MAX_COUNT_DIGITS, atomic_numbers, check_positions, count, fail, split_lines)
+    MAX_ATOMS, MAX_COUNT_DIGITS, atomic_numbers, check_positions, count, fail, quoted, split_lines)
 
 HEADER_LINES = 3
 # V2000 atom-block charge codes (0 and 4, a radical, mean no charge).
@@ -24,7 +24,6 @@ _INTEGER = re.compile(r"[+-]?\d{1,3}")
 # Pseudo-atoms (R-groups, query atoms, dummies, lone pairs), read as the dummy atom,
 # as RDKit and Open Babel do.
 _PSEUDO_ATOM = re.compile(r"R\d*[#']*|[AQ*XML]H?|DU|LP", re.I)
-_SHOWN = 80  # characters of a bad line quoted in a message
 
 
 class _Table:
@@ -90,7 +89,7 @@ def _v2000_counts(line, source):
     except ValueError:
         fields = line.split()
         if len(fields) < 2 or not (fields[0].isdecimal() and fields[1].isdecimal()):
-            raise fail(source, f"expected the counts line 'aaabbb ... V2000', found {_shown(line)}",
+            raise fail(source, f"expected the counts line 'aaabbb ... V2000', found {quoted(line)}",
                        HEADER_LINES + 1) from None
         n_atoms = count(fields[0], source, "atoms", HEADER_LINES + 1)
         n_bonds = count(fields[1], source, "bonds", HEADER_LINES + 1)
@@ -117,10 +116,10 @@ def _v2000_atom(line, number, table, source):
             position = [float(v) for v in fields[0:3]]
             symbol, code = fields[3], (fields[5] if len(fields) > 5 else "0")
         except (ValueError, IndexError):
-            raise fail(source, f"expected an atom line 'x y z symbol ...', found {_shown(line)}",
+            raise fail(source, f"expected an atom line 'x y z symbol ...', found {quoted(line)}",
                        number) from None
     if len(position) != 3 or not symbol:
-        raise fail(source, f"expected an atom line 'x y z symbol ...', found {_shown(line)}", number)
+        raise fail(source, f"expected an atom line 'x y z symbol ...', found {quoted(line)}", number)
     table.symbols.append(symbol)
     table.positions.append(position)
     table.charges.append(_CHARGE_CODES.get(int(code), 0) if code.isdecimal() and len(code) <= 3 else 0)
@@ -134,7 +133,7 @@ def _v2000_bond(line, number, n_atoms, table, source):
     except ValueError:
         fields = line.split()
         if len(fields) < 3 or not all(f.isdecimal() for f in fields[:3]):
-            raise fail(source, f"expected a bond line 'atom atom type', found {_shown(line)}",
+            raise fail(source, f"expected a bond line 'atom atom type', found {quoted(line)}",
                        number) from None
         first, second, kind = (count(f, source, "a bond's fields", number) for f in fields[:3])
     _add_bond(table, first - 1, second - 1, kind, n_atoms, number, source)
@@ -161,19 +160,13 @@ def _charge_pairs(line, n_atoms, source, number):
     entries = int(fields[0]) if numbers and fields and fields[0].isdecimal() else 0
     if not numbers or not 1 <= entries <= 8 or len(fields) != 1 + 2 * entries:
         found = (len(fields) - 1) / 2 if fields else 0
-        raise fail(source, f"bad charge line {_shown(line)}: it must announce 1-8 atom/charge pairs "
+        raise fail(source, f"bad charge line {quoted(line)}: it must announce 1-8 atom/charge pairs "
                            f"and hold that many (found {found:g} pairs)", number)
     pairs = [(int(a), int(v)) for a, v in zip(fields[1::2], fields[2::2])]
     if any(not 1 <= a <= n_atoms or abs(v) > 15 for a, v in pairs):
-        raise fail(source, f"bad charge line {_shown(line)}: an atom outside 1-{n_atoms} "
+        raise fail(source, f"bad charge line {quoted(line)}: an atom outside 1-{n_atoms} "
                            "or a charge beyond ±15", number)
     return pairs
-
-
-def _shown(text) -> str:
-    """A line (or V3000 words) as quoted in a message: repr, cut to _SHOWN characters."""
-    text = " ".join(text) if isinstance(text, list) else text.strip()
-    return repr(text if len(text) <= _SHOWN else text[:_SHOWN] + "...")
 
 
 class _V3000:
@@ -227,11 +220,11 @@ class _V3000:
 
     def _counts(self, words, number):
         if len(words) < 3 or not (words[1].isdecimal() and words[2].isdecimal()):
-            raise fail(self.source, f"bad COUNTS line {_shown(words)}", number)
+            raise fail(self.source, f"bad COUNTS line {quoted(words)}", number)
         n_atoms = count(words[1], self.source, "atoms", number)
         n_bonds = count(words[2], self.source, "bonds", number)
         if n_atoms == 0:
-            raise fail(self.source, f"bad COUNTS line {_shown(words)}", number)
+            raise fail(self.source, f"bad COUNTS line {quoted(words)}", number)
         _check_size(n_atoms, n_bonds, self.source, number)
         return n_atoms, n_bonds
 
@@ -244,11 +237,11 @@ class _V3000:
         except (ValueError, IndexError):
             position = []
         if len(position) != 3 or index in ids or len(words[0]) > MAX_COUNT_DIGITS:
-            raise fail(self.source, f"bad V3000 atom line {_shown(words)}", number)
+            raise fail(self.source, f"bad V3000 atom line {quoted(words)}", number)
         options = dict(w.split("=", 1) for w in words[6:] if "=" in w)
         charge = options.get("CHG", "0")
         if not _INTEGER.fullmatch(charge) or abs(int(charge)) > 15:
-            raise fail(self.source, f"bad charge {_shown(charge)}", number)
+            raise fail(self.source, f"bad charge {quoted(charge)}", number)
         ids[index] = len(table.symbols)
         table.symbols.append(symbol)
         table.positions.append(position)
@@ -258,11 +251,11 @@ class _V3000:
     def _bond(self, words, number, table, ids):
         """'index type atom1 atom2 [...]'"""
         if len(words) < 4 or not all(w.isdecimal() for w in words[1:4]):
-            raise fail(self.source, f"bad V3000 bond line {_shown(words)}", number)
+            raise fail(self.source, f"bad V3000 bond line {quoted(words)}", number)
         kind, first, second = (count(w, self.source, "a bond's fields", number) for w in words[1:4])
         if first not in ids or second not in ids:
             raise fail(self.source, f"bond to an atom that is not in the atom block "
-                                    f"({_shown(words)})", number)
+                                    f"({quoted(words)})", number)
         _add_bond(table, ids[first], ids[second], kind, len(ids), number, self.source)
 
 

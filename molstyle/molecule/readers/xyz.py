@@ -12,7 +12,7 @@ from molstyle.molecule.bonds import perceive_bonds
 from molstyle.molecule.elements import symbols as element_symbols
 from molstyle.molecule.model import Molecule
 from molstyle.molecule.readers.common import (
-    MAX_ATOMS, MAX_COUNT_DIGITS, atomic_numbers, check_positions, count, fail, split_lines)
+    MAX_ATOMS, MAX_COUNT_DIGITS, atomic_numbers, check_positions, count, fail, quoted, split_lines)
 
 # key=value pairs, in time linear in the comment's length: a key starts only where
 # a word starts, (?=(\w+))\1 takes the whole word without backtracking into it, and
@@ -78,7 +78,7 @@ def _read_frame(lines, at, source, previous):
     width = max(species, pos + 2) + 1
     for k, row in enumerate(rows):
         if len(row) < width:
-            raise fail(source, f"expected an atom line 'symbol x y z', found {body[k].strip()!r}",
+            raise fail(source, f"expected an atom line 'symbol x y z', found {quoted(body[k])}",
                        first_atom_line + k)
     positions = _floats([row[pos:pos + 3] for row in rows], body, source, first_atom_line)
     atom_lines = np.arange(first_atom_line, first_atom_line + n_atoms)
@@ -111,7 +111,7 @@ def _floats(table, body, source, first_line) -> np.ndarray:
         try:
             rows.append([float(v) for v in row])
         except ValueError:
-            raise fail(source, f"bad coordinate in {body[k].strip()!r}", first_line + k) from None
+            raise fail(source, f"bad coordinate in {quoted(body[k])}", first_line + k) from None
     return np.array(rows, dtype=np.float64)
 
 
@@ -125,7 +125,7 @@ def _columns(keys: dict, source: str, line: int):
         return 0, 1
     fields = keys["Properties"].split(":")
     if len(fields) % 3:
-        raise fail(source, f"Properties= needs name:type:count triples, found {keys['Properties'][:60]!r}", line)
+        raise fail(source, f"Properties= needs name:type:count triples, found {quoted(keys['Properties'])}", line)
     columns, at = {}, 0
     for name, kind, width in zip(fields[0::3], fields[1::3], fields[2::3]):
         if not width.isdecimal() or len(width) > MAX_COUNT_DIGITS or kind.upper() not in _PROPERTY_WIDTH:
@@ -147,7 +147,7 @@ def _lattice(keys: dict, source: str, line: int):
     except ValueError:
         values = []
     if len(values) != 9 or not np.all(np.isfinite(values)):
-        raise fail(source, f"Lattice= needs 9 numbers, found {keys['Lattice'][:60]!r}", line)
+        raise fail(source, f"Lattice= needs 9 numbers, found {quoted(keys['Lattice'])}", line)
     return np.array(values, dtype=np.float64).reshape(3, 3)
 
 
