@@ -85,13 +85,29 @@ def _read_bytes(path: Path, source: str) -> bytes:
         raise fail(source, f"is {_KINDS.get(stat.S_IFMT(mode), 'not a regular file')}, "
                            "not a molecule file")
     with open(descriptor, "rb") as stream:
+        size = os.fstat(stream.fileno()).st_size
         try:
-            raw = stream.read(MAX_FILE_BYTES + 1)
+            raw = None if size > MAX_FILE_BYTES else _read_at_most(stream, MAX_FILE_BYTES, size)
         except OSError as error:
             raise fail(source, f"cannot read the file ({error.strerror or error})") from None
-    if len(raw) > MAX_FILE_BYTES:
+    if raw is None:
         raise fail(source, f"larger than {MAX_FILE_BYTES >> 20} MiB, the most a molecule file may be")
     return raw
+
+
+def _read_at_most(stream, most: int, expected: int = 0) -> bytes:
+    """All of `stream`, or None when it holds more than `most` bytes. Read in pieces:
+    read(most + 1) would reserve the whole cap up front. `expected` sizes the first piece."""
+    chunks, size = [], 0
+    piece = min(max(expected + 1, _CHUNK), most + 1)
+    while size <= most:
+        chunk = stream.read(min(piece, most + 1 - size))
+        if not chunk:
+            return b"".join(chunks)
+        chunks.append(chunk)
+        size += len(chunk)
+        piece = _CHUNK
+    return None
 
 
 _KINDS = {stat.S_IFIFO: "a FIFO (named pipe)", stat.S_IFCHR: "a character device",
@@ -100,21 +116,15 @@ _KINDS = {stat.S_IFIFO: "a FIFO (named pipe)", stat.S_IFCHR: "a character device
 
 def _gunzip(raw: bytes, source: str) -> bytes:
     """The gunzipped data, streamed: decompression stops at MAX_TEXT_BYTES."""
-    chunks, size = [], 0
     try:
         with gzip.GzipFile(fileobj=io.BytesIO(raw)) as stream:
-            while size <= MAX_TEXT_BYTES:
-                chunk = stream.read(min(_CHUNK, MAX_TEXT_BYTES + 1 - size))
-                if not chunk:
-                    break
-                chunks.append(chunk)
-                size += len(chunk)
+            text = _read_at_most(stream, MAX_TEXT_BYTES)
     except (OSError, EOFError, zlib.error) as error:
         raise fail(source, f"corrupt gzip data ({error})") from None
-    if size > MAX_TEXT_BYTES:
+    if text is None:
         raise fail(source, f"holds more than {MAX_TEXT_BYTES >> 20} MiB once gunzipped, "
                            "the most a molecule file may be")
-    return b"".join(chunks)
+    return text
 
 
 def _decode(raw: bytes, source: str) -> str:
