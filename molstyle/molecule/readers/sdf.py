@@ -204,6 +204,7 @@ class _V3000:
                 continue
             if words[0] == "COUNTS":
                 n_atoms, n_bonds = self._counts(words, number)
+                counts_line = number
             elif words[0] in ("BEGIN", "END"):
                 section = words[1] if words[0] == "BEGIN" and len(words) > 1 else None
             elif section == "ATOM":
@@ -215,7 +216,7 @@ class _V3000:
         if len(table.symbols) != n_atoms or len(table.bonds) != n_bonds:
             raise fail(self.source, f"COUNTS announces {n_atoms} atoms and {n_bonds} bonds, the "
                                     f"blocks hold {len(table.symbols)} and {len(table.bonds)} "
-                                    f"(truncated?)")
+                                    f"(truncated?)", counts_line)
         return table
 
     def _counts(self, words, number):
