@@ -178,3 +178,30 @@ def test_any_length_of_number_in_a_v3000_record_reads_or_is_one_clear_error(tmp_
         read_molecule(path)
     except MolstyleError as error:
         assert "\n" not in str(error) and str(error).startswith(f"{path}: line ")
+
+
+# --- PDB coordinates: a number, or refused at its column (never silently misread) ----------
+
+PDB_LINE = "ATOM      1  N   ALA A   1      11.104   6.134  -6.504  1.00  0.00           N\n"
+
+
+@settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(field=st.text(alphabet="0123456789.-+eE x", min_size=8, max_size=8))
+def test_a_pdb_coordinate_field_is_its_number_or_an_error_at_its_column(tmp_path, field):
+    path = tmp_path / "f.pdb"
+    path.write_text(PDB_LINE[:38] + field + PDB_LINE[46:])
+    try:
+        expected = float(field)
+    except ValueError:
+        expected = None
+    try:
+        molecule = read_molecule(path)
+    except MolstyleError as error:
+        assert "\n" not in str(error)
+        if expected is not None:   # a number, but beyond any molecule
+            assert not abs(expected) <= 1e5 and "impossible coordinate" in str(error), str(error)
+        else:
+            assert str(error).startswith(f"{path}: line 1, column 39: y coordinate (columns 39-46) is ")
+    else:
+        assert expected is not None
+        assert float(molecule.frames[0][0][1]) == pytest.approx(expected, rel=1e-6, abs=1e-6)

@@ -97,3 +97,44 @@ def test_normalize_and_merge_keep_the_highest_order_once():
     assert bonds.tolist() == [[0, 2], [1, 3]] and orders.tolist() == [1, 2]
     merged, orders = merge_bonds(bonds, orders, np.array([[0, 2], [4, 5]]), np.array([3, 1]))
     assert merged.tolist() == [[0, 2], [1, 3], [4, 5]] and orders.tolist() == [3, 2, 1]
+
+
+def test_batched_candidate_pairs_give_the_same_bonds(bundled, monkeypatch):
+    from molstyle.molecule import bonds as module
+    molecule = read_molecule(bundled / "4hhb.pdb")
+    whole = perceive_bonds(molecule.frames[0], molecule.numbers)[0]
+    monkeypatch.setattr(module, "MAX_PAIRS_PER_BATCH", 997)
+    batched = perceive_bonds(molecule.frames[0], molecule.numbers)[0]
+    assert len(whole) > 4000 and whole.tolist() == batched.tolist()
+
+
+def test_every_sample_file_is_far_below_the_crowding_cap(shared):
+    from molstyle.molecule.bonds import MAX_ATOMS_PER_CELL, CellGrid
+    for name in ("4hhb.pdb", "1crn.pdb", "c60.xyz", "mg_hcp_4x4x3.extxyz", "nacl_rocksalt_3x3x3.extxyz"):
+        positions = read_molecule(shared / name).frames[0]
+        grid = CellGrid(positions.astype(np.float64), 2.0)
+        assert np.diff(grid.bounds).max() * 4 <= MAX_ATOMS_PER_CELL, name
+
+
+def test_a_crowded_blob_gets_no_bonds_and_a_warning_while_the_rest_keeps_its_own(bundled):
+    from molstyle.molecule.bonds import MAX_ATOMS_PER_CELL
+    caffeine = read_molecule(bundled / "caffeine.xyz")
+    blob = np.zeros((MAX_ATOMS_PER_CELL + 1, 3))  # all at one point, 100 Å away
+    blob[:, 0] = 100 + np.linspace(0, 0.3, len(blob))
+    positions = np.concatenate([caffeine.frames[0], blob])
+    numbers = np.concatenate([caffeine.numbers, np.full(len(blob), 6, np.int16)])
+    warnings = []
+    bonds, _ = perceive_bonds(positions, numbers, warnings=warnings)
+    assert bonds.tolist() == caffeine.bonds.tolist()
+    assert warnings == [f"{len(blob)} atoms sit more than {MAX_ATOMS_PER_CELL} to a 2 Å cube, "
+                        "denser than any matter: no bonds perceived for them"]
+
+
+def test_a_full_but_possible_cell_is_still_perceived(bundled):
+    from molstyle.molecule.bonds import MAX_ATOMS_PER_CELL
+    # MAX_ATOMS_PER_CELL atoms on a line through one cell: crowded but not over the cap.
+    positions = np.zeros((MAX_ATOMS_PER_CELL // 4, 3))
+    positions[:, 0] = np.linspace(0, 1.9, len(positions))
+    warnings = []
+    bonds, _ = perceive_bonds(positions, np.full(len(positions), 6), warnings=warnings)
+    assert warnings == [] and len(bonds) > 0

@@ -208,11 +208,13 @@ def _conect_bonds(structure, serials):
 
 
 _CELL_LENGTHS = ("a", "b", "c")
+MIN_CELL_LENGTH = 0.5   # Å; the shortest real cell edges are some 2 Å
 _CELL_ANGLES = ("alpha", "beta", "gamma")
 
 
 def _check_cell(block, source):
-    """Cell lengths must be positive, angles strictly between 0 and 180 degrees, the volume real."""
+    """Cell lengths of at least MIN_CELL_LENGTH, angles strictly between 0 and 180 degrees
+    that close a cell; else an error at the line of the value."""
     values = {}
     for name in _CELL_LENGTHS + _CELL_ANGLES:
         tag = f"_cell_{'length' if name in _CELL_LENGTHS else 'angle'}_{name}"
@@ -222,8 +224,9 @@ def _check_cell(block, source):
         text, line = item.pair[1], item.line_number
         value = gemmi.cif.as_number(text)
         values[name] = value
-        if name in _CELL_LENGTHS and not value > 0:
-            raise fail(source, f"{item.pair[0]} is {text}: a cell length must be a positive number of Å", line)
+        if name in _CELL_LENGTHS and not value >= MIN_CELL_LENGTH:
+            raise fail(source, f"{item.pair[0]} is {text}: a cell length must be a number of at least "
+                               f"{MIN_CELL_LENGTH:g} Å", line)
         if name in _CELL_ANGLES and not 0 < value < 180:
             raise fail(source, f"{item.pair[0]} is {text}: a cell angle must lie between 0 and 180 degrees",
                        line)
@@ -244,6 +247,8 @@ def _from_small_structure(block, source) -> Molecule:
         raise _wrap(error, source) from None
     if not sites:
         raise fail(source, "no atoms in the file")
+    if len(sites) > MAX_ATOMS:
+        raise fail(source, f"{len(sites)} atoms in the unit cell: more than {MAX_ATOMS}, the most molstyle reads")
     if not small.cell.is_crystal():
         raise fail(source, "fractional coordinates but no unit cell (_cell_length_a ...)")
     numbers = np.array([site.element.atomic_number for site in sites], dtype=np.int16)
