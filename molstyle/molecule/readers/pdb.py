@@ -19,7 +19,7 @@ from molstyle.molecule.bonds import merge_bonds, perceive_bonds
 from molstyle.molecule.elements import symbols as element_symbols
 from molstyle.molecule.model import Molecule
 from molstyle.molecule.readers.common import MAX_ATOMS, check_positions, fail, quoted
-from molstyle.molecule.readers.pdb_lines import check_coordinates, fill_elements
+from molstyle.molecule.readers.pdb_lines import AtomLines, check_coordinates, fill_elements
 
 # gemmi's own phrasing of where it stopped, turned into ours.
 _GEMMI_LINE = re.compile(r"^(?:Problem in line|string:)\s*(\d+)\S*[:\s]\s*(.*)$", re.S)
@@ -27,9 +27,10 @@ _GEMMI_ERRORS = (RuntimeError, ValueError, IndexError, TypeError)
 
 
 def read_pdb(text: str, source: str, frame_policy: str = "all") -> Molecule:
-    check_coordinates(text, source)
+    lines = AtomLines(text)
+    check_coordinates(lines, source)
     warnings = []
-    text = fill_elements(text, source, warnings)
+    text = fill_elements(lines, source, warnings)
     try:
         structure = gemmi.read_pdb_string(text)
     except _GEMMI_ERRORS as error:
@@ -197,10 +198,14 @@ def _conect_bonds(structure, serials):
     conect = structure.conect_map
     if not conect:
         return np.zeros((0, 2), np.int32), np.zeros(0, np.int8)
-    index = {int(serial): k for k, serial in enumerate(serials)}
-    pairs = [(index[a], index[b]) for a, partners in conect.items() for b in partners
-             if a in index and b in index and a != b]
-    pairs = np.sort(np.array(pairs, dtype=np.int64).reshape(-1, 2), axis=1)
+    pairs = np.array([(a, b) for a, partners in conect.items() for b in partners],
+                     dtype=np.int64).reshape(-1, 2)
+    # Serial -> atom index by binary search (the last atom of a repeated serial, as a dict would).
+    order = np.argsort(serials, kind="stable")
+    ordered = serials[order].astype(np.int64)
+    at = np.clip(np.searchsorted(ordered, pairs, "right") - 1, 0, None)
+    known = (ordered[at] == pairs).all(axis=1) & (pairs[:, 0] != pairs[:, 1])
+    pairs = np.sort(order[at[known]].astype(np.int64).reshape(-1, 2), axis=1)
     # PDB writes a double bond as the same partner listed twice, from each side.
     unique, counts = np.unique(pairs, axis=0, return_counts=True)
     orders = np.clip((counts + 1) // 2, 1, 3).astype(np.int8)
