@@ -10,10 +10,13 @@ cells. Everything is numpy on whole arrays; there is no loop over atoms.
 The work is bounded whatever the file: a cell holding more than
 MAX_ATOMS_PER_CELL atoms is denser than any matter (some 8 atoms per cubic
 ångström; diamond has 0.18), so its atoms get no perceived bonds (with a
-warning) and every atom has at most 27 cells' worth of candidates. Candidate
-pairs are tested in batches of at most MAX_PAIRS_PER_BATCH, so memory stays
-bounded too.
+warning) and every atom has at most 27 cells' worth of candidates. Over the
+whole file, past MAX_CANDIDATES_PER_ATOM candidates or MAX_BONDS_PER_ATOM
+bonds per atom on average, perception stops (no bonds, a warning). Candidate
+pairs are tested in batches of at most MAX_PAIRS_PER_BATCH, so time is at most
+linear in the atoms and memory stays bounded.
 """
+import itertools
 import math
 
 import numpy as np
@@ -25,6 +28,9 @@ COMMON_FRACTION = 0.98
 # Real structures hold a few atoms per cell (a cell is about 2 Å wide), a few tens
 # where conformers or docking poses overlap; beyond this the cell is not matter.
 MAX_ATOMS_PER_CELL = 64
+# Budgets over the whole file, per atom on average (the samples: <= 25 and <= 4).
+MAX_CANDIDATES_PER_ATOM = 256
+MAX_BONDS_PER_ATOM = 16
 MAX_PAIRS_PER_BATCH = 1 << 21
 
 
@@ -47,28 +53,55 @@ def perceive_bonds(positions, numbers, tolerance: float = 0.45, min_distance: fl
     reach = 2.0 * common + tolerance
     large_reach = float(radii[atoms].max()) * 2.0 + tolerance
     rings = math.ceil(large_reach / reach)
-    grid = CellGrid(positions[atoms], reach, padding=rings)
-    crowded = grid.crowded(MAX_ATOMS_PER_CELL)
-    if crowded.any():
-        _warn_crowded(warnings, int(crowded.sum()), reach)
-        atoms = atoms[~crowded]
-        if len(atoms) < 2:
-            return _empty()
-        grid = CellGrid(positions[atoms], reach, padding=rings)
+    grid, atoms = _uncrowded_grid(positions, atoms, reach, rings, warnings)
+    if len(atoms) < 2:
+        return _empty()
     test = _BondTest(grid, atoms, positions, radii, tolerance, min_distance)
-    pairs = [test(a, b) for a, b in grid.pairs_within()]
     large = np.flatnonzero(radii[atoms[grid.order]] > common)
-    if len(large):
-        pairs += [test(a, b) for a, b in grid.pairs_around(large, rings)]
+    batches = itertools.chain(grid.pairs_within(), grid.pairs_around(large, rings) if len(large) else ())
+    pairs = _collect(test, batches, len(atoms), warnings)
     bonds, _ = normalize_bonds(np.concatenate(pairs))  # a large atom's pairs come twice
     bonds = _without_crowded_hydrogen_pairs(bonds, numbers)
     return bonds, np.ones(len(bonds), np.int8)
 
 
-def _warn_crowded(warnings, crowded: int, reach: float):
+def _uncrowded_grid(positions, atoms, reach, rings, warnings):
+    """The grid of `atoms`, less those in cells over MAX_ATOMS_PER_CELL (with a warning)."""
+    grid = CellGrid(positions[atoms], reach, padding=rings)
+    crowded = grid.crowded(MAX_ATOMS_PER_CELL)
+    if not crowded.any():
+        return grid, atoms
+    _warn(warnings, f"{int(crowded.sum())} atoms sit more than {MAX_ATOMS_PER_CELL} to a "
+                    f"{reach:.2g} Å cube, denser than any matter: no bonds perceived for them")
+    atoms = atoms[~crowded]
+    return CellGrid(positions[atoms], reach, padding=rings), atoms
+
+
+def _collect(test, batches, n_atoms, warnings) -> list:
+    """The bonds of every batch of candidates, within budgets of candidates and bonds per atom.
+
+    Past either budget no atoms are matter (real files stay far below: <= 25
+    candidates and 4 bonds per atom in the samples), so perception stops, with no bonds.
+    """
+    candidates, found, pairs = 0, 0, [np.zeros((0, 2), np.int64)]
+    for a, b in batches:
+        candidates += len(a)
+        if candidates > MAX_CANDIDATES_PER_ATOM * n_atoms:
+            _warn(warnings, f"more than {MAX_CANDIDATES_PER_ATOM} neighbours per atom, denser "
+                            "than any matter: no bonds perceived")
+            return pairs[:1]
+        pairs.append(test(a, b))
+        found += len(pairs[-1])
+        if found > MAX_BONDS_PER_ATOM * n_atoms:
+            _warn(warnings, f"more than {MAX_BONDS_PER_ATOM} bonds per atom, denser than any "
+                            "matter: no bonds perceived")
+            return pairs[:1]
+    return pairs
+
+
+def _warn(warnings, message: str):
     if warnings is not None:
-        warnings.append(f"{crowded} atoms sit more than {MAX_ATOMS_PER_CELL} to a {reach:.2g} Å cube, "
-                        "denser than any matter: no bonds perceived for them")
+        warnings.append(message)
 
 
 class _BondTest:

@@ -138,3 +138,29 @@ def test_a_full_but_possible_cell_is_still_perceived(bundled):
     warnings = []
     bonds, _ = perceive_bonds(positions, np.full(len(positions), 6), warnings=warnings)
     assert warnings == [] and len(bonds) > 0
+
+
+def test_more_bonds_per_atom_than_matter_has_stop_perception_with_a_warning():
+    from molstyle.molecule.bonds import MAX_BONDS_PER_ATOM
+    # A cubic lattice 0.7 Å apart: 22 atoms to a cell (under the cell cap), 46 neighbours in reach.
+    side = np.arange(20) * 0.7
+    positions = np.stack(np.meshgrid(side, side, side), -1).reshape(-1, 3)
+    warnings = []
+    bonds, _ = perceive_bonds(positions, np.full(len(positions), 6), warnings=warnings)
+    assert len(bonds) == 0
+    assert warnings == [f"more than {MAX_BONDS_PER_ATOM} bonds per atom, denser than any matter: "
+                        "no bonds perceived"]
+
+
+def test_more_candidates_per_atom_than_matter_has_stop_perception_with_a_warning():
+    from molstyle.molecule.bonds import MAX_CANDIDATES_PER_ATOM
+    # Clumps of 60 overlapping atoms (never bonded, closer than min_distance), 2.3 Å apart.
+    side = np.arange(5) * 2.3
+    centres = np.stack(np.meshgrid(side, side, side), -1).reshape(-1, 3)
+    offsets = np.random.default_rng(0).uniform(0, 0.1, (len(centres), 60, 3))
+    positions = (centres[:, None] + offsets).reshape(-1, 3)
+    warnings = []
+    bonds, _ = perceive_bonds(positions, np.full(len(positions), 6), warnings=warnings)
+    assert len(bonds) == 0
+    assert warnings == [f"more than {MAX_CANDIDATES_PER_ATOM} neighbours per atom, denser than any "
+                        "matter: no bonds perceived"]
