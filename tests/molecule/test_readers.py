@@ -3,7 +3,7 @@ import gzip
 import numpy as np
 import pytest
 
-from molstyle.molecule import Molecule, read_molecule
+from molstyle.molecule import Molecule, elements, read_molecule
 from molstyle.molecule.readers import sniff
 
 # Every file of molecules/ (the shared sample set, the largest gzip-compressed): format, atoms per frame, frames, bonds.
@@ -52,6 +52,7 @@ def assert_well_formed(molecule: Molecule):
     n = molecule.n_atoms
     assert molecule.frames.dtype == np.float32 and molecule.frames.shape[1:] == (n, 3)
     assert molecule.numbers.dtype == np.int16 and (molecule.numbers > 0).all()
+    assert (molecule.numbers <= elements.DUMMY).all()  # every number indexes the element tables
     assert molecule.elements.shape == (n,) and molecule.elements.dtype.kind == "U"
     assert molecule.bonds.dtype == np.int32 and molecule.bond_orders.dtype == np.int8
     assert molecule.bond_orders.shape == (molecule.n_bonds,)

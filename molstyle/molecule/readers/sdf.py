@@ -282,8 +282,8 @@ def _molecule(table: _Table, source: str) -> Molecule:
         bond_source = "perceived"
     if pseudo:
         dummies = int((numbers == DUMMY).sum())
-        warnings.append(f"{dummies} pseudo-atom{'s' * (dummies > 1)} ({', '.join(pseudo)}) "
-                        "read as dummy atoms (Du)")
+        read_as = "dummy atoms" if dummies > 1 else "a dummy atom"
+        warnings.append(f"{dummies} pseudo-atom{'s' * (dummies > 1)} ({', '.join(pseudo)}) read as {read_as} (Du)")
     return Molecule(
         elements=element_symbols(numbers), numbers=numbers,
         frames=positions[None].astype(np.float32), bonds=bonds, bond_orders=orders,
