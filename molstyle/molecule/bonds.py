@@ -74,7 +74,7 @@ def _uncrowded_grid(positions, atoms, reach, rings, warnings):
     _warn(warnings, f"{int(crowded.sum())} atoms sit more than {MAX_ATOMS_PER_CELL} to a "
                     f"{reach:.2g} Å cube, denser than any matter: no bonds perceived for them")
     atoms = atoms[~crowded]
-    return CellGrid(positions[atoms], reach, padding=rings), atoms
+    return (CellGrid(positions[atoms], reach, padding=rings) if len(atoms) >= 2 else None), atoms
 
 
 def _collect(test, batches, n_atoms, warnings) -> list:
