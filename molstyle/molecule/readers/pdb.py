@@ -121,9 +121,10 @@ class _Atoms:
 
 
 def _file_order(models, serials):
-    """The permutation that sorts atoms by (model, serial); None when they are sorted already
-    or when serials repeat (then no order is better than gemmi's)."""
-    key = (models.astype(np.int64) << 32) + serials
+    """The permutation that sorts each model's atoms by serial (models stay in file order);
+    None when they are sorted already or when serials repeat (then gemmi's order stands)."""
+    block = np.cumsum(np.diff(models, prepend=models[:1]) != 0)
+    key = (block.astype(np.int64) << 32) + serials
     step = np.diff(key)
     if (step > 0).all():
         return None
