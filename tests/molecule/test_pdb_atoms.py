@@ -129,3 +129,11 @@ def test_a_name_with_no_element_to_guess_is_one_line_without_numpy_reprs(tmp_pat
         read_molecule(path)
     assert str(caught.value) == (f"{path}: line 2: no element column and no element to guess "
                                  "from the atom name '1234'")
+
+
+def test_an_unknown_element_column_is_named_plainly(tmp_path):
+    path = tmp_path / "x.pdb"
+    path.write_text(pdb_text([Atom("XX", "UNK", 1, 0, 0, 0, "XX")]))
+    with pytest.raises(MolstyleError) as caught:
+        read_molecule(path)
+    assert str(caught.value) == f"{path}: unknown element for atom 'XX' (serial 1)"
