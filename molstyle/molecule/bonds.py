@@ -192,11 +192,11 @@ class CellGrid:
 
 def _batches(atoms, start, length):
     """_expand in slices of at most about MAX_PAIRS_PER_BATCH pairs (one slice when that is all)."""
-    ends = np.cumsum(length, dtype=np.int64)
-    total = int(ends[-1]) if len(ends) else 0
+    total = int(length.sum(dtype=np.int64))
     if total <= MAX_PAIRS_PER_BATCH:
         yield _expand(atoms, start, length)
         return
+    ends = np.cumsum(length, dtype=np.int64)
     cuts = np.searchsorted(ends, np.arange(MAX_PAIRS_PER_BATCH, total, MAX_PAIRS_PER_BATCH), "right")
     edges = np.unique(np.concatenate([[0], cuts, [len(ends)]]))
     for low, high in zip(edges[:-1], edges[1:]):

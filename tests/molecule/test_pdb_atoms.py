@@ -80,14 +80,17 @@ COORDINATE_LINE = "ATOM      1  N   ALA A   1      11.104   6.134  -6.504  1.00 
     (1, "  17.0x7", 39, "y coordinate (columns 39-46) is '17.0x7', not a number"),
     (2, "        ", 47, "z coordinate (columns 47-54) is blank"),
 ])
-def test_a_coordinate_that_is_not_a_number_is_refused_at_its_line_and_column(tmp_path, field, text, column, words):
+@pytest.mark.parametrize("width", [None, 80])   # ragged lines, or all padded to 80 (as wwPDB writes)
+def test_a_coordinate_that_is_not_a_number_is_refused_at_its_line_and_column(
+        tmp_path, field, text, column, words, width):
     start = 30 + 8 * field
     bad = COORDINATE_LINE[:start] + text + COORDINATE_LINE[start + 8:]
+    lines = ["HEADER    TEST", COORDINATE_LINE, bad, "END"]
     path = tmp_path / "bad.pdb"
-    path.write_text(f"{COORDINATE_LINE}\n{bad}\nEND\n")
+    path.write_text("".join(line.ljust(width or 0) + "\n" for line in lines))
     with pytest.raises(MolstyleError) as caught:
         read_molecule(path)
-    assert str(caught.value) == f"{path}: line 2, column {column}: {words}"
+    assert str(caught.value) == f"{path}: line 3, column {column}: {words}"
 
 
 def charmm_line(serial, name, residue, number, x, segment="PROT"):

@@ -15,51 +15,80 @@ import numpy as np
 from molstyle.molecule.readers.common import fail, quoted
 from molstyle.molecule.readers.names import guess_element
 
-_RECORDS = (np.frombuffer(b"ATOM  ", np.uint8), np.frombuffer(b"HETATM", np.uint8))
+_RECORDS = (b"ATOM  ", b"HETATM")
 _FIRST_COLUMN = 31   # of x; y and z follow at 39 and 47, 8 columns each
 _LAST_COLUMN = 54
 _ELEMENT_COLUMN = 77  # and 78
 _AXES = "xyz"
 _EXAMPLES = 6        # guesses named in the warning
 _SPACE = ord(" ")
-# Byte classes for the coordinate check: one bit each.
-_DIGIT_CLASS, _DOT_CLASS, _SIGN_CLASS, _SPACE_CLASS, _OTHER_CLASS = 1, 2, 4, 8, 16
-_LOW_BITS = np.uint64(0x0101010101010101)
-_CLASS = np.full(256, _OTHER_CLASS, np.uint8)
-_CLASS[np.frombuffer(b"0123456789", np.uint8)] = _DIGIT_CLASS
-_CLASS[ord(".")], _CLASS[ord("-")], _CLASS[ord("+")], _CLASS[_SPACE] = (
-    _DOT_CLASS, _SIGN_CLASS, _SIGN_CLASS, _SPACE_CLASS)
+# Byte masks for the coordinate check, 8 bytes at a time.
+_HIGH, _LOW7 = np.uint64(0x8080808080808080), np.uint64(0x7F7F7F7F7F7F7F7F)
+_BYTE, _ONE = np.uint64(8), np.uint64(1)
+_REPEAT = [np.uint64(0x0101010101010101 * c) for c in range(128)]
 _NO_ELEMENT = re.compile(r"^(?:ATOM  |HETATM)(?![^\r\n]{70}[^\r\n ]|[^\r\n]{71}[^\r\n ])[^\r\n]*", re.M)
 
 
 class AtomLines:
-    """Where the ATOM/HETATM lines are in the text's UTF-8 bytes: start and length of each."""
+    """Where the ATOM/HETATM lines are in the text's UTF-8 bytes: start and length of each.
+
+    Files whose lines all have one width (wwPDB pads to 80) are a 2-D byte array
+    as they stand, so nothing is searched or gathered line by line.
+    """
 
     def __init__(self, text: str):
         self.text = text
         self.data = np.frombuffer(text.encode("utf-8", "surrogateescape"), np.uint8)
-        ends = np.flatnonzero(self.data == ord("\n"))
-        starts = np.concatenate([[0], ends + 1])
-        ends = np.append(ends, len(self.data))
-        keep = starts + 6 <= ends
-        starts, ends = starts[keep], ends[keep]
-        head = self.data[starts[:, None] + np.arange(6)]
-        atom = (head == _RECORDS[0]).all(axis=1) | (head == _RECORDS[1]).all(axis=1)
+        self.width = _line_width(self.data)
+        if self.width:
+            starts = np.arange(0, len(self.data), self.width)
+            ends = np.minimum(starts + self.width - 1, len(self.data))
+        else:
+            ends = np.flatnonzero(self.data == ord("\n"))
+            starts = np.concatenate([[0], ends + 1])
+            ends = np.append(ends, len(self.data))
+        keep = np.flatnonzero(starts + 6 <= ends)
+        atom = np.zeros(len(starts), bool)
+        for record in _RECORDS:   # byte by byte, on ever fewer candidates
+            candidate = keep[self.data[starts[keep]] == record[0]]
+            for k in range(1, 6):
+                candidate = candidate[self.data[starts[candidate] + k] == record[k]]
+            atom[candidate] = True
+        self.index = np.flatnonzero(atom)   # line numbers from 0
         self.starts, ends = starts[atom], ends[atom]
         carriage = self.data[np.maximum(ends - 1, 0)] == ord("\r")
         self.lengths = ends - self.starts - carriage
 
-    def columns(self, first: int, last: int, fill: int = _SPACE) -> np.ndarray:
-        """(N, last - first + 1) bytes of columns first..last (from 1) of every atom line, padded."""
-        offsets = np.arange(first - 1, last)
-        if self.lengths.min() >= last:
-            return self.data[self.starts[:, None] + offsets]
-        inside = offsets < self.lengths[:, None]
-        index = np.where(inside, self.starts[:, None] + offsets, 0)
-        return np.where(inside, self.data[index], np.uint8(fill))
+    def column(self, number: int, fill: int = _SPACE) -> np.ndarray:
+        """(N,) bytes of column `number` (from 1) of every atom line, `fill` past a line's end."""
+        inside = self.lengths >= number
+        return np.where(inside, self.data[np.where(inside, self.starts + number - 1, 0)], np.uint8(fill))
+
+    def fields(self, first: int, count: int) -> np.ndarray:
+        """(N, count) little-endian uint64: the bytes of `count` 8-column fields from column
+        `first` of every atom line (each line must be long enough)."""
+        if self.width:
+            table = self.data[:len(self.data) // self.width * self.width].reshape(-1, self.width)
+            full = self.index < len(table)
+            if full.all():
+                raw = table[self.index, first - 1:first - 1 + 8 * count]
+                return np.ascontiguousarray(raw).view("<u8")
+        columns = self.starts[:, None] + np.arange(first - 1, first - 1 + 8 * count)
+        return self.data[columns].view("<u8")
 
     def line_number(self, atom: int) -> int:
+        if self.width:
+            return int(self.index[atom]) + 1
         return int(np.count_nonzero(self.data[:self.starts[atom]] == ord("\n"))) + 1
+
+
+def _line_width(data: np.ndarray) -> int:
+    """The width of every line (newline included) when all are equally wide, else 0."""
+    first = np.flatnonzero(data[:4096] == ord("\n"))
+    width = int(first[0]) + 1 if len(first) else 0
+    if width < 7 or len(data) % width not in (0, width - 1):
+        return 0
+    return width if (data[width - 1::width] == ord("\n")).all() else 0
 
 
 def check_coordinates(lines: AtomLines, source: str) -> None:
@@ -70,7 +99,7 @@ def check_coordinates(lines: AtomLines, source: str) -> None:
     if len(short):
         raise fail(source, "record too short: x, y and z take columns 31-54",
                    lines.line_number(short[0]), int(lines.lengths[short[0]]) + 1)
-    fields = lines.columns(_FIRST_COLUMN, _LAST_COLUMN).reshape(-1, 3, 8)
+    fields = lines.fields(_FIRST_COLUMN, 3)
     odd = np.argwhere(~_plain_numbers(fields))
     for atom, axis in odd:   # an exponent, or not a number: float() decides
         value = fields[atom, axis].tobytes().decode("utf-8", "replace")
@@ -81,22 +110,24 @@ def check_coordinates(lines: AtomLines, source: str) -> None:
                        lines.line_number(atom), column)
 
 
-def _plain_numbers(fields: np.ndarray) -> np.ndarray:
-    """(M, 3, 8) bytes -> (M, 3) bool: right-justified [sign] digits with at most one '.'.
+def _plain_numbers(words: np.ndarray) -> np.ndarray:
+    """uint64 fields of 8 bytes -> bool: right-justified [sign] digits with at most one '.'.
 
     Such a field is always a valid float; anything else (an exponent, trailing
-    spaces, junk) is looked at closer. Each byte becomes one class bit (a table
-    lookup), and each field's 8 class bytes one little-endian uint64, so that
-    every rule is a few whole-array bit operations (byte i+1 >> 8 is byte i).
+    spaces, junk) is looked at closer. Byte classes are found for all 8 bytes at
+    once (SWAR): each class is the high bit of its bytes; byte i+1 >> 8 is byte i.
     """
-    kind = np.ascontiguousarray(_CLASS.take(fields)).view("<u8").reshape(fields.shape[:-1])
-    digits, dots, signs, spaces = ((kind >> shift) & _LOW_BITS for shift in range(4))
-    others = (kind >> 4) & _LOW_BITS
-    solid = ~spaces & _LOW_BITS
-    return ((others == 0) & (digits != 0)
-            & (solid & (spaces >> 8) == 0)          # no space after the number starts
-            & (solid & (signs >> 8) == 0)           # a sign only where the number starts
-            & (dots & (dots - 1) == 0))             # at most one '.'
+    ascii_ = ~words & _HIGH
+    low = words & _LOW7
+    digits = ascii_ & (low + _REPEAT[0x80 - ord("0")]) & ~(low + _REPEAT[0x80 - ord("9") - 1]) & _HIGH
+    dots, spaces, minus, plus = (ascii_ & ~(((words ^ _REPEAT[ord(c)]) & _LOW7) + _LOW7) & _HIGH
+                                 for c in ". -+")
+    signs = minus | plus
+    solid = ~spaces & _HIGH
+    return (((digits | dots | signs | spaces) == _HIGH) & (digits != 0)
+            & (solid & (spaces >> _BYTE) == 0)          # no space after the number starts
+            & (solid & (signs >> _BYTE) == 0)           # a sign only where the number starts
+            & (dots & (dots - _ONE) == 0))              # at most one '.'
 
 
 def _is_number(value: str) -> bool:
@@ -113,7 +144,10 @@ def fill_elements(lines: AtomLines, source: str, warnings: list) -> str:
     One warning (appended to `warnings`) says how many elements were guessed, with examples.
     """
     text = lines.text
-    if not len(lines.starts) or (lines.columns(_ELEMENT_COLUMN, _ELEMENT_COLUMN + 1) != _SPACE).any(axis=1).all():
+    if not len(lines.starts):
+        return text
+    blank = (lines.column(_ELEMENT_COLUMN) == _SPACE) & (lines.column(_ELEMENT_COLUMN + 1) == _SPACE)
+    if not blank.any():
         return text
     guesses, unknown = {}, []
 
