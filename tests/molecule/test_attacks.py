@@ -143,6 +143,8 @@ HUGE_INTEGERS = {
                              "bad Properties= entry species:S:99999"),
     "v3000 COUNTS": ("a.sdf", V3000.format(atoms=HUGE, bonds=1, kind=1), 6, "(5000 digits) is too large"),
     "v3000 bond": ("a.sdf", V3000.format(atoms=2, bonds=1, kind=HUGE), 12, "(5000 digits) is too large"),
+    "xyz element number": ("a.xyz", f"1\nc\n{HUGE} 0 0 0\n", 3, "unknown element '99999999999"),
+    "xyz count with 5000 leading zeros": ("a.xyz", "0" * 5000 + "1\nc\nO 0 0 0\n", None, "O"),
     "v3000 atom index": ("a.sdf", V3000.format(atoms=2, bonds=1, kind=1).replace("V30 1 O", f"V30 {HUGE} O"),
                          8, "bad V3000 atom line"),
 }
@@ -153,6 +155,9 @@ def test_integers_longer_than_python_converts_are_one_line_errors(tmp_path, case
     name, text, line, words = HUGE_INTEGERS[case]
     path = tmp_path / name
     path.write_text(text)
+    if line is None:   # a number int() would refuse, that is in fact small: it reads
+        assert read_molecule(path).elements.tolist() == [words]
+        return
     with pytest.raises(MolstyleError) as caught:
         read_molecule(path)
     message = str(caught.value)

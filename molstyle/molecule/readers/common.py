@@ -50,9 +50,10 @@ def count(text: str, source: str, what: str, line: int = None) -> int:
     text = text.strip()
     if not text.isdecimal():
         raise fail(source, f"expected the number of {what}, found {quoted(text, 40)}", line)
-    if len(text.lstrip("0")) > MAX_COUNT_DIGITS:
+    digits = text.lstrip("0") or "0"   # int() refuses 4300 digits, leading zeros too
+    if len(digits) > MAX_COUNT_DIGITS:
         raise fail(source, f"{what}: {text[:20]}... ({len(text)} digits) is too large", line)
-    return int(text)
+    return int(digits)
 
 
 def read_text(path: Path) -> str:
@@ -183,7 +184,7 @@ def atomic_numbers(symbols, source: str, lines=None) -> np.ndarray:
 
 def _number(text: str) -> int:
     if text.isdecimal():
-        number = int(text)
+        number = int(text) if len(text) <= MAX_COUNT_DIGITS else 0
         return number if 0 < number <= elements.MAX_NUMBER else 0
     return elements.atomic_number(text)
 
