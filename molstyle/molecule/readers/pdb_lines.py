@@ -153,7 +153,7 @@ def fill_elements(lines: AtomLines, source: str, warnings: list) -> str:
 
     def filled(match):
         line = match.group(0)
-        key = (line[12:16].strip(), line[17:20].strip())
+        key = (line[12:16].strip(), line[17:21].strip())   # CHARMM residue names take 4 columns
         if key not in guesses:
             guesses[key] = guess_element(*key)
             if not guesses[key] and not unknown:
