@@ -9,7 +9,6 @@ eating the machine's memory; every refusal is exit 2 and one line.
 import gzip
 import json
 import os
-import zlib
 
 import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
