@@ -9,6 +9,7 @@ eating the machine's memory; every refusal is exit 2 and one line.
 import gzip
 import json
 import os
+import re
 
 import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
@@ -190,12 +191,13 @@ PDB_LINE = "ATOM      1  N   ALA A   1      11.104   6.134  -6.504  1.00  0.00  
 
 
 @settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
-@given(field=st.text(alphabet="0123456789.-+eE x", min_size=8, max_size=8))
+@given(field=st.text(alphabet="0123456789.-+eE x_", min_size=8, max_size=8)
+       | st.sampled_from(["     nan", "     inf", "     1_0", " -1.5e+2", "1.0e+99 ", " 1.5    "]))
 def test_a_pdb_coordinate_field_is_its_number_or_an_error_at_its_column(tmp_path, field):
     path = tmp_path / "f.pdb"
     path.write_text(PDB_LINE[:38] + field + PDB_LINE[46:])
-    try:
-        expected = float(field)
+    try:   # a decimal number; float() alone would also take '1_0', 'nan' and 'inf'
+        expected = float(field) if re.fullmatch(r" *[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)? *", field) else None
     except ValueError:
         expected = None
     try:

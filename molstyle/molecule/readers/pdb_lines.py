@@ -26,6 +26,7 @@ _SPACE = ord(" ")
 _HIGH, _LOW7 = np.uint64(0x8080808080808080), np.uint64(0x7F7F7F7F7F7F7F7F)
 _BYTE, _ONE = np.uint64(8), np.uint64(1)
 _REPEAT = [np.uint64(0x0101010101010101 * c) for c in range(128)]
+_NUMBER = re.compile(r" *[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)? *")
 _NO_ELEMENT = re.compile(r"^(?:ATOM  |HETATM)(?![^\r\n]{70}[^\r\n ]|[^\r\n]{71}[^\r\n ])[^\r\n]*", re.M)
 
 
@@ -101,7 +102,7 @@ def check_coordinates(lines: AtomLines, source: str) -> None:
                    lines.line_number(short[0]), int(lines.lengths[short[0]]) + 1)
     fields = lines.fields(_FIRST_COLUMN, 3)
     odd = np.argwhere(~_plain_numbers(fields))
-    for atom, axis in odd:   # an exponent, or not a number: float() decides
+    for atom, axis in odd:   # an exponent, or not a number: the full pattern decides
         value = fields[atom, axis].tobytes().decode("utf-8", "replace")
         if not _is_number(value):
             column = _FIRST_COLUMN + 8 * int(axis)
@@ -131,11 +132,8 @@ def _plain_numbers(words: np.ndarray) -> np.ndarray:
 
 
 def _is_number(value: str) -> bool:
-    try:
-        float(value)
-        return True
-    except ValueError:
-        return False
+    """A decimal number as gemmi reads it whole (float() would also take '1_0', 'nan', 'inf')."""
+    return _NUMBER.fullmatch(value) is not None
 
 
 def fill_elements(lines: AtomLines, source: str, warnings: list) -> str:
