@@ -1,8 +1,11 @@
 """read_molecule(path): the reader is picked by extension, else by sniffing the text.
 
-'.gz' files are gunzipped first (whatever their name). Every kind of bad input --
-a missing file, a directory, binary or non-UTF-8 data, a truncated or garbled
-file -- ends in one MolstyleError whose message names the file (and line).
+'.gz' files are gunzipped first (whatever their name), UTF-16 and UTF-8 with a
+byte-order mark are decoded. Every kind of bad input -- a missing file, a
+directory, a FIFO or device (refused before reading), a file over the size
+limits of readers.common (MAX_FILE_BYTES, MAX_TEXT_BYTES, MAX_ATOMS), binary or
+undecodable data, a truncated or garbled file -- ends in one MolstyleError whose
+message names the file (and line, and column where there is one).
 """
 import re
 from pathlib import Path
