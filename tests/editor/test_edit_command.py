@@ -35,8 +35,7 @@ def test_it_opens_the_panel_on_a_new_stylesheet_and_quits_with_q(xvfb, tmp_path)
     process = subprocess.Popen([sys.executable, "-m", "molstyle", "edit", str(sheet), MOLECULE, "--size", "900x500"],
                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
-        window = _window_of(process)
-        xdotool("windowfocus", "--sync", window)
+        _focus(_window_of(process))
         xdotool("key", "q")
         out, err = process.communicate(timeout=30)
     finally:
@@ -46,10 +45,23 @@ def test_it_opens_the_panel_on_a_new_stylesheet_and_quits_with_q(xvfb, tmp_path)
     assert sheet.read_text() == "{}\n"
 
 
+def _focus(window: str) -> None:
+    """Focus a window another process maps: under load it may be found a moment before
+    it can take the focus, so retry for a while (a window that never can still fails)."""
+    deadline = time.monotonic() + 30
+    while True:
+        try:
+            return xdotool("windowfocus", "--sync", window)
+        except subprocess.CalledProcessError:
+            if time.monotonic() > deadline:
+                raise
+            time.sleep(0.2)
+
+
 def _window_of(process) -> str:
     deadline = time.monotonic() + 30
     while time.monotonic() < deadline:
-        found = subprocess.run(["xdotool", "search", "--pid", str(process.pid), "--name", "caffeine"],
+        found = subprocess.run(["xdotool", "search", "--onlyvisible", "--pid", str(process.pid), "--name", "caffeine"],
                                capture_output=True, text=True)
         if found.stdout.strip():
             return found.stdout.split()[0]
