@@ -8,7 +8,7 @@ BIN    := $(VENV)/bin
 $(BIN)/molview: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e '.[test,bench]'
+	$(BIN)/python -m pip install --quiet -e '.[test,bench,batch]'
 	touch $@
 
 venv: $(BIN)/molview
