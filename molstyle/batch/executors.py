@@ -67,7 +67,7 @@ class DaskExecutor:
                                         dashboard_address=None, silence_logs=logging.ERROR)
             self.client = Client(self.cluster, set_as_default=False)
         self.workers = max(1, len(self.client.scheduler_info().get("workers", {})) or workers)
-        self._done = as_completed()
+        self._done = as_completed(loop=self.client.loop)
         self._count = 0
 
     def submit(self, fn, *args):
@@ -99,11 +99,16 @@ def _connect(client_class, address: str):
                             f"({' '.join(str(error).split())})") from None
 
 
-def open_executor(kind: str, workers: int, scheduler: Optional[str] = None):
+def check_executor(kind: str, workers: int, scheduler: Optional[str] = None) -> None:
+    """Mistakes in the executor options, found before any work starts."""
     if kind not in EXECUTORS:
         raise MolstyleError(f"--executor {kind}: expected one of {', '.join(EXECUTORS)}")
     if scheduler and kind != "dask":
         raise MolstyleError(f"--scheduler {scheduler}: a scheduler address needs --executor dask")
     if workers < 1:
         raise MolstyleError(f"--workers {workers}: expected at least 1")
+
+
+def open_executor(kind: str, workers: int, scheduler: Optional[str] = None):
+    check_executor(kind, workers, scheduler)
     return DaskExecutor(workers, scheduler) if kind == "dask" else ProcessExecutor(workers)

@@ -16,7 +16,7 @@ from typing import Dict, Iterator, List, Optional, Sequence, Tuple
 
 from molstyle.errors import MolstyleError
 from molstyle.batch import manifest
-from molstyle.batch.executors import open_executor
+from molstyle.batch.executors import check_executor, open_executor
 from molstyle.batch.files import temp_dir, write_bytes
 from molstyle.batch.inputs import count_molecules, expand, iter_entries
 from molstyle.batch.job import Job, item_hash, make_job
@@ -56,6 +56,8 @@ def render_batch(inputs: Sequence[str], output, styles: Sequence[str] = ("defaul
                  quiet: bool = True, chunk_size: Optional[int] = None) -> BatchResult:
     """Renders every molecule of `inputs` in every style into the folder `output`."""
     started = time.perf_counter()
+    workers = (os.cpu_count() or 1) if workers is None else int(workers)
+    check_executor(executor, workers, scheduler)
     job = make_job(list(styles), size, supersample, angles, fit)
     files = expand(inputs)
     out_dir = _output_folder(Path(output))
@@ -65,7 +67,6 @@ def render_batch(inputs: Sequence[str], output, styles: Sequence[str] = ("defaul
     tmp = temp_dir(out_dir)
     run = _Run(job, out_dir, tmp, manifest.Journal(out_dir), done,
                _progress(molecules * len(job.styles), quiet))
-    workers = workers or os.cpu_count() or 1
     pool = open_executor(executor, workers, scheduler)
     try:
         chunk = chunk_size or max(1, min(MAX_CHUNK, molecules // (pool.workers * 4)))
