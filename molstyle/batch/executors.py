@@ -64,7 +64,7 @@ class DaskExecutor:
             self.client = _connect(Client, scheduler)
         else:
             self.cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                                        dashboard_address=None, silence_logs=logging.ERROR)
+                                        dashboard_address=None, silence_logs=logging.CRITICAL)
             self.client = Client(self.cluster, set_as_default=False)
         self.workers = max(1, len(self.client.scheduler_info().get("workers", {})) or workers)
         self._done = as_completed(loop=self.client.loop)

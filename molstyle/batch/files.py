@@ -13,6 +13,13 @@ from pathlib import Path
 TMP = ".tmp"
 
 
+def _file_mode() -> int:
+    """What open() would give a new file (mkstemp's own 0600 would hide images from a web server)."""
+    umask = os.umask(0o022)
+    os.umask(umask)
+    return 0o666 & ~umask
+
+
 def temp_dir(out_dir: Path) -> Path:
     """DIR/.tmp, emptied: what a killed run left there is partial by definition."""
     folder = Path(out_dir) / TMP
@@ -36,6 +43,7 @@ def replacing(path: Path, tmp: Path, mode: str = "w"):
     try:
         with os.fdopen(descriptor, mode, **kwargs) as handle:
             yield handle
+        os.chmod(name, _file_mode())
         os.replace(name, path)
     except BaseException:
         with contextlib.suppress(OSError):

@@ -35,6 +35,7 @@ class BatchResult:
     failed: int
     seconds: float
     peak_rss_kb: Dict[str, int] = field(default_factory=dict)   # per worker (host:pid)
+    first_rss_kb: Dict[str, int] = field(default_factory=dict)  # the same after its first chunk
 
     @property
     def ok(self) -> bool:
@@ -78,7 +79,7 @@ def render_batch(inputs: Sequence[str], output, styles: Sequence[str] = ("defaul
     molecules = run.next_index   # the count was for the bar; a corrupt file may hold fewer
     result = BatchResult(out_dir, molecules, run.journal.counts[manifest.OK],
                          run.journal.counts[manifest.SKIPPED], run.journal.counts[manifest.ERROR],
-                         time.perf_counter() - started, run.peaks)
+                         time.perf_counter() - started, run.peaks, run.first_peaks)
     _finish(run, result, molecules)
     return result
 
@@ -120,6 +121,7 @@ class _Run:
         self.left: Dict[int, int] = {}          # index -> styles still rendering
         self.next_index = 0                     # the journal has every row before it
         self.peaks: Dict[str, int] = {}
+        self.first_peaks: Dict[str, int] = {}
 
     def plan(self, entries) -> Iterator[Task]:
         """Tasks for the molecules that need rendering; the others' rows are final at once."""
@@ -173,6 +175,7 @@ class _Run:
                     self._fail(self.rows[task.index][k], message)
                 self.left[task.index] = 0
         else:
+            self.first_peaks.setdefault(chunk.worker, chunk.peak_rss_kb)
             self.peaks[chunk.worker] = max(self.peaks.get(chunk.worker, 0), chunk.peak_rss_kb)
             for result in chunk.results:
                 self._store(result)

@@ -134,3 +134,13 @@ def test_the_progress_bar_shows_throughput_and_time_left(tmp_path, capsys):
     assert "3 molecules: 3 images rendered, 0 kept from an earlier run, 0 failed" in err
     code, _, err = run_cli(capsys, str(library), "-o", str(tmp_path / "b"), *SMALL, "--workers", "1", "--quiet")
     assert code == 0 and err == ""
+
+
+def test_outputs_are_readable_by_others_as_with_open(six):
+    # written through a temporary file (0600 by default) yet with the usual permissions
+    _, out, _ = six
+    import os
+    umask = os.umask(0o022)
+    os.umask(umask)
+    for path in [out / "default" / "mol-1.png", out / "index.html", out / "manifest.csv", out / "manifest.json"]:
+        assert path.stat().st_mode & 0o777 == 0o666 & ~umask, path
