@@ -117,3 +117,59 @@ def test_a_killed_run_resumes_and_completes(tmp_path):
     for row in rows:
         assert pixels(out / row["output"]).shape == (SIZE[1], SIZE[0], 3)
     assert not (out / ".tmp").exists()
+
+
+def _exit_now(status):
+    os._exit(status)   # a worker dying as a GL driver crash would kill it
+
+
+def test_a_dead_pool_worker_is_replaced():
+    from concurrent.futures.process import BrokenProcessPool
+    from molstyle.batch.executors import ProcessExecutor
+    pool = ProcessExecutor(1)
+    try:
+        pool.submit(_exit_now, 3)
+        assert isinstance(pool.next_done().exception(), BrokenProcessPool)
+        pool.submit(pow, 2, 5)
+        assert pool.next_done().result() == 32
+    finally:
+        pool.close()
+
+
+def test_a_lost_chunk_becomes_error_rows_and_the_run_goes_on(tmp_path):
+    from concurrent.futures import Future
+    from molstyle.batch import run as batch_run
+    from molstyle.batch.inputs import count_molecules, expand, iter_entries
+    from molstyle.batch.manifest import Journal, read_rows
+
+    class LosingPool:
+        """Loses the first chunk (as a dead worker would), renders the rest here."""
+        workers, pending, futures = 1, 0, []
+
+        def submit(self, fn, *args):
+            future = Future()
+            if not self.futures:
+                future.set_exception(RuntimeError("lost"))
+            else:
+                future.set_result(fn(*args))
+            self.futures.append(future)
+            self.pending += 1
+            return future
+
+        def next_done(self):
+            self.pending -= 1
+            return self.futures[len(self.futures) - self.pending - 1]
+
+    library = write_library(tmp_path / "lib.sdf", 4)
+    files = expand([str(library)])
+    out = tmp_path / "out"
+    out.mkdir()
+    job = make_job(["default"], size=SIZE)
+    bar = batch_run._progress(4, quiet=True)
+    state = batch_run._Run(job, out, batch_run.temp_dir(out), Journal(out), set(), bar)
+    state.work(LosingPool(), batch_run._chunks(state.plan(iter_entries(files, count_molecules(files))), 2), 2)
+    state.journal.close()
+    rows = list(read_rows(out / "manifest.csv.part"))
+    assert [r["status"] for r in rows] == ["error", "error", "ok", "ok"]
+    assert rows[0]["error"] == "worker failed: RuntimeError: lost"
+    assert sorted(p.name for p in (out / "default").glob("*.png")) == ["mol-3.png", "mol-4.png"]
