@@ -37,8 +37,9 @@ class Journal:
             self.counts[row["status"]] += 1
 
     def flush(self) -> None:
+        """Into the kernel's hands: a killed run keeps it (no fsync: power loss is not the case
+        to pay a disk sync per chunk for)."""
         self._handle.flush()
-        os.fsync(self._handle.fileno())
 
     def close(self) -> None:
         if not self._handle.closed:

@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Dict, Iterator, List, Optional, Sequence, Tuple
 
+from molstyle import __version__
 from molstyle.errors import MolstyleError
 from molstyle.batch import manifest
 from molstyle.batch.executors import check_executor, open_executor
@@ -55,27 +56,36 @@ def render_batch(inputs: Sequence[str], output, styles: Sequence[str] = ("defaul
                  angles=(0.0, 0.0, 0.0), fit: Optional[float] = None, workers: Optional[int] = None,
                  executor: str = "process", scheduler: Optional[str] = None, resume: bool = False,
                  quiet: bool = True, chunk_size: Optional[int] = None) -> BatchResult:
-    """Renders every molecule of `inputs` in every style into the folder `output`."""
+    """Renders every molecule of `inputs` in every style into the folder `output`.
+
+    inputs: SDF files (every record), molecule files, folders, globs, .txt/.csv path lists.
+    styles: built-in names or stylesheet paths; angles: the view in degrees about x, y, z;
+    fit: the framing margin (the camera's `margin`, 1.0-4.0); workers: processes (default
+    the CPU count); executor: "process" or "dask" (on `scheduler`, else a LocalCluster);
+    resume: skip images an earlier run made with the same hash. Bad arguments raise
+    MolstyleError before any work; a bad molecule is a failed row in the manifest.
+    """
     started = time.perf_counter()
+    inputs = [inputs] if isinstance(inputs, (str, Path)) else list(inputs)
+    styles = [styles] if isinstance(styles, (str, Path)) else list(styles)
     workers = (os.cpu_count() or 1) if workers is None else int(workers)
     check_executor(executor, workers, scheduler)
-    job = make_job(list(styles), size, supersample, angles, fit)
+    job = make_job([str(s) for s in styles], size, supersample, angles, fit)
     files = expand(inputs)
     out_dir = _output_folder(Path(output))
     counts = count_molecules(files)
-    molecules = sum(counts.values())
     done = manifest.previous_hashes(out_dir) if resume else set()
-    tmp = temp_dir(out_dir)
-    run = _Run(job, out_dir, tmp, manifest.Journal(out_dir), done,
-               _progress(molecules * len(job.styles), quiet))
     pool = open_executor(executor, workers, scheduler)
     try:
-        chunk = chunk_size or max(1, min(MAX_CHUNK, molecules // (pool.workers * 4)))
-        run.work(pool, _chunks(run.plan(iter_entries(files, counts)), chunk), 2 * pool.workers)
+        run = _Run(job, out_dir, temp_dir(out_dir), manifest.Journal(out_dir), done,
+                   _progress(sum(counts.values()) * len(job.styles), quiet))
+        try:
+            chunk = chunk_size or max(1, min(MAX_CHUNK, sum(counts.values()) // (pool.workers * 4)))
+            run.work(pool, _chunks(run.plan(iter_entries(files, counts)), chunk), 2 * pool.workers)
+        finally:
+            run.close()
     finally:
         pool.close()
-        run.bar.close()
-        run.journal.close()
     molecules = run.next_index   # the count was for the bar; a corrupt file may hold fewer
     result = BatchResult(out_dir, molecules, run.journal.counts[manifest.OK],
                          run.journal.counts[manifest.SKIPPED], run.journal.counts[manifest.ERROR],
@@ -132,6 +142,10 @@ class _Run:
             if todo:
                 yield Task(index, entry.input, entry.record, entry.line, entry.text, todo)
             self._flush()
+
+    def close(self) -> None:
+        self.bar.close()
+        self.journal.close()
 
     def _row(self, index, entry, spec) -> dict:
         output = f"{spec.name}/{entry.name}.png"
@@ -206,7 +220,7 @@ class _Run:
 def _finish(run: _Run, result: BatchResult, molecules: int) -> None:
     """The manifest from the journal, then the contact sheet from the manifest."""
     job = run.job
-    header = {"molstyle": "batch", "options": job.options(),
+    header = {"molstyle": __version__, "command": "batch", "options": job.options(),
               "summary": {"molecules": molecules, "rendered": result.rendered,
                           "skipped": result.skipped, "failed": result.failed,
                           "seconds": round(result.seconds, 3)}}
