@@ -23,7 +23,7 @@ nav input { width: 6em; }
 .sheet { display: flex; flex-wrap: wrap; gap: 8px; }
 figure { margin: 0; border: 1px solid #ddd; padding: 4px; }
 figure .images { display: flex; gap: 2px; }
-figcaption { max-width: WIDTHpx; overflow: hidden; text-overflow: ellipsis; white-space: nowrap; }
+figcaption { max-width: CAPTIONpx; overflow: hidden; text-overflow: ellipsis; white-space: nowrap; }
 img { display: block; }
 .error { width: WIDTHpx; height: HEIGHTpx; overflow: auto; box-sizing: border-box; padding: 4px;
          background: #fde8e8; color: #900; font-size: 11px; }
@@ -73,7 +73,8 @@ def _pages(rows: Iterable[Dict]) -> Iterator[List[List[Dict]]]:
 
 def _write_page(out_dir, number, total, cards, styles, size, tmp, summary) -> None:
     root = "" if number == 1 else "../"
-    css = _CSS.replace("WIDTH", str(size[0])).replace("HEIGHT", str(size[1]))
+    caption = size[0] * len(styles) + 2 * (len(styles) - 1)
+    css = _CSS.replace("CAPTION", str(caption)).replace("WIDTH", str(size[0])).replace("HEIGHT", str(size[1]))
     nav = _nav(number, total, root)
     body = "\n".join(_card(rows, root, size) for rows in cards)
     first = (number - 1) * PAGE + 1
@@ -81,7 +82,7 @@ def _write_page(out_dir, number, total, cards, styles, size, tmp, summary) -> No
     text = (f"<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
             f"<title>molstyle batch, page {number} of {total}</title>\n<style>{css}</style>\n"
             f"{_JUMP.replace('TOTAL', str(total)).replace('ROOT', repr(root))}\n</head>\n<body>\n"
-            f"<h1>molstyle batch</h1>\n<p>{html.escape(summary)} Styles: "
+            f"<h1>molstyle batch</h1>\n<p>{html.escape(summary)} Styles, left to right: "
             f"{html.escape(', '.join(styles))}. <a href=\"{root}manifest.csv\">manifest.csv</a>, "
             f"<a href=\"{root}manifest.json\">manifest.json</a>.</p>\n{nav}\n"
             f"<p>Page {number} of {total}: {shown}.</p>\n<main class=\"sheet\">\n{body}\n</main>\n"
