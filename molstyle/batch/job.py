@@ -14,6 +14,7 @@ from pathlib import Path
 from typing import Optional, Sequence, Tuple
 
 from molstyle import __version__
+from molstyle.cli.options import MAX_SIDE   # the renderer's own limit (render/headless.py uses it too)
 from molstyle.errors import MolstyleError
 from molstyle.style.loader import load_style, style_files
 from molstyle.style.sources import resolve
@@ -63,8 +64,9 @@ def make_job(styles: Sequence[str], size=(256, 256), supersample=1, angles=(0.0,
     if fit is not None and not FIT_RANGE[0] <= float(fit) <= FIT_RANGE[1]:
         raise MolstyleError(f"--fit {fit}: expected a framing margin from {FIT_RANGE[0]:g} to "
                             f"{FIT_RANGE[1]:g} (1.0: the molecule touches the smaller side)")
-    if int(supersample) < 1:
-        raise MolstyleError(f"--supersample {supersample}: expected a whole number from 1")
+    if int(supersample) < 1 or max(size) * int(supersample) > MAX_SIDE:
+        raise MolstyleError(f"--supersample {supersample}: needs a whole number from 1 to "
+                            f"{MAX_SIDE // max(size)} at {size[0]}x{size[1]}")
     return Job(specs, tuple(size), int(supersample), tuple(float(a) for a in angles),
                None if fit is None else float(fit))
 

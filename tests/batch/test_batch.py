@@ -77,7 +77,7 @@ def test_a_broken_record_is_one_error_line_and_the_run_goes_on(tmp_path, capsys)
 def test_resume_renders_nothing_the_second_time(tmp_path):
     library = write_library(tmp_path / "lib.sdf", 6)
     out = tmp_path / "out"
-    first = render_batch([library], out, size=SIZE, workers=2)
+    first = render_batch(str(library), out, styles="default", size=SIZE, workers=2)   # one of each
     stamps = {p.name: p.stat().st_mtime_ns for p in (out / "default").glob("*.png")}
     again = render_batch([library], out, size=SIZE, workers=2, resume=True)
     assert (first.rendered, first.skipped) == (6, 0)

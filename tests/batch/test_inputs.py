@@ -101,6 +101,7 @@ def test_an_empty_folder_and_a_bad_style_are_errors(tmp_path, capsys):
     (["--size", "10x10"], "--size '10x10'"),
     (["--style", "default", "--style", "default"], "--style default: given twice"),
     (["--chunk", "0"], "--chunk 0: expected at least 1"),
+    (["--supersample", "40"], "--supersample 40: needs a whole number from 1 to 32 at 256x256"),
 ])
 def test_bad_options(tmp_path, capsys, args, expected):
     library = write_library(tmp_path / "lib.sdf", 1)

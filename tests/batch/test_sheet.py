@@ -86,3 +86,15 @@ def test_the_jump_box_goes_to_any_page(huge, tmp_path):
     target.write_text(with_report(target, script).read_text())   # the page jumped to reports too
     report = browser_report(huge / page_name(1), tmp_path / "profile", extra_js=script)
     assert report["title"] == f"molstyle batch, page 734 of {math.ceil(MANY / PAGE)}"
+
+
+def test_a_smaller_run_into_the_same_folder_leaves_no_stale_pages(tmp_path):
+    def rows(count):
+        return ({"index": str(k), "name": f"m{k}", "style": "default", "input": "lib.sdf", "record": "",
+                 "output": f"default/m{k}.png", "status": "ok", "error": "", "ms": "1", "hash": "0" * 20}
+                for k in range(count))
+    write_sheet(tmp_path, rows(5 * PAGE), 5 * PAGE, ["default"], SIZE, temp_dir(tmp_path))
+    assert len(list((tmp_path / "pages").glob("*.html"))) == 4
+    write_sheet(tmp_path, rows(2 * PAGE - 1), 2 * PAGE - 1, ["default"], SIZE, temp_dir(tmp_path))
+    assert sorted(p.name for p in (tmp_path / "pages").glob("*.html")) == ["0002.html"]
+    assert "page 1 of 2" in (tmp_path / "index.html").read_text()
