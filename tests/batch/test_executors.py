@@ -28,7 +28,7 @@ def cluster():
     from distributed import LocalCluster
     before = {p.pid for p in running_children()}
     local = LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                         dashboard_address=None, silence_logs=logging.ERROR)
+                         dashboard_address=None, silence_logs=logging.CRITICAL)
     yield local
     local.close()
     assert_no_processes_left(before)
@@ -46,6 +46,19 @@ def test_dask_gives_the_same_images_as_the_process_pool(tmp_path, cluster):
     assert sorted(got) == sorted(expected) and len(got) == 12
     for name in expected:
         assert np.array_equal(got[name], expected[name]), name
+
+
+def test_the_command_sends_work_to_a_scheduler_address(tmp_path, cluster, capsys):
+    # --scheduler alone means --executor dask; --workers is the cluster's business then
+    library = write_library(tmp_path / "lib.sdf", 2)
+    out = tmp_path / "out"
+    code = main(["batch", str(library), "-o", str(out), *SMALL, "--scheduler", cluster.scheduler_address,
+                 "--workers", "7"])
+    err = capsys.readouterr().err
+    assert code == 0, err
+    assert "2 molecules: 2 images rendered" in err
+    assert len(list((out / "default").glob("*.png"))) == 2
+    assert len(cluster.scheduler_info["workers"]) == 2
 
 
 def test_the_command_starts_and_stops_its_own_local_cluster(tmp_path, capsys):
@@ -102,6 +115,7 @@ def test_a_killed_run_resumes_and_completes(tmp_path):
     deadline = time.monotonic() + 120
     while len(_rows(out / "manifest.csv.part")) < 4 and run.poll() is None and time.monotonic() < deadline:
         time.sleep(0.01)
+    assert run.poll() is None, f"the run ended before it could be killed: {run.stderr.read().decode()[-2000:]}"
     os.killpg(run.pid, signal.SIGKILL)           # the driver and its pool worker, mid-run
     run.wait(timeout=30)
     assert run.returncode == -signal.SIGKILL, run.stderr.read().decode()[-2000:]
