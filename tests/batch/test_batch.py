@@ -144,3 +144,19 @@ def test_outputs_are_readable_by_others_as_with_open(six):
     os.umask(umask)
     for path in [out / "default" / "mol-1.png", out / "index.html", out / "manifest.csv", out / "manifest.json"]:
         assert path.stat().st_mode & 0o777 == 0o666 & ~umask, path
+
+
+def test_a_stylesheet_file_and_the_files_it_extends_reach_the_workers_and_the_hash(tmp_path):
+    (tmp_path / "base.json").write_text('{"extends": "education", "camera": {"bgcolor": [0, 0, 0]}}')
+    (tmp_path / "night.json").write_text('{"extends": "base.json"}')
+    library = write_library(tmp_path / "lib.sdf", 2)
+    out = tmp_path / "out"
+    first = render_batch([library], out, styles=[tmp_path / "night.json"], size=SIZE, workers=1)
+    image = pixels(out / "night" / "mol-1.png")
+    assert first.rendered == 2 and image[0, 0].tolist() == [0, 0, 0]
+    assert render_batch([library], out, styles=[tmp_path / "night.json"], size=SIZE, workers=1,
+                        resume=True).rendered == 0
+    (tmp_path / "base.json").write_text('{"extends": "education", "camera": {"bgcolor": [0, 0, 90]}}')
+    again = render_batch([library], out, styles=[tmp_path / "night.json"], size=SIZE, workers=1, resume=True)
+    assert again.rendered == 2                      # the parent changed: every hash did
+    assert pixels(out / "night" / "mol-1.png")[0, 0].tolist() == [0, 0, 90]

@@ -105,3 +105,12 @@ def test_broken_helper_really_breaks_the_record():
     with pytest.raises(MolstyleError):
         from molstyle.molecule.readers import sdf
         sdf.read(broken(sample_records()[0]), "x")
+
+
+def test_records_from_an_open_stream(tmp_path):
+    import io
+    from molstyle.molecule.readers.records import read_records
+    library = write_library(tmp_path / "lib.sdf", 3)
+    records = list(read_records(io.BytesIO(library.read_bytes()), "<stdin>"))
+    assert [r.title for r in records] == ["mol-1", "mol-2", "mol-3"]
+    assert parse_record(records[2], "<stdin>").n_atoms == 24

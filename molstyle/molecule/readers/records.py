@@ -1,8 +1,9 @@
 """Molecule libraries one record at a time: an SDF is streamed from its file handle.
 
-A 10^6-record SDF is never loaded whole: `iter_records` reads lines (gunzipping
-on the fly) and yields each record's text, which the SDF reader's own text
-parser turns into a Molecule (`parse_record`). A record that is not UTF-8 comes
+A 10^6-record SDF is never loaded whole: `iter_records` (a path, gunzipped on
+the fly) or `read_records` (an open binary stream) reads lines and yields each
+record's text, which the SDF reader's own text parser turns into a Molecule
+(`parse_record`). A record that is not UTF-8 comes
 out as a Record with an `error`, so one bad record never stops a library.
 Errors name the library file and its line, not the line inside the record.
 """
@@ -60,23 +61,27 @@ def open_binary(path) -> BinaryIO:
 
 def iter_records(path) -> Iterator[Record]:
     """Every record of an SDF (or a single MOL file), in order, without reading the file whole."""
-    source = str(path)
     with open_binary(path) as handle:
-        lines, first, number, bad = [], 1, 0, None
-        try:
-            for k, raw in enumerate(handle, start=1):
-                line, bad = _decode(raw, k, source, bad)
-                if line.strip() == "$$$$":
-                    if any(l.strip() for l in lines):
-                        number += 1
-                        yield _record(number, first, lines, bad)
-                    lines, first, bad = [], k + 1, None
-                else:
-                    lines.append(line)
-        except (OSError, EOFError) as error:   # a truncated or corrupt .gz
-            raise fail(source, f"cannot read the file ({error})") from None
-        if any(l.strip() for l in lines):
-            yield _record(number + 1, first, lines, bad)
+        yield from read_records(handle, str(path))
+
+
+def read_records(handle: BinaryIO, source: str) -> Iterator[Record]:
+    """The records of an open binary stream (a file, a pipe, a socket), one at a time."""
+    lines, first, number, bad = [], 1, 0, None
+    try:
+        for k, raw in enumerate(handle, start=1):
+            line, bad = _decode(raw, k, source, bad)
+            if line.strip() == "$$$$":
+                if any(l.strip() for l in lines):
+                    number += 1
+                    yield _record(number, first, lines, bad)
+                lines, first, bad = [], k + 1, None
+            else:
+                lines.append(line)
+    except (OSError, EOFError) as error:   # a truncated or corrupt .gz
+        raise fail(source, f"cannot read the file ({error})") from None
+    if any(l.strip() for l in lines):
+        yield _record(number + 1, first, lines, bad)
 
 
 def _decode(raw: bytes, k: int, source: str, bad: Optional[str]):
