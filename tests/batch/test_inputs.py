@@ -6,7 +6,6 @@ import pytest
 
 from molstyle.batch.inputs import UniqueNames, count_molecules, expand, iter_entries
 from molstyle.cli.main import main
-from molstyle.errors import MolstyleError
 from tests.batch.conftest import write_library
 from tests.conftest import BUNDLED_MOLECULES
 
