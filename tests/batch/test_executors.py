@@ -41,7 +41,11 @@ def test_dask_gives_the_same_images_as_the_process_pool(tmp_path, cluster):
     dask = render_batch([library], tmp_path / "dask", styles=styles, size=SIZE, executor="dask",
                         scheduler=cluster.scheduler_address, chunk_size=1)
     assert pool.rendered == dask.rendered == 12
-    assert len(dask.peak_rss_kb) == 2, dask.peak_rss_kb          # both cluster workers rendered
+    from distributed import Client
+    with Client(cluster, set_as_default=False) as client:
+        cluster_pids = set(client.run(os.getpid).values())
+    # both cluster workers rendered (and not a pool behind Dask's back)
+    assert {int(w.rsplit(":", 1)[1]) for w in dask.peak_rss_kb} == cluster_pids and len(cluster_pids) == 2
     expected, got = images(tmp_path / "pool"), images(tmp_path / "dask")
     assert sorted(got) == sorted(expected) and len(got) == 12
     for name in expected:
