@@ -25,6 +25,7 @@ from molstyle.batch.sheet import write_sheet
 from molstyle.batch.worker import Task, render_chunk
 
 MAX_CHUNK = 32
+FLUSH_EVERY = 256   # molecules journalled between flushes, besides one per chunk
 
 
 @dataclass
@@ -201,7 +202,11 @@ class _Run:
         if result.png is None:
             self._fail(row, result.error)
         else:
-            write_bytes(self.out_dir / row["output"], result.png, self.tmp)
+            path = self.out_dir / row["output"]
+            try:
+                write_bytes(path, result.png, self.tmp)
+            except OSError as error:   # a full disk stops the run; --resume goes on from here
+                raise MolstyleError(f"{path}: cannot write the image ({error.strerror or error})") from None
             row.update(status=manifest.OK, ms=f"{result.ms:.1f}")
             self.bar.update(1)
         self.left[result.index] -= 1
@@ -212,6 +217,8 @@ class _Run:
             self.journal.write(self.rows.pop(self.next_index))
             del self.left[self.next_index]
             self.next_index += 1
+            if self.next_index % FLUSH_EVERY == 0:   # long runs of --resume skips are kept too
+                self.journal.flush()
         failed = self.journal.counts[manifest.ERROR]
         if failed:
             self.bar.set_postfix(failed=failed, refresh=False)

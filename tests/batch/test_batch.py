@@ -160,3 +160,15 @@ def test_a_stylesheet_file_and_the_files_it_extends_reach_the_workers_and_the_ha
     again = render_batch([library], out, styles=[tmp_path / "night.json"], size=SIZE, workers=1, resume=True)
     assert again.rendered == 2                      # the parent changed: every hash did
     assert pixels(out / "night" / "mol-1.png")[0, 0].tolist() == [0, 0, 90]
+
+
+def test_an_image_that_cannot_be_written_stops_the_run_in_one_line(tmp_path, capsys):
+    library = write_library(tmp_path / "lib.sdf", 2)
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "default").write_text("a file where the style's folder would go")
+    code, _, err = run_cli(capsys, str(library), "-o", str(out), *SMALL, "--workers", "1", "--quiet")
+    assert code == 2
+    assert err.startswith(f"molview: error: {out / 'default' / 'mol-1.png'}: cannot write the image (")
+    assert err.count("\n") == 1
+    assert (out / "manifest.csv.part").is_file()       # what was done is kept for --resume
