@@ -16,7 +16,7 @@ PACKAGE = REPO / "molstyle"
 LAYERS = {"errors": 0, "resources": 0, "fileio": 0, "molecule": 1, "shading": 2, "style": 3, "providers": 4,
           "render": 5,
           "views": 6,     # view documents: read the renderer's atom styling; cli, window and api use them
-          "naming": 7, "cli": 7, "window": 7, "editor": 7, "gallery": 7, "bench": 7,
+          "naming": 7, "batch": 7, "cli": 7, "window": 7, "editor": 7, "gallery": 7, "bench": 7,
           "api": 7,       # the Python API: a front end, re-exported only by molstyle/__init__
           "__main__": 8, "__init__": 8}
 
