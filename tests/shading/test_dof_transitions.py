@@ -9,6 +9,7 @@ with it wholly in that layer: partway, neither nothing nor all of it.
 import numpy as np
 import pytest
 
+from molstyle.providers.camera import View
 from molstyle.render.renderer import Renderer
 from tests.scenes import foreground, light, molecule, style
 
@@ -22,6 +23,8 @@ def render(ctx, layers, soft_edges=False):
     post = [("dofPost", {"layers": layers, "blur_size": 7.0, "soft_edges": soft_edges})]
     sty = style(post=post, lights=[light((0, 0, 10))], bgcolor=DARK, atom_scale=0.8)
     renderer = Renderer(ctx, SCENE, sty, size=SIZE)
+    # centred on the probe: a fitted outline centre sits toward the (larger) front atom
+    renderer.set_view(View(center=(0.0, 0.0, 0.0)))
     image = renderer.render_image().astype(float)
     renderer.release()
     return image

@@ -33,11 +33,25 @@ def ssao(**properties):
                          "blur_size": 0, **properties})
 
 
+def sphere_view(positions, radii, zoom=1.0, margin=1.1):
+    """The view framing the spheres' bounding sphere (centre: their box's middle),
+    pinned: the scale in ångström per pixel these measurements were sized for, and
+    room around the halos that a tight fit of the outline would crop."""
+    positions, radii = np.asarray(positions, float), np.asarray(radii, float)
+    low, high = (positions - radii[:, None]).min(axis=0), (positions + radii[:, None]).max(axis=0)
+    center = (low + high) / 2.0
+    reach = float((np.linalg.norm(positions - center, axis=1) + radii).max())
+    return View(zoom=zoom, center=tuple(center), extent=reach * margin)
+
+
 class Scene:
     """One molecule rendered with and without SSAO, and where its spheres fall."""
 
-    def __init__(self, ctx, symbols, positions, size=(192, 144), small=SMALL, zoom=1.0, **properties):
+    def __init__(self, ctx, symbols, positions, size=(192, 144), small=SMALL, zoom=1.0, pinned=False,
+                 **properties):
         mol = molecule(symbols, positions)
+        radii = [BIG if s == "C" else small for s in symbols]
+        view = sphere_view(positions, radii, zoom) if pinned else View(zoom=zoom)
         self.small = small
         self.radius = properties.get("radius", RADIUS)
         representation = dict(element_radii={"C": BIG, "O": small}, atom_scale=1.0)
@@ -45,7 +59,7 @@ class Scene:
         for post in ((), (ssao(**properties),)):
             renderer = Renderer(ctx, mol, style(post=post, lights=[light((0, 0, 10))], orthographic=True,
                                                 **representation), size=size)
-            renderer.set_view(View(zoom=zoom))
+            renderer.set_view(view)
             images.append(renderer.render_image())
             if post:
                 camera = renderer.camera()
@@ -131,7 +145,7 @@ def test_the_reach_shrinks_with_depth_as_one_over_one_plus_depth(gl_ctx):
     front_symbols, front = pair((-3.6, 0.0, 8.0), small=0.6)
     back_symbols, back = pair((3.6, 0.0, -8.0), small=0.6)
     scene = Scene(gl_ctx, front_symbols + back_symbols, front + back, size=(288, 144), small=0.6,
-                  radius=0.08, zoom=2.5)
+                  radius=0.08, zoom=2.5, pinned=True)
     assert scene.reach_px(front[0]) > 1.4 * scene.reach_px(back[0])
     left = np.arange(288)[None, :] < 144
     for positions, side in ((front, left), (back, ~left)):
@@ -224,8 +238,8 @@ def test_the_blur_does_not_cross_the_depth_step(gl_ctx):
     """Bilateral: the dark halo on the big sphere does not bleed onto the small sphere
     in front of it, across the depth step of its silhouette."""
     symbols, positions = pair(small=1.2)
-    sharp = Scene(gl_ctx, symbols, positions, small=1.2, blur_size=0)
-    blurred = Scene(gl_ctx, symbols, positions, small=1.2, blur_size=8)
+    sharp = Scene(gl_ctx, symbols, positions, small=1.2, pinned=True, blur_size=0)
+    blurred = Scene(gl_ctx, symbols, positions, small=1.2, pinned=True, blur_size=8)
     beyond, _, _ = sharp.halo(positions[1])
     small = beyond < -2.5                     # the small sphere, its rim pixels aside
     halo = (beyond > 1.5) & (beyond < 4)
