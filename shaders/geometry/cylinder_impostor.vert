@@ -5,12 +5,22 @@
 // the cylinder's whole image in perspective and orthographic alike (two
 // triangles, where a bounding box would take twelve). Its corners are put at the
 // bond's own depth, so each fragment knows a point on its ray; FRONT_PLANE puts
-// them at the bond's nearest depth instead, in front of every point of it (for
-// the early depth test of scene_impostor.frag, DEPTH_TESTED). HULL adds the hull
+// them in front of the bond's nearest depth instead, in front of every point of it
+// (for the early depth test of scene_impostor.frag, DEPTH_TESTED), with a gap of
+// FRONT_GAP radii: a plane touching the bond's ridge tied with its ray-cast depth
+// there and rounding failed the test in rows along the bond (pinholes). HULL adds the hull
 // width to the radius; FAR_SIDE turns the winding round for the passes that draw
 // back faces only (hull, shadow).
 precision highp float;
 #include "common/camera.glsl"
+
+// Every pass of the scene's near side (one pass, the depth pre-pass and the
+// depth-tested shading) draws the front-plane quad: the same interpolated rays,
+// so the shading's hit meets the pre-pass depth exactly and no pixel whose hit
+// grazes an edge is lost between the two (pinholes, tests/render/test_pinholes.py).
+#if !defined(FAR_SIDE) && !defined(HULL) && !defined(FRONT_PLANE)
+#define FRONT_PLANE
+#endif
 
 in vec3 a_position;      // quad corner: x -1 at the atom end, +1 at the midpoint; y across
 in vec3 a_start;         // per half-bond: the atom end (the whole bond for the hull)
@@ -21,6 +31,10 @@ in vec3 a_color;         // linear RGB
 #ifdef HULL
 uniform float u_hull_size;    // as in geometry/hull_cylinder.vert
 uniform float u_hull_limit;
+#endif
+
+#ifdef FRONT_PLANE
+const float FRONT_GAP = 0.02;
 #endif
 
 out vec3 v_position;
@@ -51,7 +65,7 @@ void main() {
     radius += min(u_hull_size * (orthographic ? 1.0 : depth), u_hull_limit) / u_projection[1][1];
 #endif
 #ifdef FRONT_PLANE
-    depth = min(-start.z, -end.z) - radius;
+    depth = min(-start.z, -end.z) - radius * (1.0 + FRONT_GAP);
 #endif
     // an end at or behind the eye: nothing sensible to draw (clipped for the mesh too)
     bool visible = orthographic || min(-start.z, -end.z) > radius;
@@ -74,4 +88,10 @@ void main() {
     v_axis_radius = vec4(end - start, radius);
     v_color = a_color;
     gl_Position = visible ? u_projection * vec4(point, 1.0) : vec4(0.0, 0.0, 2.0, 1.0);
+#ifdef FRONT_PLANE
+    // in front of the near plane the quad would be clipped away though its object
+    // is not: hold it on the near plane (moving depth only toward the viewer keeps
+    // it in front of its object; the ray-cast depth does not use it)
+    gl_Position.z = max(gl_Position.z, -gl_Position.w);
+#endif
 }

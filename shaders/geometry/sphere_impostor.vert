@@ -7,9 +7,19 @@
 // faces only (hull, shadow) draw it. FRONT_PLANE moves the quad forward onto the
 // plane that touches the sphere's nearest point: every point of the sphere is
 // behind it, so the quad's own depth can be early-tested (scene_impostor.frag,
-// DEPTH_TESTED) where a ray-cast depth cannot.
+// DEPTH_TESTED) where a ray-cast depth cannot. It stands FRONT_GAP radii in front
+// of that point: touching it, the rasterised plane depth and the ray-cast depth
+// tie at the sphere's centre and rounding failed the test there (pinholes).
 precision highp float;
 #include "common/camera.glsl"
+
+// Every pass of the scene's near side (one pass, the depth pre-pass and the
+// depth-tested shading) draws the front-plane quad: the same interpolated rays,
+// so the shading's hit meets the pre-pass depth exactly and no pixel whose hit
+// grazes an edge is lost between the two (pinholes, tests/render/test_pinholes.py).
+#if !defined(FAR_SIDE) && !defined(HULL) && !defined(FRONT_PLANE)
+#define FRONT_PLANE
+#endif
 
 in vec3 a_position;      // quad corner (+-1, +-1, 0)
 in vec3 a_center;        // per atom
@@ -19,6 +29,10 @@ in vec3 a_color;         // linear RGB
 #ifdef HULL
 uniform float u_hull_size;    // as in geometry/hull_sphere.vert
 uniform float u_hull_limit;
+#endif
+
+#ifdef FRONT_PLANE
+const float FRONT_GAP = 0.02;
 #endif
 
 out vec3 v_position;
@@ -50,10 +64,17 @@ void main() {
 #endif
     v_offset = (right * corner.x + up * corner.y) * half_side;
 #ifdef FRONT_PLANE
-    v_offset = v_offset * (orthographic ? 1.0 : (d - radius) / d) + to_eye * radius;
+    float lift = radius * (1.0 + FRONT_GAP);
+    v_offset = v_offset * (orthographic ? 1.0 : (d - lift) / d) + to_eye * lift;
 #endif
     v_position = center + v_offset;
     v_axis_radius = vec4(0.0, 0.0, 0.0, radius);
     v_color = a_color;
     gl_Position = u_projection * vec4(v_position, 1.0);
+#ifdef FRONT_PLANE
+    // in front of the near plane the quad would be clipped away though its object
+    // is not: hold it on the near plane (moving depth only toward the viewer keeps
+    // it in front of its object; the ray-cast depth does not use it)
+    gl_Position.z = max(gl_Position.z, -gl_Position.w);
+#endif
 }
