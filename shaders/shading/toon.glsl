@@ -1,7 +1,13 @@
 // `toon`: hard bands of a discretised modified Lambert term, and a dot-product
 // outline (DESIGN.md §3). With a = scale, b = bias, g = exponent, s = steps:
-//   diffuse = base * ((a+b)^g / s) * floor(s * max(a(n.l)+b, 0)^g / (a+b)^g)
-// per light, times its colour and intensity and visibility, plus ambient.
+//   band  = clamp(floor(s * (v * max(a(n.l)+b, 0)^g) / (a+b)^g), 0, s-1)
+//   diffuse = base * (a+b)^g * ((band + 1) / s)^TOON_GAMMA
+// per light, times its colour and intensity, plus ambient. v is the light's
+// shadow visibility, taken inside the banding: a shadow (soft or not) drops the
+// term by whole bands, so a toon style's shadows are banded too. Band k shows
+// (k+1)/s of the light in display brightness (TOON_GAMMA undoes the sRGB curve),
+// so the s bands are evenly spaced on screen and the brightest band is the full
+// colour: `steps` 1 is flat colour, not ambient only.
 uniform float u_scale;
 uniform float u_bias;
 uniform float u_exponent;
@@ -10,14 +16,14 @@ uniform float u_ambient;
 uniform vec3 u_outline_color;
 uniform float u_outline_bias;
 
-// The banded light factor for one n.l. The band index stops at s-1: floor(...)
-// reaches s only where n.l is exactly 1, a single point, not a band.
-float toon_band(float nl) {
+const float TOON_GAMMA = 2.2;
+
+float toon_band(float nl, float visibility) {
     float steps = float(u_steps);
     float top = pow(max(u_scale + u_bias, 1e-6), u_exponent);
-    float term = pow(max(u_scale * nl + u_bias, 0.0), u_exponent);
+    float term = visibility * pow(max(u_scale * nl + u_bias, 0.0), u_exponent);
     float band = clamp(floor(steps * term / top), 0.0, steps - 1.0);
-    return top / steps * band;
+    return top * pow((band + 1.0) / steps, TOON_GAMMA);
 }
 
 // How far the fragment is from its silhouette, as dot(view, normal) is for a
@@ -51,8 +57,8 @@ vec3 shade(Surface s) {
     for (int i = 0; i < MAX_LIGHTS; ++i) {
         if (i >= u_light_count) break;
         vec3 l = light_direction(i, s.position);
-        float band = toon_band(dot(s.normal, l));
-        color += light_visibility(i, s.position) * u_light_color[i] * s.base * band;
+        float band = toon_band(dot(s.normal, l), light_visibility(i, s.position));
+        color += u_light_color[i] * s.base * band;
     }
     return rim <= u_outline_bias ? u_outline_color : color;
 }

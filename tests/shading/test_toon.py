@@ -53,11 +53,12 @@ def test_sphere_lit_from_the_front_shows_steps_bands(gl_ctx, steps):
 
 
 def test_brightest_band_follows_the_formula(gl_ctx):
-    # centre: n.l = 1, band index clamped to s-1: ambient + (s-1)/s of the light
+    # centre: n.l = 1, band index clamped to s-1, which shows the full light:
+    # ambient + (a+b)^g * ((s-1+1)/s)^2.2 = ambient + 1
     steps, ambient = 4, 0.25
     profile = radius_profile(render(SPHERE, {**BANDS, "steps": steps, "ambient": ambient},
                                     gl_ctx=gl_ctx))
-    linear = srgb_to_linear(CARBON_GREY) * (ambient + (steps - 1) / steps)
+    linear = srgb_to_linear(CARBON_GREY) * (ambient + 1.0)
     expected = 255 * (1.055 * linear ** (1 / 2.4) - 0.055)
     assert abs(int(profile[0, 0]) - expected) <= 2
 
