@@ -127,13 +127,12 @@ def test_no_pinholes_in_impostors(gl_ctx, name, size, ratio, angles):
 def test_no_pinholes_in_other_styles(gl_ctx, style_name):
     # orthographic (scientific), and the toon shader with its derivatives (education)
     molecule = read_molecule(BUNDLED_MOLECULES / "c60.xyz")
-    renderer = Renderer(gl_ctx, molecule, styled(style_name), size=(640, 480), geometry="impostor")
+    style = styled(style_name)
+    # the edge pass draws lines over pinholes too: look at the scene pass alone
+    style = dataclasses.replace(style, mapping=dataclasses.replace(style.mapping, post_effects=()))
+    renderer = Renderer(gl_ctx, molecule, style, size=(640, 480), geometry="impostor")
     try:
         renderer.set_view(View(rotation=rotation_matrix(30, 40, 0)))
-        # the edge pass draws lines over pinholes too: look at the scene pass alone
-        renderer._chain.release()
-        from molstyle.render.postchain import PostChain
-        renderer._chain = PostChain(gl_ctx, ())
         assert pinholes(renderer) == []
     finally:
         renderer.release()
