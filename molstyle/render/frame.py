@@ -26,12 +26,18 @@ class SelectionRanges:
         self._masks: dict = {}
         self._ranges: dict = {}
 
-    def depth_range(self, selection: Mapping, camera: Camera,
-                    frame_index: int) -> Optional[Tuple[float, float]]:
+    def mask(self, selection: Mapping) -> np.ndarray:
+        """The visible atoms `selection` picks (made once per selection and style)."""
         name = selection_key(selection)
         mask = self._masks.get(name)
         if mask is None:
             mask = self._masks[name] = select(self.molecule, selection) & self.visible
+        return mask
+
+    def depth_range(self, selection: Mapping, camera: Camera,
+                    frame_index: int) -> Optional[Tuple[float, float]]:
+        name = selection_key(selection)
+        mask = self.mask(selection)
         key = (name, camera.view.tobytes(), frame_index)
         if key not in self._ranges:
             if len(self._ranges) > 16:   # views change: keep only recent ones

@@ -14,6 +14,7 @@ precision highp int;
 
 uniform sampler2D t_color;            // the sharp image
 uniform highp sampler2D t_depth;
+uniform sampler2D t_normal;
 uniform sampler2D t_near;             // rgb: near colour, a: its blurred coverage
 uniform sampler2D t_far;
 uniform sampler2D t_behind;           // all but the near layer (soft edges only)
@@ -54,7 +55,7 @@ void main() {
     vec4 sharp = texelFetch(t_color, pixel, 0);
     vec4 near = upsample(t_near);
     vec4 far = u_soft_edges ? upsample(t_far) : near;
-    float t = layer_depth(t_depth, pixel);
+    float t = layer_depth(t_depth, t_normal, pixel);
     float to_far = far.a > 0.0 ? far_weight(t) : 0.0;
     vec3 base = mix(sharp.rgb, far.rgb, to_far);
     float to_near = near_weight(t);

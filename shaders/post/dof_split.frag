@@ -11,6 +11,7 @@ precision highp int;
 
 uniform sampler2D t_color;
 uniform highp sampler2D t_depth;
+uniform sampler2D t_normal;
 uniform bool u_soft_edges;
 
 layout(location = 0) out vec4 o_near;
@@ -31,7 +32,7 @@ void main() {
         vec3 c = texelFetch(t_color, at, 0).rgb;
         vec3 w = vec3(1.0);
         if (u_soft_edges) {
-            float t = layer_depth(t_depth, at);
+            float t = layer_depth(t_depth, t_normal, at);
             w.x = near_weight(t);
             w.y = far_weight(t);
             w.z = 1.0 - w.x;

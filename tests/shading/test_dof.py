@@ -21,8 +21,13 @@ def render(gl_ctx, post=()):
     return image
 
 
+# 5 pixels at this size: blur_size counts pixels of a 768-pixel-high image
+BLUR = 5.0 * 768 / SIZE[1]
+
+
 def dof(**properties):
-    return [("dofPost", {"layers": LAYERS, "blur_size": 5.0, **properties})]
+    # layers over the molecule's own depth (autofocus off), as these tests place the atoms
+    return [("dofPost", {"layers": LAYERS, "blur_size": BLUR, "autofocus": False, **properties})]
 
 
 def laplacian_variance(image, mask):

@@ -7,13 +7,14 @@ from molstyle.providers.camera import View, rotation_matrix
 from molstyle.render.renderer import Renderer
 from molstyle.render.effects.dof import focus_depth_range
 from tests.scenes import dilate, erode, foreground, light, style
-from tests.shading.test_dof import DARK, LAYERS, SCENE, SIZE, laplacian_variance
+import molstyle.render.effects.autofocus as autofocus_module
+from tests.shading.test_dof import BLUR, DARK, LAYERS, SCENE, SIZE, laplacian_variance
 
 SULFUR = {"element": ["S"]}            # far behind the carbon in the initial view
 
 
 def render(gl_ctx, focus=None, angles=(0, 0, 0)):
-    properties = {"layers": LAYERS, "blur_size": 5.0}
+    properties = {"layers": LAYERS, "blur_size": BLUR, "autofocus": False}
     post = [("dofPost", properties if focus is None else {**properties, "focus": focus})] if focus != "off" else []
     sty = style(post=post, lights=[light((0, 0, 10))], bgcolor=DARK, atom_scale=0.8)
     renderer = Renderer(gl_ctx, SCENE, sty, size=SIZE)
@@ -90,10 +91,11 @@ def test_a_focus_that_selects_nothing_changes_nothing(gl_ctx):
 
 def test_the_mask_is_made_once_and_the_range_once_per_view(gl_ctx, monkeypatch):
     selects, ranges = [], []
-    real_select, real_range = frame_module.select, frame_module.SelectionRanges._range_of
+    real_select = frame_module.select
     monkeypatch.setattr(frame_module, "select", lambda *a: selects.append(1) or real_select(*a))
-    monkeypatch.setattr(frame_module.SelectionRanges, "_range_of",
-                        lambda self, *a: ranges.append(1) or real_range(self, *a))
+    real_seen = autofocus_module.seen
+    # the focus's part in view (render/effects/autofocus.py), once per view
+    monkeypatch.setattr(autofocus_module, "seen", lambda *a: ranges.append(1) or real_seen(*a))
     props = {"layers": LAYERS, "focus": SULFUR}
     renderer = Renderer(gl_ctx, SCENE, style(post=[("dofPost", props)], lights=[light((0, 0, 10))]), size=(64, 48))
     for _ in range(3):

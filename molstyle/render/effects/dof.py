@@ -24,6 +24,17 @@ Under a near atom's edge the hidden pixels are unknown after the scene pass; the
 blur of the surrounding pixels that are not near stands in for them (a third
 blurred layer), so the edge fades on both sides of the silhouette.
 
+Without `focus`, `autofocus` (the default) focuses on the subject: the front of
+the atoms at the image centre (render/effects/autofocus.py) sits a third of the
+way into the focus layer [TR1, TR2], and depth counts in units of the molecule's
+diameter from there, the same in every view, so a flat molecule seen face on is
+sharp all over and a ball's front is sharp where its back is soft.
+
+A pixel's layer is that of its atom's centre (its depth plus the median atom
+radius times its normal's z), not of its own surface point, so an atom across a
+layer border is blurred as a whole, not half sharp and half soft. The blur
+radius is in pixels of a 768-pixel-high image and scales with the target.
+
 With `focus` (a selection, docs/rules.md) the depth is normalised so that the
 selected atoms sit in the middle of the focus layer [TR1, TR2] (and follow it as
 the molecule turns): the layers keep the molecule's depth as their unit and
@@ -32,31 +43,44 @@ grows until it fits, so every selected atom stays sharp.
 """
 from typing import Sequence, Tuple
 
+import numpy as np
+
 from molstyle.render.effects import EffectPass, register_pass
+from molstyle.render.effects.autofocus import SubjectCache
 from molstyle.render.targets import half_size
 
 LAYER_COUNT = 3  # near, far, behind: the render targets of post/dof_split.frag and dof_blur.frag
+REFERENCE_HEIGHT = 768.0   # blur_size is in pixels of an image this high
+SUBJECT_IN_BAND = 1.0 / 3.0   # where the subject's front sits in [TR1, TR2]
+
+
+def blur_radius(properties, size) -> float:
+    """blur_size in pixels of the target: scaled from a 768-pixel-high image."""
+    return float(properties["blur_size"]) * size[1] / REFERENCE_HEIGHT
 
 
 @register_pass("dofPost")
 class DOFPass(EffectPass):
     glsl = ("post/dof_split.frag", "post/dof_blur.frag", "post/dof_compose.frag")
-    internal_uniforms = frozenset({"u_direction", "u_blur_radius"})
+    internal_uniforms = frozenset({"u_direction", "u_blur_radius", "u_atom_radius"})
+
+    def __init__(self):
+        self.subject = SubjectCache()
 
     def reach(self, post, properties):
         # the blur spreads a layer by its radius; half-resolution texels and the
         # bilinear upsample add a few pixels
-        return float(properties["blur_size"]) * post.pixel_scale + 6
+        return blur_radius(properties, post.size) + 6
 
     def run(self, post, properties) -> None:
-        radius = float(properties["blur_size"]) * post.pixel_scale
+        radius = blur_radius(properties, post.size)
         if radius <= 0.0:   # nothing to blur: the image as it is
             post.ctx.copy_framebuffer(post.output, post.gbuffer.target_for(post.color))
             return
-        layers = self._layer_uniforms(post, properties)
+        layers = self._layer_uniforms(post, properties, self.subject)
         near, far, behind = self._blurred(post, layers, radius)
         compose = post.program("post/dof_compose.frag")
-        post.draw(compose, post.output, {"color": post.color, "depth": post.depth,
+        post.draw(compose, post.output, {"color": post.color, "depth": post.depth, "normal": post.normal,
                                          "near": near, "far": far, "behind": behind},
                   layers)
 
@@ -68,7 +92,8 @@ class DOFPass(EffectPass):
         # inside the output's region, each pass covers what the next one reads:
         # the y blur reads the x blur +-radius, which reads the split +-radius
         post.draw(post.program("post/dof_split.frag"), split_fbo,
-                  {"color": post.color, "depth": post.depth}, layers, grow=2 * radius + 8)
+                  {"color": post.color, "depth": post.depth, "normal": post.normal}, layers,
+                  grow=2 * radius + 8)
         blur = post.program("post/dof_blur.frag")
         half_radius = radius * size[1] / post.size[1]
         for direction, source, target, grow in (((1.0, 0.0), split, across_fbo, radius + 6),
@@ -78,20 +103,38 @@ class DOFPass(EffectPass):
         return split
 
     @staticmethod
-    def _layer_uniforms(post, properties):
+    def _layer_uniforms(post, properties, subject=None):
+        radii = post.frame.selections.radii[post.frame.selections.visible]
         return {"u_layers": tuple(float(v) for v in properties["layers"]),
                 "u_soft_edges": bool(properties["soft_edges"]),
-                "u_depth_range": layer_depth_range(post, properties)}
+                "u_depth_range": layer_depth_range(post, properties, subject),
+                "u_atom_radius": float(np.median(radii)) if len(radii) else 0.0}
 
 
-def layer_depth_range(post, properties) -> Tuple[float, float]:
-    """The view distances that normalised depth 0 and 1 stand for."""
+def layer_depth_range(post, properties, subject=None) -> Tuple[float, float]:
+    """The view distances that normalised depth 0 and 1 stand for: around the
+    `focus` selection's part in view; else (or where it picks nothing) around the
+    subject (`autofocus`); else the molecule's own front and back."""
     molecule = tuple(float(v) for v in post.frame.depth_range)
     focus = properties.get("focus")
-    if focus is None:
+    if focus is not None:
+        selected = subject.focus_range(post.frame, focus) if subject is not None \
+            else post.frame.selection_depth_range(focus)
+        if selected is not None:
+            return focus_depth_range(molecule, selected, properties["layers"])
+    if not properties.get("autofocus", False) or subject is None:
         return molecule
-    selected = post.frame.selection_depth_range(focus)
-    return molecule if selected is None else focus_depth_range(molecule, selected, properties["layers"])
+    front = subject.front(post.frame)
+    if front is None:
+        return molecule
+    return subject_depth_range(front, 2.0 * float(post.frame.bounds.radius), properties["layers"])
+
+
+def subject_depth_range(front: float, unit: float, layers: Sequence[float]) -> Tuple[float, float]:
+    """Depth 0 and 1 a `unit` apart, with the subject's `front` a third into [TR1, TR2]."""
+    at = float(layers[1]) + SUBJECT_IN_BAND * (float(layers[2]) - float(layers[1]))
+    start = front - at * unit
+    return start, start + unit
 
 
 def focus_depth_range(molecule: Tuple[float, float], selected: Tuple[float, float],
