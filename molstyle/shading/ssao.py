@@ -18,6 +18,6 @@ class SSAOPost(PostEffect):
 
     radius = Float(0.03, min=0.0, max=1.0, help="sample radius, a fraction of the screen height, divided by 1 + depth (0 front, 1 back of the molecule)")
     ssao_factor = Float(1.0, min=0.0, max=8.0, help="exponent k in c * ao^k: 0 disables, higher is darker")
-    intensity = Float(2.5, min=0.0, max=10.0, help="scales the mean occlusion before it is stored: 1 is DESIGN.md's plain mean, which alone barely shows on ball-and-stick")
+    intensity = Float(7.0, min=0.0, max=10.0, help="scales the mean occlusion before it is stored: 1 is DESIGN.md's plain mean, which alone barely shows on ball-and-stick")
     samples = Int(8, min=1, max=MAX_SAMPLES, help="kernel samples per pixel")
     blur_size = Int(4, min=0, max=16, uniform=False, help="bilateral blur radius in pixels (0: no blur)")
