@@ -23,11 +23,13 @@ class RenderValueError(MolstyleError):
 
 
 def render_array(molecule, style, size=(1024, 768), angles=(0.0, 0.0, 0.0), frame=0,
-                 orthographic=None, ctx=None, geometry=None, supersample=1) -> np.ndarray:
+                 orthographic=None, ctx=None, geometry=None, supersample=1,
+                 antialias=False) -> np.ndarray:
     """(H, W, 3) uint8 of one molecule in one style (in the process's context if none given).
 
     `supersample` N renders N times larger (pixel-sized properties scale with it)
-    and averages each N x N block: anti-aliased stills.
+    and averages each N x N block: anti-aliased stills. `antialias`: FXAA after
+    the effects (render/antialias.py), as `molview render` does by default.
     """
     if not 0 <= frame < molecule.n_frames:
         raise RenderValueError("frame", frame, f"{molecule.source} has frames 0 to {molecule.n_frames - 1}")
@@ -36,7 +38,7 @@ def render_array(molecule, style, size=(1024, 768), angles=(0.0, 0.0, 0.0), fram
         raise RenderValueError("supersample", supersample,
                                f"needs a whole number from 1 to {MAX_SIDE // max(size)} at {size[0]}x{size[1]}")
     renderer = Renderer(ctx or headless_context(), molecule, style, size=(size[0] * n, size[1] * n),
-                        pixel_ratio=float(n), geometry=geometry)
+                        pixel_ratio=float(n), geometry=geometry, antialias=antialias)
     try:
         renderer.set_view(View(rotation=rotation_matrix(*angles), orthographic=orthographic))
         renderer.set_frame(frame)

@@ -3,6 +3,7 @@
 Data flows one way: Molecule + Style -> providers -> GPU objects -> pixels. The
 renderer never sees JSON; a new style only rebuilds what it changes.
 """
+from dataclasses import replace
 from typing import Optional, Tuple
 
 import moderngl
@@ -13,6 +14,7 @@ from molstyle.providers.camera import Camera, CameraProvider, View
 from molstyle.providers.lights import MAX_LIGHTS, LightProvider
 from molstyle.providers.shaders import ShaderProvider
 from molstyle.render import meshes
+from molstyle.render.antialias import FXAA
 from molstyle.render.culling import SceneCulling
 from molstyle.render.frame import Frame, SelectionRanges
 from molstyle.render.hull import HullPass
@@ -43,8 +45,13 @@ def gl_matrix(m: np.ndarray) -> bytes:
 class Renderer:
     def __init__(self, ctx: moderngl.Context, molecule: Molecule, style: Style,
                  size: Tuple[int, int] = (1024, 768), pixel_ratio: float = 1.0,
-                 profile: bool = False, geometry: Optional[str] = None, culling: bool = True):
+                 profile: bool = False, geometry: Optional[str] = None, culling: bool = True,
+                 antialias: bool = False):
         self.ctx = ctx
+        # FXAA after the post effects (render/antialias.py); the front ends turn it on
+        self.antialias = antialias
+        self.jitter = (0.0, 0.0)    # sub-pixel projection offset, pixels (render/accumulate.py)
+        self.unfiltered = None      # the last frame before FXAA
         self.molecule = molecule
         self.size = tuple(size)
         self.pixel_ratio = pixel_ratio
@@ -55,6 +62,7 @@ class Renderer:
         self.view = View()
         self.frame_index = 0
         self.programs = ProgramCache(ctx)
+        self._fxaa = FXAA(ctx, self.programs)
         self.timer = PassTimer(ctx, enabled=profile)
         self.gbuffer = GBuffer(ctx, self.size)
         self.render_scale = 1.0                       # set_render_scale: fewer pixels while interacting
@@ -86,7 +94,11 @@ class Renderer:
         with self.timer.measure("hull"):
             self.hull.draw(frame)
         self._gl_state(depth=False)
-        return self._chain.run(frame)
+        color = self.unfiltered = self._chain.run(frame)   # before FXAA (accumulate.py)
+        if self.antialias:
+            with self.timer.measure("fxaa"):
+                color = self._fxaa.run(self.gbuffer, color)
+        return color
 
     def frame(self) -> Frame:
         """This frame's per-frame values (render/frame.py)."""
@@ -109,7 +121,14 @@ class Renderer:
 
     def camera(self) -> Camera:
         aspect = self.size[0] / self.size[1]
-        return self.camera_provider.camera(self._drawables_bounds, aspect, self.view)
+        camera = self.camera_provider.camera(self._drawables_bounds, aspect, self.view)
+        if self.jitter == (0.0, 0.0):
+            return camera
+        # move the image by the jitter: clip x, y shift by 2 * pixels / size, times w
+        projection = camera.projection.copy()
+        for axis, (offset, pixels) in enumerate(zip(self.jitter, self.gbuffer.size)):
+            projection[axis] += 2.0 * offset / pixels * projection[3]
+        return replace(camera, projection=projection)
 
     def depth_range(self, camera: Camera) -> Tuple[float, float]:
         """The molecule's own front and back as view distances (for DoF)."""
@@ -289,7 +308,7 @@ class Renderer:
     def release(self) -> None:
         self._release_spare_gbuffer()
         for part in (self._drawables, self._culling, self.hull, self.shadows, self._chain, self.gbuffer, self.timer,
-                     self.programs):
+                     self._fxaa, self.programs):
             if part is not None:
                 part.release()
         if self._present_vao is not None:

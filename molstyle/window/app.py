@@ -16,6 +16,8 @@ import numpy as np
 from molstyle.errors import MolstyleError
 from molstyle.molecule.model import Molecule
 from molstyle.providers.camera import View
+from molstyle.render.accumulate import Accumulation
+from molstyle.render.antialias import jitter
 from molstyle.render.renderer import Renderer
 from molstyle.window import controls
 from molstyle.window.adaptive import AdaptiveResolution
@@ -52,7 +54,7 @@ class Window:
             self.ctx.screen.viewport = (0, 0, *self.fb_size)
             self.renderer = Renderer(self.ctx, molecule, styles.current.style,
                                      size=self.fb_size, pixel_ratio=self.pixel_ratio,
-                                     geometry=geometry)
+                                     geometry=geometry, antialias=True)
         except Exception:
             self.glfw.destroy_window(self.handle)
             self.glfw.terminate()
@@ -63,6 +65,9 @@ class Window:
         self.renderer.set_frame(frame)
         self.fps = FpsCounter()
         self.adaptive = AdaptiveResolution()   # reduced render scale while the view moves
+        # a resting view refines: jittered frames averaged toward a supersampled image
+        self.accumulation = Accumulation(self.ctx, self.renderer.programs)
+        self.accumulate = True
         self.overlay = FpsOverlay(self.ctx)
         self.banner = ErrorBanner(self.ctx)
         self.show_fps = False
@@ -97,13 +102,16 @@ class Window:
         if (self.dirty or self.show_fps) and min(self.fb_size) > 0:
             self.draw()
             drew = True
+        elif (self.refining() or self.show_fps) and min(self.fb_size) > 0:
+            self.draw(refine=True)
+            drew = True
         self._update_title()
         return drew
 
     def wait_time(self) -> float:
         """How long the loop may sleep in glfw: until the next stylesheet poll or
         playback frame, or not at all when a frame is due (minimised: never due)."""
-        if (self.dirty or self.show_fps) and min(self.fb_size) > 0:
+        if (self.dirty or self.show_fps or self.refining()) and min(self.fb_size) > 0:
             return 0.0
         wait = self.styles.next_poll_in()
         if self.playing:
@@ -117,14 +125,32 @@ class Window:
     def should_close(self) -> bool:
         return bool(self.glfw.window_should_close(self.handle))
 
-    def draw(self, capture: bool = False) -> Optional[np.ndarray]:
+    def refining(self) -> bool:
+        """The view rests on a full-quality frame and the accumulation is not done."""
+        return (self.accumulate and self._texture is not None and not self.dirty and not self.playing
+                and self.renderer.render_scale >= 1.0 and not self.accumulation.done
+                and not self.adaptive.moving(self.clock()))
+
+    def draw(self, capture: bool = False, refine: bool = False) -> Optional[np.ndarray]:
         """Render and present one frame. With capture, return the window's
         framebuffer as (H, W, 3) uint8, read back before the buffer swap (always
-        at full quality; otherwise a moving view draws at a reduced scale)."""
+        at full quality; otherwise a moving view draws at a reduced scale). With
+        refine, one more jittered frame for the accumulated mean; otherwise the
+        mean starts again from this frame."""
         start = self.clock()
         scale = 1.0 if capture else self.adaptive.scale_for_frame(start)
         self.renderer.set_render_scale(scale)
-        self._texture = self.renderer.render_frame()
+        if not refine:
+            self.accumulation.reset()
+        full = scale >= 1.0 and self.accumulate
+        if not (refine and self.accumulation.done and self._texture is not None):
+            # (a finished mean is presented again as it is, under the FPS meter)
+            first = self.accumulation.count == 0
+            self.renderer.jitter = jitter(self.accumulation.count) if full else (0.0, 0.0)
+            self.renderer.antialias = first     # the jittered frames' mean needs no FXAA
+            shown = self.renderer.render_frame()
+            self.renderer.jitter, self.renderer.antialias = (0.0, 0.0), True
+            self._texture = self.accumulation.add(self.renderer.unfiltered, shown) if full else shown
         self.renderer.present(self._texture, self.ctx.screen)
         if self.show_fps:
             self.overlay.draw(self.renderer, self.ctx.screen, self.fb_size, self.fps.fps, self.pixel_ratio)
@@ -339,6 +365,7 @@ class Window:
         self.glfw.make_context_current(self.handle)
         self.overlay.release()
         self.banner.release()
+        self.accumulation.release()
         self.renderer.release()
         self.ctx.release()
         self.glfw.destroy_window(self.handle)

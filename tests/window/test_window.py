@@ -91,6 +91,16 @@ def registered(win, setter):
     return handler
 
 
+def settle(win):
+    """Let a resting view finish refining (render/accumulate.py): then an idle
+    window draws nothing until something changes."""
+    for _ in range(64):
+        if not win.refining():
+            return
+        win.step()
+    raise AssertionError("the accumulation never ends")
+
+
 def press(win, key, mods=0):
     registered(win, win.glfw.set_key_callback)(win.handle, key, 0, win.glfw.PRESS, mods)
 
@@ -126,7 +136,10 @@ def test_the_window_draws_the_molecule(window):
 
 
 def test_an_idle_window_draws_nothing_and_wakes_for_the_next_poll(window):
-    assert not any(window.step() for _ in range(5))
+    # a resting view first refines its picture (render/accumulate.py), then sleeps
+    from molstyle.render.accumulate import FRAMES
+    drawn = [window.step() for _ in range(FRAMES + 5)]
+    assert sum(drawn) <= FRAMES and not any(drawn[-5:])
     assert 0.0 < window.wait_time() <= POLL_INTERVAL
 
 
@@ -134,7 +147,7 @@ def test_the_window_shows_the_pixels_of_the_headless_render(window, gl_ctx):
     image, style, size = shown(window), window.styles.current.style, window.fb_size
     window.close()   # one context current at a time: the window's GLX, then EGL
     with gl_ctx:     # current again, whatever contexts came and went before
-        expected = render_array(FORMALDEHYDE, style, size=size, ctx=gl_ctx)
+        expected = render_array(FORMALDEHYDE, style, size=size, ctx=gl_ctx, antialias=True)
     np.testing.assert_array_equal(image, expected)
 
 
@@ -148,7 +161,7 @@ def test_after_turning_zooming_and_o_the_pixels_still_match(window, gl_ctx):
     assert (image != first).any()
     window.close()
     with gl_ctx:
-        renderer = Renderer(gl_ctx, FORMALDEHYDE, style, size=SIZE)
+        renderer = Renderer(gl_ctx, FORMALDEHYDE, style, size=SIZE, antialias=True)
         renderer.set_view(view)
         expected = renderer.render_image()
         renderer.release()
@@ -178,6 +191,7 @@ def test_a_key_pressed_in_x_switches_style_without_a_restart(window):
 
 
 def test_style_keys_past_the_last_stylesheet_do_nothing(window):
+    settle(window)
     press(window, window.glfw.KEY_9)
     assert window.styles.index == 0 and not window.step()
     press(window, window.glfw.KEY_TAB, window.glfw.MOD_SHIFT)
@@ -214,7 +228,9 @@ def test_f_shows_the_fps_meter_and_draws_continuously(window):
     assert (shown(window)[corner] == PAPER).all(), "the meter sits in the top-left corner"
     assert title(window).endswith(" fps")
     press(window, window.glfw.KEY_F)
-    assert (shown(window)[corner] == WHITE).all() and not window.step()
+    assert (shown(window)[corner] == WHITE).all()
+    settle(window)
+    assert not window.step()
 
 
 def test_h_prints_the_keys_and_esc_quits(window):
@@ -392,3 +408,17 @@ def test_the_banner_text_is_drawn():
     image = banner_image("STYLE ERROR: comic.json:1:2: bad", 320, 1)
     light = (image.astype(int).min(axis=2) > 180).sum()   # the text, however the font smooths it
     assert image.shape[1] == 320 and light > 50
+
+
+def test_a_resting_view_refines_to_the_accumulated_mean(window, gl_ctx):
+    from molstyle.render.accumulate import FRAMES
+    first = shown(window)
+    settle(window)
+    assert window.accumulation.count == FRAMES
+    refined = window.renderer.read_pixels(window._texture)
+    # the mean differs from the single frame along the silhouettes only
+    changed = np.abs(refined.astype(int) - first.astype(int)).max(axis=2) > 2
+    assert 0 < changed.mean() < 0.1
+    window.dirty = True            # any change starts the mean again
+    window.step()
+    assert window.accumulation.count == 1

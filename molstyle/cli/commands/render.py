@@ -15,6 +15,8 @@ def add_arguments(parser) -> None:
     add_render_options(parser)
     parser.add_argument("--supersample", type=int, default=1, metavar="N",
                         help="render N times larger and average down: smooth edges for stills (default 1, as the window)")
+    parser.add_argument("--no-antialias", dest="antialias", action="store_false",
+                        help="no image-space anti-aliasing (FXAA) after the effects (default: on, as in the window)")
 
 
 def run(args) -> int:
@@ -29,7 +31,8 @@ def run(args) -> int:
     try:
         warnings = render_to_png(args.molecule, args.style, output, size=size, angles=angles,
                                  frame=args.frame, orthographic=args.orthographic,
-                                 geometry=args.geometry, supersample=args.supersample)
+                                 geometry=args.geometry, supersample=args.supersample,
+                             antialias=args.antialias)
     except RenderValueError as error:   # the library's parameter is this command's option
         raise MolstyleError(f"--{error.name} {error.value}: {error.problem}") from None
     for warning in warnings:
