@@ -4,7 +4,7 @@ The declaration; the GL pass is molstyle/render/effects/edge.py. It finds
 silhouettes against the background and against other atoms (depth and normal
 jumps) and the creases where a bond enters an atom (normal jumps).
 """
-from molstyle.shading.properties import Color, Float, Int
+from molstyle.shading.properties import Bool, Color, Float, Int
 from molstyle.shading.registry import PostEffect, register_post
 
 
@@ -14,10 +14,18 @@ class EdgePost(PostEffect):
     needs = frozenset({"depth", "normal"})
 
     sample_distance = Int(1, min=1, max=16, uniform=False, help=(
-        "Sobel stride in pixels (times the screen's pixel ratio): lines are about twice this wide"))
+        "Sobel stride in pixels of a 768-pixel-high image (it scales with the image): lines are about "
+        "twice this wide; under one pixel the line keeps one pixel and fades instead"))
     normal_threshold = Float(0.5, min=0.0, max=8.0, help=(
         "an edge where the normal changes by more than this across the Sobel window "
-        "(0.5 is about 30 degrees; lower also outlines gentle curvature)"))
+        "(0.5 is about 30 degrees; lower also outlines gentle curvature); atom-bond junctions "
+        "need a quarter of it, other creases all of it (with `creases`)"))
     depth_threshold = Float(0.08, min=0.0, max=10.0, help=(
         "an edge where the depth changes by more than this fraction of the local depth across the window"))
     edge_color = Color((0, 0, 0), help="colour of the edge lines")
+    creases = Bool(False, help=(
+        "also ink every normal jump over normal_threshold, such as where two atoms intersect in a "
+        "space-filling model (false: silhouettes and atom-bond junctions only)"))
+    fade_below = Float(6.0, min=0.0, max=64.0, uniform=False, help=(
+        "line density: where the median atom radius on screen is under this many pixels the lines fade, "
+        "gone at a third of it, so a protein seen whole is not a mat of ink (0: full lines at any size)"))

@@ -7,6 +7,15 @@
 // as d: the lines are about 2 * stride pixels wide. Objects under about 3 strides
 // across keep their colour (tiny, thin: docs/styles.md). Each texel is fetched
 // once; a window of background only reads no depth.
+//
+// Normal jumps ink only where an atom meets a bond (the window holds both kinds,
+// told apart by the normal buffer's alpha): a continuous line of even width
+// around every junction, not a dotted one that the normals' angle decides. Where
+// two atoms merely intersect at similar depth (space-filling models), or across
+// a bond's curvature at a wide stride, there is no line unless u_creases asks
+// for every normal jump over the threshold. u_line_opacity fades the lines with
+// the atoms' size on screen (molstyle/render/effects/edge.py): a protein at
+// gallery size is a picture, not a mat of ink.
 precision highp float;
 precision highp int;
 #include "common/color.glsl"
@@ -19,6 +28,8 @@ uniform int u_stride;
 uniform float u_normal_threshold;
 uniform float u_depth_threshold;
 uniform vec3 u_edge_color;      // linear RGB
+uniform bool u_creases;         // every normal jump, not only atom-bond junctions
+uniform float u_line_opacity;   // 0..1, from the atoms' size on screen
 
 out vec4 o_color;
 
@@ -68,11 +79,14 @@ void main() {
     ivec2 at[9];
     vec3 n[9];
     float covered = 0.0;                  // any atom or bond in the window
+    bool atoms = false, bonds = false;    // which kinds the window holds
     for (int k = 0; k < 9; ++k) {
         at[k] = clamp(pixel + (ivec2(k % 3, k / 3) - 1) * u_stride, ivec2(0), last);
         vec4 encoded = texelFetch(t_normal, at[k], 0);
         n[k] = encoded.xyz * 2.0 - 1.0;
         covered += encoded.a;
+        atoms = atoms || encoded.a > 0.75;
+        bonds = bonds || (encoded.a > 0.25 && encoded.a < 0.75);
     }
     vec4 color = texelFetch(t_color, pixel, 0);
     // all background: the normals and the depth are the same everywhere, no edge
@@ -101,7 +115,9 @@ void main() {
     if (depth_edge && !far_side(d) && thin(pixel, last, d, depth_column, depth_row)) {
         depth_edge = false;   // a small atom or thin bond keeps its colour; the ink goes outside it
     }
-    bool normal_edge = normal_gradient > u_normal_threshold && !tiny(column, row);
-    bool edge = normal_edge || depth_edge;
-    o_color = edge ? vec4(linear_to_srgb(u_edge_color), 1.0) : color;
+    bool crease = normal_gradient > u_normal_threshold && !tiny(column, row);
+    bool junction = atoms && bonds && normal_gradient > 0.25 * u_normal_threshold;
+    bool edge = depth_edge || junction || (u_creases && crease);
+    vec3 ink = mix(color.rgb, linear_to_srgb(u_edge_color), u_line_opacity);
+    o_color = edge ? vec4(ink, 1.0) : color;
 }

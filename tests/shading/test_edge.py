@@ -17,9 +17,14 @@ PAIR = molecule(["C", "C"], [(-1.3, 0.0, 0.0), (1.3, 0.0, 0.0)], [(0, 1)])
 @pytest.fixture
 def render(gl_ctx):
     def draw(mol, sample_distance=1, pixel_ratio=1.0, post=True):
-        effects = [("edgePost", {"sample_distance": sample_distance, "edge_color": EDGE})] if post else []
+        # sample_distance in pixels of this image: the property counts pixels of a
+        # 768-pixel-high one; no fading with the atoms' size (tested apart)
+        scale = int(round(768 / SIZE[1]))
+        effects = [("edgePost", {"sample_distance": sample_distance * scale, "edge_color": EDGE,
+                                 "fade_below": 0.0})] if post else []
+        size = (int(SIZE[0] * pixel_ratio), int(SIZE[1] * pixel_ratio))
         renderer = Renderer(gl_ctx, mol, style("default", post=effects, lights=FRONT),
-                            size=SIZE, pixel_ratio=pixel_ratio)
+                            size=size, pixel_ratio=pixel_ratio)
         image = renderer.render_image()
         renderer.release()
         assert foreground(image).any(), "nothing drawn"
@@ -89,9 +94,11 @@ def test_wider_sample_distance_gives_more_edge_pixels(render):
     assert 0 < counts[0] < counts[1] < counts[2]
 
 
-def test_sample_distance_is_in_device_pixels(render):
-    assert stride_pixels(3, 2.0) == 6 and stride_pixels(1, 0.5) == 1
-    assert int(is_edge(render(PAIR, 1, pixel_ratio=3.0)).sum()) == int(is_edge(render(PAIR, 3)).sum())
+def test_sample_distance_scales_with_the_image(render):
+    # in pixels of a 768-pixel-high image: twice the height, twice the stride
+    assert stride_pixels(3, 1536) == 6 and stride_pixels(1, 384) == 1
+    small, large = is_edge(render(PAIR, 1)), is_edge(render(PAIR, 1, pixel_ratio=3.0))
+    assert 6.0 <= large.sum() / small.sum() <= 12.0, (large.sum(), small.sum())
 
 
 def test_small_atoms_keep_their_colour_inside(render):

@@ -2,30 +2,63 @@
 outlines from the normal and depth buffers (Sobel).
 
 One full-screen pass (shaders/post/edge.frag). It finds silhouettes against the
-background and against other atoms (depth and normal jumps) and the creases
-where a bond enters an atom (normal jumps). The stride is in pixels, times the
-frame's pixel scale (pixel ratio x render scale), so lines keep their look on a high-density screen.
+background and against other atoms (depth jumps) and the junctions where a bond
+enters an atom (a change of kind in the window); other creases with `creases`.
+The stride is in pixels of a 768-pixel-high image and scales with the target,
+so a 2048-wide still has the lines of the 1024 one; under a pixel the line
+keeps one pixel and fades by the fraction. Lines also fade with the atoms'
+size on screen (`fade_below`): line density control for proteins.
 """
+import numpy as np
+
 from molstyle.render.effects import EffectPass, register_pass
 
 EDGE_FRAGMENT = "post/edge.frag"
+REFERENCE_HEIGHT = 768.0
 
 
-def stride_pixels(sample_distance: int, pixel_scale: float) -> int:
-    return max(1, int(round(sample_distance * pixel_scale)))
+def stride_width(sample_distance: float, height: int) -> float:
+    """The stride in pixels of the target (before rounding)."""
+    return float(sample_distance) * height / REFERENCE_HEIGHT
+
+
+def stride_pixels(sample_distance: float, height: int) -> int:
+    return max(1, int(round(stride_width(sample_distance, height))))
+
+
+def atom_pixels(post) -> float:
+    """The median visible atom radius on screen, in pixels of the target."""
+    selections = post.frame.selections
+    radii = selections.radii[selections.visible]
+    if len(radii) == 0:
+        return float("inf")
+    camera = post.camera
+    scale = camera.projection[1, 1] * post.size[1] / 2.0      # pixels per view unit at depth 1
+    per_unit = scale if camera.orthographic else scale / max(camera.distance, 1e-6)
+    return float(np.median(radii)) * per_unit
+
+
+def line_opacity(properties, post) -> float:
+    width = min(1.0, stride_width(properties["sample_distance"], post.size[1]))
+    fade = float(properties["fade_below"])
+    if fade <= 0.0:
+        return width
+    t = np.clip((atom_pixels(post) - fade / 3.0) / (fade - fade / 3.0), 0.0, 1.0)
+    return width * float(t * t * (3.0 - 2.0 * t))
 
 
 @register_pass("edgePost")
 class EdgePass(EffectPass):
     glsl = (EDGE_FRAGMENT,)
-    internal_uniforms = frozenset({"u_stride"})   # sample_distance in device pixels
+    internal_uniforms = frozenset({"u_stride", "u_line_opacity"})
 
     def reach(self, post, properties):
         # ink lies at most one stride outside a silhouette
-        return stride_pixels(properties["sample_distance"], post.pixel_scale) + 2
+        return stride_pixels(properties["sample_distance"], post.size[1]) + 2
 
     def run(self, post, properties) -> None:
         uniforms = {**self.uniforms(properties),
-                    "u_stride": stride_pixels(properties["sample_distance"], post.pixel_scale)}
+                    "u_stride": stride_pixels(properties["sample_distance"], post.size[1]),
+                    "u_line_opacity": line_opacity(properties, post)}
         post.draw(post.program(EDGE_FRAGMENT), post.output,
                   {"color": post.color, "normal": post.normal, "depth": post.depth}, uniforms)
