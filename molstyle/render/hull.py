@@ -40,7 +40,15 @@ def hull_size(group: Group) -> float:
 
 # The line may be at most this fraction of a typical atom's radius wide: where
 # atoms are a few pixels across (a protein) a fixed screen width would bury them.
+# The cap grows with hull_size past REFERENCE_SIZE (as its square root, to a whole
+# radius at most), so every hull_size of the declared range widens the line.
 LIMIT_OF_ATOM_RADIUS = 0.3
+REFERENCE_SIZE = 0.02
+
+
+def limit_fraction(size: float) -> float:
+    """The cap on the line's width, as a fraction of the atom radius, for hull_size."""
+    return min(1.0, LIMIT_OF_ATOM_RADIUS * (max(size, REFERENCE_SIZE) / REFERENCE_SIZE) ** 0.5)
 
 
 def hull_uniforms(camera: Camera, size: float, atom_radius: float) -> dict:
@@ -49,7 +57,7 @@ def hull_uniforms(camera: Camera, size: float, atom_radius: float) -> dict:
     return {"u_hull_size": float(size),
             "u_hull_aspect": (float(p[0, 0] / p[1, 1]), 1.0),
             # a world length L at view distance w spans L * p[1,1] in clip space (before / w)
-            "u_hull_limit": float(LIMIT_OF_ATOM_RADIUS * atom_radius * p[1, 1])}
+            "u_hull_limit": float(limit_fraction(size) * atom_radius * p[1, 1])}
 
 
 def whole_bonds(molecule: Molecule, rep: Representation, frame: int) -> np.ndarray:

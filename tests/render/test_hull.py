@@ -84,7 +84,9 @@ def test_no_outline_across_the_middle_of_a_bond(render):
 
 def test_line_stays_thinner_than_small_atoms(render):
     # atoms a few pixels wide (far apart, so the framing shrinks them): the hull
-    # may not push out by more than 0.3 of the atom's radius, or ink buries them
+    # may not push out by more than its cap (0.3 of the atom's radius at
+    # hull_size 0.02, growing as the square root of hull_size), or ink buries them
+    from molstyle.render.hull import limit_fraction
     mol = molecule(["C", "C"], [(-8.0, 0.0, 0.0), (8.0, 0.0, 0.0)])
     image = render(mol, 0.1)
     plain = render(mol, 0.0)
@@ -94,7 +96,7 @@ def test_line_stays_thinner_than_small_atoms(render):
     radius_px = (left.max() - left.min() + 1) / 2
     ring = int(is_outline(image[h // 2, : w // 2]).sum()) / 2      # one side of the left atom
     assert radius_px > 3
-    assert 0 < ring <= 0.3 * radius_px + 1
+    assert 0 < ring <= limit_fraction(0.1) * radius_px + 1
     assert ring < 0.1 * h / 2          # thinner than hull_size alone would make it
 
 
