@@ -10,5 +10,5 @@ class HullOutline:
     outline_color = Color((0, 0, 0), help="colour of the hull outline")
     hull_size = Float(0.0, min=0.0, max=0.2, uniform=False, help=(
         "hull outline width, in clip-space units (1 = half the image height; 0.02 is a thin line), "
-        "the same at every zoom but never more than 0.3 of an atom's radius on screen; "
+        "the same at every zoom but never more than 0.3 of an atom's radius on screen at 0.02 (the cap grows as the square root of hull_size, to one radius at most); "
         "0 disables the hull pass. Bonds get one hull from atom to atom"))

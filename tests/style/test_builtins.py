@@ -68,11 +68,13 @@ def test_scientific_is_orthographic_basic():
 def test_advertisement_has_ssao_dof_and_a_soft_shadow():
     style = load_style("advertisement")
     basic = style.shaders[style.mapping.atom]
-    assert (basic.shader, basic.properties["smoothness"], basic.properties["metallic"]) == ("basic", 0.15, 0.3)
+    assert (basic.shader, basic.properties["smoothness"], basic.properties["metallic"]) == ("basic", 0.6, 0.1)
     posts = [style.shaders[n] for n in style.mapping.post_effects]
     assert [p.shader for p in posts] == ["ssaoPost", "dofPost"]
-    assert posts[0].properties["radius"] == 0.03 and posts[0].properties["ssao_factor"] == 1.0
-    assert posts[1].properties["layers"] == (0.1, 0.2, 0.37, 0.43)
+    # tuned for a studio look (issue 13): glossier, wider occlusion, a focus band
+    # that keeps the subject at the image centre sharp (autofocus)
+    assert posts[0].properties["radius"] == 0.04 and posts[0].properties["ssao_factor"] == 1.0
+    assert posts[1].properties["layers"] == (0.0, 0.15, 0.5, 0.75) and posts[1].properties["autofocus"]
     assert any(light.shadow == "soft" for light in style.lights)
 
 
