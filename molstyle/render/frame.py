@@ -65,6 +65,7 @@ class Frame:
     lights: Sequence[LightSettings]       # the style's lights, placed (LightProvider.place_lights)
     bounds: Bounds                        # the molecule's bounding sphere
     frame_index: int = 0                  # the molecule's frame (model) drawn
+    render_scale: float = 1.0             # the G-buffer's size over the target's (adaptive resolution)
 
     @property
     def size(self) -> Tuple[int, int]:

@@ -107,7 +107,7 @@ class Renderer:
                      depth_range=self.depth_range(camera), region=self.screen_region(camera),
                      selections=self._selections, pixel_scale=self.pixel_ratio * self.render_scale,
                      timer=self.timer, lights=self.lights, bounds=self._drawables_bounds,
-                     frame_index=self.frame_index)
+                     frame_index=self.frame_index, render_scale=self.render_scale)
 
     def scene_pass(self, frame: Frame) -> None:
         self.gbuffer.clear(frame.camera.bgcolor)

@@ -39,9 +39,12 @@ def effect_variants(name: str) -> Iterator[Variant]:
         yield FULLSCREEN, fragment, {}
 
 
-# the renderer's own passes, whatever the style: shadows, hulls, the final copy
+# the renderer's own passes, whatever the style: shadows, hulls, anti-aliasing
+# (antialias.py, accumulate.py), the final copy
 RENDERER_VARIANTS = (*SHADOW_PROGRAMS, *IMPOSTOR_SHADOW_PROGRAMS, *HULL_PROGRAMS,
-                     *IMPOSTOR_HULL_PROGRAMS, (FULLSCREEN, "post/copy.frag", {}))
+                     *IMPOSTOR_HULL_PROGRAMS, (FULLSCREEN, "post/copy.frag", {}),
+                     (FULLSCREEN, "post/fxaa.frag", {}), (FULLSCREEN, "post/accumulate.frag", {}),
+                     (FULLSCREEN, "post/accumulate_present.frag", {}))
 
 
 def _all_variants() -> Iterator[Variant]:

@@ -10,7 +10,9 @@ from tests.scenes import foreground, light, molecule, style
 SIZE = (192, 144)
 CHAIN = molecule(["C", "O", "N"], [(-1.5, -0.4, 0.0), (0.0, 0.5, 0.3), (1.5, -0.2, -0.4)],
                  [(0, 1), (1, 2)])
-EDGES = style(post=[("edgePost", {"edge_color": (255, 0, 255)})], lights=(light((0, 0, 10)),))
+# one-pixel lines at this size: sample_distance counts pixels of a 768-pixel-high image
+EDGES = style(post=[("edgePost", {"edge_color": (255, 0, 255), "sample_distance": -(-768 // SIZE[1]),
+                                  "fade_below": 0.0})], lights=(light((0, 0, 10)),))
 
 
 def presented(gl_ctx, renderer):
@@ -74,7 +76,8 @@ def solid(image):
 def test_edge_lines_keep_their_screen_width_at_reduced_scale(gl_ctx):
     # pixel-sized properties shrink with the scale: a 2-pixel stride at full size is
     # 1 pixel at half size, as wide on screen
-    sty = style(post=[("edgePost", {"edge_color": (255, 0, 255), "sample_distance": 2})],
+    sty = style(post=[("edgePost", {"edge_color": (255, 0, 255), "sample_distance": 2 * -(-768 // SIZE[1]),
+                                    "fade_below": 0.0})],
                 lights=(light((0, 0, 10)),))
     renderer = Renderer(gl_ctx, CHAIN, sty, size=SIZE)
     try:

@@ -159,7 +159,9 @@ def test_ssao_darkens_the_contact_of_impostors(gl_ctx):
 
 def test_edges_on_impostors_match_the_mesh(gl_ctx):
     edge = (255, 0, 255)
-    sty = style(post=[("edgePost", {"edge_color": edge})], lights=FRONT)
+    # one-pixel lines at this size (sample_distance counts pixels of a 768-high image)
+    sty = style(post=[("edgePost", {"edge_color": edge, "sample_distance": -(-768 // SIZE[1]),
+                                    "fade_below": 0.0})], lights=FRONT)
     images = [draw(gl_ctx, CHAIN, g, sty) for g in ("mesh", "impostor")]
     counts = [np.all(image == np.array(edge, np.uint8), axis=-1).sum() for image in images]
     assert counts[1] > 50 and abs(counts[0] - counts[1]) <= 0.1 * counts[0], counts

@@ -26,20 +26,26 @@ def stride_pixels(sample_distance: float, height: int) -> int:
     return max(1, int(round(stride_width(sample_distance, height))))
 
 
+def full_height(post) -> float:
+    """The target's height at full scale: a frame drawn smaller while the view
+    moves (adaptive resolution) keeps the lines' look, upscaled."""
+    return post.size[1] / max(getattr(post.frame, "render_scale", 1.0), 1e-6)
+
+
 def atom_pixels(post) -> float:
-    """The median visible atom radius on screen, in pixels of the target."""
+    """The median visible atom radius on screen, in pixels at full scale."""
     selections = post.frame.selections
     radii = selections.radii[selections.visible]
     if len(radii) == 0:
         return float("inf")
     camera = post.camera
-    scale = camera.projection[1, 1] * post.size[1] / 2.0      # pixels per view unit at depth 1
+    scale = camera.projection[1, 1] * full_height(post) / 2.0  # pixels per view unit at depth 1
     per_unit = scale if camera.orthographic else scale / max(camera.distance, 1e-6)
     return float(np.median(radii)) * per_unit
 
 
 def line_opacity(properties, post) -> float:
-    width = min(1.0, stride_width(properties["sample_distance"], post.size[1]))
+    width = min(1.0, stride_width(properties["sample_distance"], full_height(post)))
     fade = float(properties["fade_below"])
     if fade <= 0.0:
         return width
