@@ -15,7 +15,7 @@ class EdgePost(PostEffect):
 
     sample_distance = Int(1, min=1, max=16, uniform=False, help=(
         "Sobel stride in pixels of a 768-pixel-high image (it scales with the image): lines are about "
-        "twice this wide; under one pixel the line keeps one pixel and fades instead"))
+        "twice this wide, and one pixel at least"))
     normal_threshold = Float(0.5, min=0.0, max=8.0, help=(
         "an edge where the normal changes by more than this across the Sobel window "
         "(0.5 is about 30 degrees; lower also outlines gentle curvature); atom-bond junctions "

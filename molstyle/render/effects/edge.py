@@ -5,8 +5,8 @@ One full-screen pass (shaders/post/edge.frag). It finds silhouettes against the
 background and against other atoms (depth jumps) and the junctions where a bond
 enters an atom (a change of kind in the window); other creases with `creases`.
 The stride is in pixels of a 768-pixel-high image and scales with the target,
-so a 2048-wide still has the lines of the 1024 one; under a pixel the line
-keeps one pixel and fades by the fraction. Lines also fade with the atoms'
+so a 2048-wide still has the lines of the 1024 one; a line is one pixel at
+least (a hairline), so a small image keeps its outlines. Lines also fade with the atoms'
 size on screen (`fade_below`): line density control for proteins.
 """
 import numpy as np
@@ -45,12 +45,12 @@ def atom_pixels(post) -> float:
 
 
 def line_opacity(properties, post) -> float:
-    width = min(1.0, stride_width(properties["sample_distance"], full_height(post)))
+    """1, or less where the atoms are small on screen (`fade_below`)."""
     fade = float(properties["fade_below"])
     if fade <= 0.0:
-        return width
+        return 1.0
     t = np.clip((atom_pixels(post) - fade / 3.0) / (fade - fade / 3.0), 0.0, 1.0)
-    return width * float(t * t * (3.0 - 2.0 * t))
+    return float(t * t * (3.0 - 2.0 * t))
 
 
 @register_pass("edgePost")
