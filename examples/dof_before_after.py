@@ -3,9 +3,9 @@
 The plain method keeps a sharp outline around near atoms and lets in-focus atoms
 glow into the blurred far layer; `soft_edges` (the default) blurs each layer from
 its own pixels and lays the near layer over the rest by its blurred coverage.
-Writes docs/images/dof_before_after.png.
+Writes out/dof_before_after.png (docs/images/ with --out docs/images).
 
-    python examples/dof_before_after.py [molecule-file]
+    python examples/dof_before_after.py [molecule-file] [--out docs/images]
 """
 import sys
 from pathlib import Path
@@ -21,7 +21,8 @@ from molstyle.style.model import (CameraSettings, LightSettings, ShaderInstance,
                                   Style)
 
 REPO = Path(__file__).resolve().parent.parent
-OUTPUT = REPO / "docs" / "images" / "dof_before_after.png"
+# out/ (not committed); docs/images/ only when asked: --out docs/images
+OUTPUT_FOLDER = REPO / "out"
 SIZE = (480, 360)
 
 
@@ -35,8 +36,10 @@ def default_molecule() -> Path:
 def dof_style(soft_edges: bool) -> Style:
     shaders = {
         "gloss": ShaderInstance("gloss", "basic", {"smoothness": 0.4, "metallic": 0.2}),
-        "focus": ShaderInstance("focus", "dofPost", {"layers": (0.2, 0.32, 0.5, 0.62),
-                                                     "blur_size": 8.0, "soft_edges": soft_edges}),
+        # the layers over the molecule's own depth (autofocus off) to show the method;
+        # blur_size counts pixels of a 768-pixel-high image: 8 pixels here
+        "focus": ShaderInstance("focus", "dofPost", {"layers": (0.2, 0.32, 0.5, 0.62), "autofocus": False,
+                                                     "blur_size": 8.0 * 768 / SIZE[1], "soft_edges": soft_edges}),
     }
     return Style(camera=CameraSettings(bgcolor=(28, 32, 42), fov=25.0), shaders=shaders,
                  mapping=ShaderMapping("gloss", "gloss", ("focus",)),
@@ -44,7 +47,7 @@ def dof_style(soft_edges: bool) -> Style:
 
 
 def render(ctx, molecule, soft_edges: bool) -> np.ndarray:
-    renderer = Renderer(ctx, molecule, dof_style(soft_edges), size=SIZE)
+    renderer = Renderer(ctx, molecule, dof_style(soft_edges), size=SIZE, antialias=True)
     renderer.set_view(View(rotation=rotation_matrix(10, 55, 0), zoom=1.0))
     image = renderer.render_image()
     renderer.release()
@@ -52,7 +55,14 @@ def render(ctx, molecule, soft_edges: bool) -> np.ndarray:
 
 
 def main() -> None:
-    molecule = read_molecule(sys.argv[1] if len(sys.argv) > 1 else default_molecule())
+    args = sys.argv[1:]
+    folder = OUTPUT_FOLDER
+    if "--out" in args:
+        at = args.index("--out")
+        folder = Path(args[at + 1])
+        del args[at:at + 2]
+    OUTPUT = folder / "dof_before_after.png"
+    molecule = read_molecule(args[0] if args else default_molecule())
     ctx = headless_context()
     before, after = render(ctx, molecule, False), render(ctx, molecule, True)
     picture = Image.fromarray(np.concatenate([before, after], axis=1))

@@ -1,6 +1,6 @@
 """The three comic outline methods side by side, and what `steps` does.
 
-Writes two PNGs for docs/styles.md (or to --out):
+Writes two PNGs to out/ (or to --out; docs/styles.md shows them from docs/images):
   outlines.png        one molecule, one view: edgePost | dot-product rim | hull
   outlines_steps.png  toon bands with steps 2, 4 and 8
 
@@ -45,7 +45,7 @@ def with_properties(style, instance: str, **properties):
 
 
 def render(ctx, molecule, style, angles, zoom) -> np.ndarray:
-    renderer = Renderer(ctx, molecule, style, size=PANEL)
+    renderer = Renderer(ctx, molecule, style, size=PANEL, antialias=True)
     renderer.set_view(View(rotation=rotation_matrix(*angles), zoom=zoom))
     image = renderer.render_image()
     renderer.release()
@@ -86,7 +86,8 @@ def main(argv=None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--molecule", default="caffeine.xyz")
     parser.add_argument("--steps-molecule", default="water.xyz")
-    parser.add_argument("--out", type=Path, default=REPO / "docs" / "images")
+    # out/ is not committed: the docs' images change only when asked (--out docs/images)
+    parser.add_argument("--out", type=Path, default=REPO / "out")
     args = parser.parse_args(argv)
     args.out.mkdir(parents=True, exist_ok=True)
     ctx = headless_context()

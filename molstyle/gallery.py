@@ -114,7 +114,8 @@ def render_gallery(columns: Sequence[Column], rows: Sequence[Row], out_dir: Path
         for row in rows:
             for column in columns:
                 progress.step(f"{row.name} / {column.name}")
-                image = render_array(row.molecule, column.style, size=size, angles=angles, ctx=ctx)
+                image = render_array(row.molecule, column.style, size=size, angles=angles, ctx=ctx,
+                                     antialias=True)
                 save_png(image, out_dir / image_name(row, column))
     finally:
         progress.close()

@@ -52,7 +52,8 @@ class VtkWorker:
     """The VTK process: one JSON line per command, one per answer."""
 
     def __init__(self, setup: dict):
-        env = {**os.environ, "PYTHONPATH": str(cases.REPO) + os.pathsep + os.environ.get("PYTHONPATH", "")}
+        root = Path(__file__).resolve().parents[2]   # the checkout, for `-m molstyle.bench.vtk_worker`
+        env = {**os.environ, "PYTHONPATH": str(root) + os.pathsep + os.environ.get("PYTHONPATH", "")}
         self.process = subprocess.Popen([sys.executable, "-m", "molstyle.bench.vtk_worker"],
                                         stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True, env=env)
         self.hello = self.ask(setup)
