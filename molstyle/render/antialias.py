@@ -1,9 +1,9 @@
 """Image-space anti-aliasing (FXAA-class, shaders/post/fxaa.frag) after the post
 effects, and the jitter of progressive accumulation (render/accumulate.py).
 
-FXAA needs the colour only: one full-screen pass from the chain's result into
-the G-buffer's other colour target (the chain is done with both), so it costs
-one texture read per tap where there is an edge and nothing else. The front
+FXAA needs the colour only: one pass from the chain's result into the G-buffer's
+other colour target (the chain is done with both), inside the rectangle where
+the molecule and the effects drew (the rest is copied: flat background). The front
 ends turn it on (`molview render`, the window); the Renderer's default is off,
 so effect tests measure the effects' own pixels.
 """
@@ -20,18 +20,24 @@ class FXAA:
         self.ctx, self.programs = ctx, programs
         self._vao = None
 
-    def run(self, gbuffer, texture: moderngl.Texture) -> moderngl.Texture:
-        """`texture` (one of the G-buffer's colour targets) anti-aliased into the other."""
+    def run(self, gbuffer, texture: moderngl.Texture, region=None) -> moderngl.Texture:
+        """`texture` (one of the G-buffer's colour targets) anti-aliased into the
+        other; only inside `region` (x, y, w, h: where the molecule and its
+        effects drew, None: everywhere), the rest copied as it is."""
         program = self.programs.get(FULLSCREEN, FXAA_FRAGMENT)
         if self._vao is None:
             self._vao = self.ctx.vertex_array(program, [])
         output = gbuffer.other(texture)
         target = gbuffer.target_for(output)
+        if region is not None:
+            self.ctx.copy_framebuffer(target, gbuffer.target_for(texture))
+            target.scissor = tuple(int(v) for v in region)
         target.use()
         texture.use(location=0)
         width, height = gbuffer.size
         set_uniforms(program, {"t_color": 0, "u_texel": (1.0 / width, 1.0 / height)})
         self._vao.render(moderngl.TRIANGLES, vertices=3)
+        target.scissor = None
         return output
 
     def release(self) -> None:

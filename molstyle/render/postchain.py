@@ -178,6 +178,7 @@ class PostChain:
                 post.region = region
                 effect.run(post, resolved.properties)
             current = gbuffer.other(current)
+        self.last_region = region   # where the result differs from the background (antialias.py)
         return current
 
     def release(self) -> None:

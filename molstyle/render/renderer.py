@@ -22,7 +22,7 @@ from molstyle.render.impostors import ImpostorDrawables, choose_geometry
 from molstyle.render.instances import build_geometry, style_atoms
 from molstyle.render.postchain import FULLSCREEN, PostChain
 from molstyle.render.profiler import PassTimer
-from molstyle.render.region import molecule_rect
+from molstyle.render.region import grown, molecule_rect
 from molstyle.render.programs import ProgramCache, set_uniforms
 from molstyle.render.scene import SceneDrawables
 from molstyle.render.shadows import ShadowPass
@@ -97,7 +97,9 @@ class Renderer:
         color = self.unfiltered = self._chain.run(frame)   # before FXAA (accumulate.py)
         if self.antialias:
             with self.timer.measure("fxaa"):
-                color = self._fxaa.run(self.gbuffer, color)
+                # FXAA reads +-1 pixel and its edge search stays on the molecule's edges
+                region = grown(getattr(self._chain, "last_region", None), 2, self.gbuffer.size)
+                color = self._fxaa.run(self.gbuffer, color, region)
         return color
 
     def frame(self) -> Frame:

@@ -17,19 +17,24 @@ out vec4 o_color;
 const float EDGE_THRESHOLD = 0.125;      // of the local maximum luma
 const float EDGE_THRESHOLD_MIN = 0.0312;
 const float SUBPIXEL = 0.75;
-const int SEARCH_STEPS = 10;
-const float STEP_SIZES[10] = float[10](1.0, 1.0, 1.0, 1.0, 1.5, 2.0, 2.0, 2.0, 4.0, 8.0);
+const int SEARCH_STEPS = 6;
+const float STEP_SIZES[6] = float[6](1.0, 1.5, 2.0, 2.0, 4.0, 8.0);
 
 float luma(vec3 c) { return dot(c, vec3(0.299, 0.587, 0.114)); }
 float luma_at(vec2 uv) { return luma(textureLod(t_color, uv, 0.0).rgb); }
+// the 3x3 neighbours by texel (no filtering: most pixels stop after these)
+float luma_near(ivec2 pixel, ivec2 offset) {
+    return luma(texelFetch(t_color, clamp(pixel + offset, ivec2(0), textureSize(t_color, 0) - 1), 0).rgb);
+}
 
 void main() {
-    vec4 center = textureLod(t_color, v_uv, 0.0);
+    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    vec4 center = texelFetch(t_color, pixel, 0);
     float m = luma(center.rgb);
-    float n = luma_at(v_uv + vec2(0.0, u_texel.y));
-    float s = luma_at(v_uv - vec2(0.0, u_texel.y));
-    float e = luma_at(v_uv + vec2(u_texel.x, 0.0));
-    float w = luma_at(v_uv - vec2(u_texel.x, 0.0));
+    float n = luma_near(pixel, ivec2(0, 1));
+    float s = luma_near(pixel, ivec2(0, -1));
+    float e = luma_near(pixel, ivec2(1, 0));
+    float w = luma_near(pixel, ivec2(-1, 0));
     float high = max(max(max(n, s), max(e, w)), m);
     float low = min(min(min(n, s), min(e, w)), m);
     float range = high - low;
@@ -37,10 +42,10 @@ void main() {
         o_color = center;
         return;
     }
-    float ne = luma_at(v_uv + u_texel);
-    float sw = luma_at(v_uv - u_texel);
-    float nw = luma_at(v_uv + vec2(-u_texel.x, u_texel.y));
-    float se = luma_at(v_uv + vec2(u_texel.x, -u_texel.y));
+    float ne = luma_near(pixel, ivec2(1, 1));
+    float sw = luma_near(pixel, ivec2(-1, -1));
+    float nw = luma_near(pixel, ivec2(-1, 1));
+    float se = luma_near(pixel, ivec2(1, -1));
 
     // sub-pixel aliasing: how much the pixel differs from its 3x3 neighbourhood
     float average = (2.0 * (n + s + e + w) + ne + nw + se + sw) / 12.0;
