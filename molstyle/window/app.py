@@ -99,7 +99,7 @@ class Window:
         if self.adaptive.full_frame_due(self.clock()):
             self.dirty = True    # the view came to rest: one frame at full quality
         drew = False
-        if (self.dirty or self.show_fps) and min(self.fb_size) > 0:
+        if self.dirty and min(self.fb_size) > 0:
             self.draw()
             drew = True
         elif (self.refining() or self.show_fps) and min(self.fb_size) > 0:
