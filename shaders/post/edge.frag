@@ -13,7 +13,8 @@
 // around every junction, not a dotted one that the normals' angle decides. Where
 // two atoms merely intersect at similar depth (space-filling models), or across
 // a bond's curvature at a wide stride, there is no line unless u_creases asks
-// for every normal jump over the threshold. u_line_opacity fades the lines with
+// for every normal jump over the threshold; a normal jump over a small depth
+// step (an atom just in front of another) stays a silhouette. u_line_opacity fades the lines with
 // the atoms' size on screen (molstyle/render/effects/edge.py): a protein at
 // gallery size is a picture, not a mat of ink.
 precision highp float;
@@ -117,7 +118,11 @@ void main() {
     }
     bool crease = normal_gradient > u_normal_threshold && !tiny(column, row);
     bool junction = atoms && bonds && normal_gradient > 0.25 * u_normal_threshold;
-    bool edge = depth_edge || junction || (u_creases && crease);
+    // a normal jump with a depth step (a quarter of the depth edge's) is one
+    // object over another, nearer by less than the depth threshold: a silhouette;
+    // without one it is where two surfaces merely meet (creases only)
+    bool occluding = depth_gradient > 0.25 * u_depth_threshold;
+    bool edge = depth_edge || junction || ((u_creases || occluding) && crease);
     vec3 ink = mix(color.rgb, linear_to_srgb(u_edge_color), u_line_opacity);
     o_color = edge ? vec4(ink, 1.0) : color;
 }
