@@ -157,7 +157,8 @@ def render_gallery(columns: Sequence[Column], rows: Sequence[Row], out_dir: Path
         for i, row in enumerate(rows):
             for j, column in enumerate(columns):
                 progress.step(f"{row.name} / {column.name}")
-                image = render_array(row.molecule, column.style, size=size, angles=angles, ctx=ctx)
+                image = render_array(row.molecule, column.style, size=size, angles=angles, ctx=ctx,
+                                     antialias=True)
                 save_png(image, out_dir / names[i, j])
     finally:
         progress.close()

@@ -85,7 +85,8 @@ def save_still(window, clock=time.monotonic) -> Optional[Path]:
     try:
         image = render_array(window.molecule, window.renderer.style, size=size,
                              frame=window.renderer.frame_index, view=document.view, ctx=window.ctx,
-                             geometry=window.renderer.geometry_override, supersample=n)
+                             geometry=window.renderer.geometry_override, supersample=n,
+                             antialias=True)
     except MolstyleError as error:
         print(f"molview: error: {error}", file=window.err, flush=True)
         return None

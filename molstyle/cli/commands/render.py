@@ -20,6 +20,8 @@ def add_arguments(parser) -> None:
     add_view_options(parser)
     parser.add_argument("--supersample", type=whole_number, default=1, metavar="N",
                         help="render N times larger and average down: smooth edges for stills (default 1, as the window)")
+    parser.add_argument("--no-antialias", dest="antialias", action="store_false",
+                        help="no image-space anti-aliasing (FXAA) after the effects (default: on, as in the window)")
 
 
 def run(args) -> int:
@@ -40,7 +42,7 @@ def run(args) -> int:
             style = load_style(args.style)
             view, frame, size = view_from_args(args, molecule, style)
             image = render_array(molecule, style, size=size, frame=frame, view=view, geometry=args.geometry,
-                                 supersample=args.supersample)
+                                 supersample=args.supersample, antialias=args.antialias)
             save_png(image, output)
     except RenderValueError as error:   # the library's parameter is this command's option
         raise MolstyleError(f"--{error.name} {error.value}: {error.problem}") from None
