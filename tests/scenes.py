@@ -57,3 +57,25 @@ def dilate(mask, steps):
 
 def erode(mask, steps):
     return ~dilate(~mask, steps)
+
+
+def sphere_view(mol, sty, aspect, zoom=1.0):
+    """A View pinned to the framing before views fitted the outline (issue #17): the
+    bounding sphere of every atom, radii included, about its box's middle, filling
+    1/camera.margin of the smaller side (in perspective: inside the view cone). For
+    tests whose scales in pixels were set by it."""
+    import math
+    from molstyle.providers.camera import View
+    from molstyle.render.instances import style_atoms
+    radii = style_atoms(mol, sty.representation, sty.mapping.atom, sty.mapping.connector, sty.rules).radii
+    frames = mol.frames
+    low = frames.min(axis=(0, 1)) - radii.max(initial=0.0)
+    high = frames.max(axis=(0, 1)) + radii.max(initial=0.0)
+    center = (low + high) / 2.0
+    reach = np.linalg.norm(frames - center, axis=2).max(initial=0.0) + radii.max(initial=0.0)
+    extent = float(max(reach, 0.5)) * sty.camera.margin
+    if not sty.camera.orthographic:   # the old eye distance: the sphere's tangents in the tighter half-angle
+        tan = math.tan(math.radians(sty.camera.fov) / 2.0)
+        half_angle = math.atan(min(1.0, aspect) * tan)
+        extent *= tan * min(1.0, aspect) / math.sin(half_angle)
+    return View(zoom=zoom, center=tuple(float(v) for v in center), extent=extent)

@@ -51,7 +51,8 @@ def test_center_on_a_selection(tmp_path, capsys):
 
 
 def test_fit_frames_tightly_and_fits_a_selection(tmp_path, capsys):
-    assert height(render(tmp_path, "--fit")) == pytest.approx(0.95, abs=0.015)
+    # FXAA off: its softened rim pixels would count toward the outline's height
+    assert height(render(tmp_path, "--fit", "--no-antialias")) == pytest.approx(0.95, abs=0.015)
     one = render(tmp_path, "--center-on", '{"index": [0]}', "--fit")
     red = np.mean([is_oxygen_red(p) for p in one.reshape(-1, 3)])
     assert red > 0.3   # one oxygen fills the frame

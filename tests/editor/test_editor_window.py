@@ -116,7 +116,8 @@ def test_ctrl_s_saves_the_file_that_renders_what_the_window_showed(window, sheet
     assert window.styles.current.error is None
     window.close()
     with gl_ctx:
-        expected = render_array(FORMALDEHYDE, load_style(sheet), size=size, ctx=gl_ctx)
+        # FXAA on, as the window's first frame and `molview render` (issue #13)
+        expected = render_array(FORMALDEHYDE, load_style(sheet), size=size, ctx=gl_ctx, antialias=True)
     np.testing.assert_array_equal(shown, expected)
 
 

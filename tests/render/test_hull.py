@@ -112,8 +112,13 @@ def test_enlarged_atoms_get_a_wider_hull(gl_ctx):
     shaders = dict(base.shaders, big=ShaderInstance("big", "toon", dict(hull)))
     two = dataclasses.replace(base, shaders=shaders, rules=(
         Rule(select=freeze({"index": [0]}), atom="big", radius_scale=2.0),))
+    from tests.scenes import sphere_view
     mol = molecule(["C", "C"], [[-4, 0, 0], [4, 0, 0]])
     renderer = Renderer(gl_ctx, mol, two, size=(240, 120))
+    # pinned to the bounding-sphere framing: atoms small enough on screen that both lines
+    # reach their caps (a tight fit draws them so large that hull_size's own push, the
+    # same for both, stays under the big atom's cap)
+    renderer.set_view(sphere_view(mol, two, 2.0))
     image = renderer.render_image().astype(int)
     renderer.release()
     ring = (image[:, :, 0] > 200) & (image[:, :, 1] < 60) & (image[:, :, 2] > 200)

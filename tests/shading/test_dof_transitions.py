@@ -20,7 +20,8 @@ SHARP = [0.02, 0.05, 0.95, 0.98]
 
 
 def render(ctx, layers, soft_edges=False):
-    post = [("dofPost", {"layers": layers, "blur_size": 7.0, "soft_edges": soft_edges})]
+    # layers over the molecule's own depth (autofocus off), as the probe is placed
+    post = [("dofPost", {"layers": layers, "blur_size": 7.0, "soft_edges": soft_edges, "autofocus": False})]
     sty = style(post=post, lights=[light((0, 0, 10))], bgcolor=DARK, atom_scale=0.8)
     renderer = Renderer(ctx, SCENE, sty, size=SIZE)
     # centred on the probe: a fitted outline centre sits toward the (larger) front atom

@@ -124,9 +124,18 @@ def test_a_protein_seen_whole_stays_a_picture_not_a_sheet_of_ink(gl_ctx):
     from molstyle.render.headless import render_array
     from molstyle.style.loader import load_style
     from tests.conftest import BUNDLED_MOLECULES
-    image = render_array(read_molecule(BUNDLED_MOLECULES / "4hhb.pdb"), load_style("education"),
-                         size=(320, 240), ctx=gl_ctx)
-    pixels = image[foreground(image)].astype(int)
-    ink = (pixels.max(axis=1) < 40).mean()
-    # 68 % when this bound was set; plain Sobel: 100 %. Lines still drawn: over 40 %
-    assert 0.4 < ink < 0.72, f"{ink:.0%} of the protein is ink"
+    import dataclasses
+    molecule, education = read_molecule(BUNDLED_MOLECULES / "4hhb.pdb"), load_style("education")
+
+    def ink(style):
+        image = render_array(molecule, style, size=(320, 240), ctx=gl_ctx)
+        pixels = image[foreground(image)].astype(int)
+        return (pixels.max(axis=1) < 40).mean()
+    # 68 % when this bound was set; plain Sobel: 100 %; fade_below (issue #13) now
+    # drops the lines of atoms this small, so the picture keeps its colours
+    assert ink(education) < 0.72, f"{ink(education):.0%} of the protein is ink"
+    # the Sobel still finds lines at this size: with the fade off they are drawn
+    edge = education.shaders["edge"]
+    unfaded = dataclasses.replace(education, shaders={**education.shaders, "edge": dataclasses.replace(
+        edge, properties={**edge.properties, "fade_below": 0.0})})
+    assert ink(unfaded) > 0.4, f"{ink(unfaded):.0%} of the protein is ink with full lines"

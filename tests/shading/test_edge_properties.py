@@ -57,7 +57,9 @@ def test_the_normal_threshold_is_the_step_it_inks_across_and_down(gl_ctx):
     steps = np.concatenate([np.linalg.norm(normals[nr, nc] - BACKGROUND_NORMAL, axis=1)
                             for _, _, nr, nc, _ in sides])
     for threshold, least, most in ((np.percentile(steps, 20) - 0.01, 0.6, 1.0), (steps.max() + 0.05, 0.0, 0.1)):
-        image, _, _ = render(gl_ctx, normal_threshold=float(threshold), depth_threshold=10.0)
+        # creases: every normal jump over the threshold inks (issue #13: by default only
+        # atom-bond junctions and jumps over a depth step, which depth_threshold 10 removes)
+        image, _, _ = render(gl_ctx, normal_threshold=float(threshold), depth_threshold=10.0, creases=True)
         inked = np.all(image == np.array(EDGE, np.uint8), axis=-1)
         for r, c, _, _, side in sides:
             share = inked[r, c].mean()

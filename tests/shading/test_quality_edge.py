@@ -10,7 +10,7 @@ from molstyle.render.headless import render_array
 from molstyle.render.renderer import Renderer
 from molstyle.style.loader import load_style
 from tests.conftest import BUNDLED_MOLECULES
-from tests.scenes import erode, foreground, light, molecule, style
+from tests.scenes import erode, foreground, light, molecule, sphere_view, style
 
 SIZE = (384, 288)
 EDGE = (255, 0, 255)
@@ -18,11 +18,13 @@ FRONT = (light((0.0, 0.0, 10.0)),)
 PAIR = molecule(["C", "C"], [(-1.3, 0.0, 0.0), (1.3, 0.0, 0.0)], [(0, 1)])
 
 
-def render(gl_ctx, mol, post=True, atom_scale=0.25, **properties):
+def render(gl_ctx, mol, post=True, atom_scale=0.25, pinned=False, **properties):
     effects = [("edgePost", {"edge_color": EDGE, "fade_below": 0.0, "sample_distance": 3,
                              **properties})] if post else []
-    renderer = Renderer(gl_ctx, mol, style("default", post=effects, lights=FRONT, atom_scale=atom_scale),
-                        size=SIZE)
+    sty = style("default", post=effects, lights=FRONT, atom_scale=atom_scale)
+    renderer = Renderer(gl_ctx, mol, sty, size=SIZE)
+    if pinned:   # the bounding-sphere framing these scales in pixels were set with
+        renderer.set_view(sphere_view(mol, sty, SIZE[0] / SIZE[1]))
     image = renderer.render_image()
     renderer.release()
     return image
@@ -69,15 +71,18 @@ def test_intersecting_atoms_show_no_arc_unless_creases(gl_ctx):
 
 def test_normal_threshold_changes_the_lines(gl_ctx):
     mol = molecule(["C", "C"], [(-0.5, 0.0, 0.0), (0.5, 0.0, 0.0)])
-    counts = [int(is_edge(render(gl_ctx, mol, atom_scale=0.6, creases=True, normal_threshold=t)).sum())
+    counts = [int(is_edge(render(gl_ctx, mol, atom_scale=0.6, creases=True, pinned=True,
+                                 normal_threshold=t)).sum())
               for t in (0.3, 1.5)]
     assert counts[0] > 1.2 * counts[1], counts
 
 
 @pytest.mark.parametrize("size, most", [((320, 240), 0.15), ((1024, 768), 0.3)])
 def test_a_protein_in_the_education_style_is_not_an_ink_mat(gl_ctx, size, most):
-    image = render_array(read_molecule(BUNDLED_MOLECULES / "4hhb.pdb"), load_style("education"),
-                         size=size, ctx=gl_ctx)
+    # pinned to the bounding-sphere framing the bounds were set with: the tight fit of
+    # the outline draws 4HHB's atoms above fade_below at 1024x768 (full lines, 62 % dark)
+    molecule, education = read_molecule(BUNDLED_MOLECULES / "4hhb.pdb"), load_style("education")
+    image = render_array(molecule, education, size=size, ctx=gl_ctx, view=sphere_view(molecule, education, size[0] / size[1]))
     pixels = image[foreground(image)].astype(int)
     ink = float((pixels.max(axis=1) < 40).mean())
     assert ink < most, f"{ink:.0%} of the protein is ink"

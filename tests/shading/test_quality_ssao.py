@@ -5,7 +5,7 @@ import numpy as np
 from molstyle.molecule import read_molecule
 from molstyle.render.renderer import Renderer
 from tests.conftest import BUNDLED_MOLECULES
-from tests.scenes import foreground, light, molecule, style
+from tests.scenes import foreground, light, molecule, sphere_view, style
 
 LIGHTS = (light((-6, 7, 10)),)
 
@@ -13,7 +13,11 @@ LIGHTS = (light((-6, 7, 10)),)
 def mean_darkening(gl_ctx, mol, properties, size=(320, 240), mask=None, **representation):
     images = []
     for post in ((), (("ssaoPost", properties),)):
-        renderer = Renderer(gl_ctx, mol, style("basic", post=post, lights=LIGHTS, **representation), size=size)
+        sty = style("basic", post=post, lights=LIGHTS, **representation)
+        renderer = Renderer(gl_ctx, mol, sty, size=size)
+        # pinned to the bounding-sphere framing these bounds were set with: `radius` is a
+        # share of the screen, so a tighter fit reaches fewer angstroms and darkens less
+        renderer.set_view(sphere_view(mol, sty, size[0] / size[1]))
         images.append(renderer.render_image().astype(int))
         renderer.release()
     where = foreground(images[0].astype(np.uint8)) if mask is None else mask(images[0])

@@ -3,8 +3,10 @@
 A sphere lit from the viewer in orthographic projection has n.l = sqrt(1 - (r/R)^2)
 at distance r from its centre (R its radius on screen), so the band every pixel
 should show follows from the formula
-    light = (a+b)^g / s * clamp(floor(s * max(a(n.l)+b, 0)^g / (a+b)^g), 0, s-1)
-with non-default a (scale), b (bias), g (exponent), s (steps). A pixel counts as
+    band  = clamp(floor(s * max(a(n.l)+b, 0)^g / (a+b)^g), 0, s-1)
+    light = (a+b)^g * ((band + 1) / s)^2.2
+(issue #13: the bands evenly spaced in display brightness, the brightest the full
+colour) with non-default a (scale), b (bias), g (exponent), s (steps). A pixel counts as
 right if it shows the band of a point within a pixel of its centre (the border
 between two bands falls somewhere inside a pixel).
 """
@@ -18,6 +20,7 @@ SIZE = (160, 160)
 BASE = (220, 220, 220)
 PROPERTIES = {"scale": 0.5, "bias": 0.2, "exponent": 2.5, "steps": 5, "ambient": 0.1,
               "outline_bias": -1.0}
+TOON_GAMMA = 2.2   # shaders/shading/toon.glsl: band k shows (k+1)/s of the light on screen
 LINEAR = np.array([srgb_to_linear(v) for v in range(256)])
 
 
@@ -34,7 +37,7 @@ def light_factor(nl, p):
     a, b, g, s = p["scale"], p["bias"], p["exponent"], p["steps"]
     top = max(a + b, 1e-6) ** g
     band = np.clip(np.floor(s * np.maximum(a * nl + b, 0.0) ** g / top), 0, s - 1)
-    return top / s * band
+    return top * ((band + 1) / s) ** TOON_GAMMA
 
 
 def agreement(image, properties, color=(255, 255, 255)):

@@ -102,7 +102,9 @@ def test_shift_s_saves_a_still_at_the_chosen_size(xvfb, comic, tmp_path, gl_ctx)
     still = np.asarray(Image.open(tmp_path / out).convert("RGB"))
     assert still.shape == (72, 96, 3)
     with gl_ctx:
-        expected = render_array(read_molecule(CAFFEINE), style, size=(96, 72), view=view, supersample=2, ctx=gl_ctx)
+        # FXAA on: the still is what the printed `molview render` line makes (issue #13)
+        expected = render_array(read_molecule(CAFFEINE), style, size=(96, 72), view=view, supersample=2,
+                                ctx=gl_ctx, antialias=True)
     np.testing.assert_array_equal(still, expected)
 
 

@@ -416,6 +416,12 @@ def test_the_banner_text_is_drawn():
 
 def test_a_resting_view_refines_to_the_accumulated_mean(window, gl_ctx):
     from molstyle.render.accumulate import FRAMES
+    from tests.scenes import sphere_view
+    # the picture alone (no atom label where an earlier test left the pointer), at the
+    # bounding-sphere framing the silhouettes' share below was set with
+    window.pointer.hovered = window.pointer.selected = None
+    window.controls.view = sphere_view(FORMALDEHYDE, window.renderer.style, SIZE[0] / SIZE[1])
+    window.renderer.set_view(window.controls.view)
     first = shown(window)
     settle(window)
     assert window.accumulation.count == FRAMES
