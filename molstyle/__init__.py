@@ -6,6 +6,7 @@ light and imports no GL:
     import molstyle
     mol = molstyle.read("caffeine.xyz")
     molstyle.save_png(molstyle.render(mol, style="education"), "caffeine.png")
+    molstyle.render_batch(["library.sdf"], "thumbs", styles=["education"])
 """
 
 import types as _types
@@ -14,7 +15,7 @@ from molstyle import render as _render_package   # the subpackage: empty __init_
 
 __version__ = "0.1.0"
 
-_API = ("read", "render", "save_png", "load_style", "Scene", "View", "Image", "Molecule")
+_API = ("read", "render", "save_png", "load_style", "render_batch", "Scene", "View", "Image", "Molecule")
 __all__ = [*_API, "MolstyleError", "__version__"]
 
 

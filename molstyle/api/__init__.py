@@ -24,7 +24,8 @@ from molstyle.molecule import model
 from molstyle.render.limits import MAX_SIDE, MIN_SIDE
 from molstyle.style.model import Style
 
-__all__ = ["read", "render", "save_png", "load_style", "Scene", "View", "Image", "Molecule", "MolstyleError"]
+__all__ = ["read", "render", "save_png", "load_style", "render_batch", "Scene", "View", "Image", "Molecule",
+           "MolstyleError"]
 
 FORMATS = {"xyz": "xyz", "extxyz": "xyz", "pdb": "pdb", "cif": "cif", "mmcif": "cif",
            "sdf": "sdf", "mol": "sdf"}
@@ -124,9 +125,11 @@ def load_style(style: Union[str, Path, dict, Style] = "default") -> Style:
 # -- rendering -------------------------------------------------------------------------
 
 def render(molecule, style="default", size: Tuple[int, int] = (800, 600), view=None,
-           supersample: int = 2, frame: int = 1, geometry: Optional[str] = None) -> Image:
+           supersample: int = 2, frame: int = 1, geometry: Optional[str] = None,
+           antialias: bool = True) -> Image:
     """One picture: numpy (H, W, 3) uint8. `view`: None (the default view), a View,
-    a view document (dict) or a .view.json path; `frame` counts from 1."""
+    a view document (dict) or a .view.json path; `frame` counts from 1; `antialias`:
+    FXAA after the effects, on as in `molview render` (its --no-antialias)."""
     from molstyle.render.context import headless_context
     from molstyle.render.headless import render_array
     molecule = read(molecule) if isinstance(molecule, (str, Path)) else molecule
@@ -134,7 +137,8 @@ def render(molecule, style="default", size: Tuple[int, int] = (800, 600), view=N
     size = check_size(size)
     index = frame_index(frame, molecule)
     pixels = render_array(molecule, style, size=size, frame=index, view=camera_view(view),
-                          ctx=headless_context(), geometry=geometry, supersample=supersample)
+                          ctx=headless_context(), geometry=geometry, supersample=supersample,
+                          antialias=antialias)
     return Image(pixels)
 
 
@@ -146,6 +150,16 @@ def save_png(image, path) -> Path:
         raise MolstyleError(f"{path}: expected an (H, W, 3) uint8 picture, found {pixels.dtype} {pixels.shape}")
     write(np.ascontiguousarray(pixels), path)
     return Path(path)
+
+
+def render_batch(inputs, output, styles=("default",), **options):
+    """A whole library to one PNG per molecule and style, a manifest and an index.html
+    in the folder `output`: `molview batch` from Python (docs/batch.md). `inputs`:
+    SDF files (every record), molecule files, folders, globs, .txt/.csv path lists;
+    options: size, supersample, angles, fit, margin, antialias, workers, executor,
+    scheduler, resume, quiet, chunk_size. Returns a BatchResult (counts, paths)."""
+    from molstyle.batch import render_batch as run   # dask and tqdm only when a batch runs
+    return run(inputs, output, styles=styles, **options)
 
 
 def png_bytes(image) -> bytes:

@@ -16,7 +16,8 @@ from molstyle.views import resolve
 
 class Scene:
     def __init__(self, molecule, style="default", size: Tuple[int, int] = (800, 600),
-                 supersample: int = 2, view=None, frame: int = 1, geometry: Optional[str] = None):
+                 supersample: int = 2, view=None, frame: int = 1, geometry: Optional[str] = None,
+                 antialias: bool = True):
         self.molecule = read(molecule) if isinstance(molecule, (str, Path)) else molecule
         self._style = load_style(style)
         self._size = check_size(size)
@@ -24,6 +25,7 @@ class Scene:
         self._frame = frame_index(frame, self.molecule) + 1
         self.view = View.from_camera(camera_view(view))
         self.geometry = geometry
+        self.antialias = antialias   # FXAA after the effects, as molstyle.render and molview render
         self.renderer = None   # made at the first render, then kept
 
     # -- what can change --------------------------------------------------------------
@@ -107,6 +109,7 @@ class Scene:
         renderer = self._renderer()
         renderer.set_view(self.view.to_camera())
         renderer.set_frame(self._frame - 1)
+        renderer.antialias = bool(self.antialias)
         return Image(downsample(renderer.render_image(), self._supersample))
 
     def save(self, path) -> Path:

@@ -14,13 +14,13 @@ from pathlib import Path
 from typing import Optional, Sequence, Tuple
 
 from molstyle import __version__
-from molstyle.cli.options import MAX_SIDE   # the renderer's own limit (render/headless.py uses it too)
+from molstyle.render.limits import MAX_SIDE   # the renderer's own limit, as render/headless.py checks it
 from molstyle.errors import MolstyleError
 from molstyle.style.loader import load_style, style_files
 from molstyle.style.sources import resolve
 
 HASH_LENGTH = 20
-FIT_RANGE = (1.0, 4.0)   # as the stylesheet's camera.margin
+MARGIN_RANGE = (1.0, 4.0)   # as the stylesheet's camera.margin
 
 
 @dataclass(frozen=True)
@@ -39,21 +39,25 @@ class Job:
     size: Tuple[int, int] = (256, 256)
     supersample: int = 1
     angles: Tuple[float, float, float] = (0.0, 0.0, 0.0)
-    fit: Optional[float] = None      # the camera's framing margin; None: the style's own
+    fit: bool = False                # tight framing of the visible atoms, as `molview render --fit`
+    margin: Optional[float] = None   # the camera's framing margin; None: the style's own
+    antialias: bool = True           # FXAA after the effects, as `molview render`
 
     @property
     def options_digest(self) -> str:
         options = {"size": list(self.size), "supersample": self.supersample,
-                   "angles": list(self.angles), "fit": self.fit, "molstyle": __version__}
+                   "angles": list(self.angles), "fit": self.fit, "margin": self.margin,
+                   "antialias": self.antialias, "molstyle": __version__}
         return _digest(json.dumps(options, sort_keys=True))
 
     def options(self) -> dict:
         return {"styles": [s.name for s in self.styles], "size": f"{self.size[0]}x{self.size[1]}",
-                "supersample": self.supersample, "view": list(self.angles), "fit": self.fit}
+                "supersample": self.supersample, "view": list(self.angles), "fit": self.fit,
+                "margin": self.margin, "antialias": self.antialias}
 
 
 def make_job(styles: Sequence[str], size=(256, 256), supersample=1, angles=(0.0, 0.0, 0.0),
-             fit=None) -> Job:
+             fit=False, margin=None, antialias=True) -> Job:
     """Every style loaded once here, so a broken stylesheet stops the run before any work."""
     specs = tuple(style_spec(s) for s in (styles or ["default"]))
     names = [s.name for s in specs]
@@ -61,14 +65,16 @@ def make_job(styles: Sequence[str], size=(256, 256), supersample=1, angles=(0.0,
     if repeated:
         raise MolstyleError(f"--style {', '.join(repeated)}: given twice (each style needs its own "
                             "name for its folder of images)")
-    if fit is not None and not FIT_RANGE[0] <= float(fit) <= FIT_RANGE[1]:
-        raise MolstyleError(f"--fit {fit}: expected a framing margin from {FIT_RANGE[0]:g} to "
-                            f"{FIT_RANGE[1]:g} (1.0: the molecule touches the smaller side)")
+    if margin is not None and not MARGIN_RANGE[0] <= float(margin) <= MARGIN_RANGE[1]:
+        raise MolstyleError(f"--margin {margin}: expected a framing margin from {MARGIN_RANGE[0]:g} to "
+                            f"{MARGIN_RANGE[1]:g} (1.0: the outline touches the smaller side)")
+    if fit and margin is not None:
+        raise MolstyleError("--fit and --margin: give one or the other (--fit is its own tight margin)")
     if int(supersample) < 1 or max(size) * int(supersample) > MAX_SIDE:
         raise MolstyleError(f"--supersample {supersample}: needs a whole number from 1 to "
                             f"{MAX_SIDE // max(size)} at {size[0]}x{size[1]}")
-    return Job(specs, tuple(size), int(supersample), tuple(float(a) for a in angles),
-               None if fit is None else float(fit))
+    return Job(specs, tuple(size), int(supersample), tuple(float(a) for a in angles), bool(fit),
+               None if margin is None else float(margin), bool(antialias))
 
 
 def style_spec(name_or_path: str) -> StyleSpec:

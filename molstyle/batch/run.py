@@ -54,14 +54,17 @@ class BatchResult:
 
 def render_batch(inputs: Sequence[str], output, styles: Sequence[str] = ("default",),
                  size: Tuple[int, int] = (256, 256), supersample: int = 1,
-                 angles=(0.0, 0.0, 0.0), fit: Optional[float] = None, workers: Optional[int] = None,
+                 angles=(0.0, 0.0, 0.0), fit: bool = False, margin: Optional[float] = None,
+                 antialias: bool = True, workers: Optional[int] = None,
                  executor: str = "process", scheduler: Optional[str] = None, resume: bool = False,
                  quiet: bool = True, chunk_size: Optional[int] = None) -> BatchResult:
     """Renders every molecule of `inputs` in every style into the folder `output`.
 
     inputs: SDF files (every record), molecule files, folders, globs, .txt/.csv path lists.
     styles: built-in names or stylesheet paths; angles: the view in degrees about x, y, z;
-    fit: the framing margin (the camera's `margin`, 1.0-4.0); workers: processes (default
+    fit: tight framing of each molecule's visible atoms (as `molview render --fit`);
+    margin: the framing margin otherwise (the camera's `margin`, 1.0-4.0); antialias:
+    FXAA after the effects (as `molview render`); workers: processes (default
     the CPU count); executor: "process" or "dask" (on `scheduler`, else a LocalCluster);
     resume: skip images an earlier run made with the same hash. Bad arguments raise
     MolstyleError before any work; a bad molecule is a failed row in the manifest.
@@ -71,7 +74,7 @@ def render_batch(inputs: Sequence[str], output, styles: Sequence[str] = ("defaul
     styles = [styles] if isinstance(styles, (str, Path)) else list(styles)
     workers = (os.cpu_count() or 1) if workers is None else int(workers)
     check_executor(executor, workers, scheduler)
-    job = make_job([str(s) for s in styles], size, supersample, angles, fit)
+    job = make_job([str(s) for s in styles], size, supersample, angles, fit, margin, antialias)
     files = expand(inputs)
     out_dir = _output_folder(Path(output))
     counts = count_molecules(files)

@@ -78,8 +78,8 @@ def _render_style(job, task, k, molecule, ctx, parse_ms) -> Result:
     started = time.perf_counter()
     try:
         style = _style(job, k)
-        image = render_array(molecule, style, size=job.size, angles=job.angles, ctx=ctx,
-                             supersample=job.supersample)
+        image = render_array(molecule, style, size=job.size, view=_view(job, molecule, style), ctx=ctx,
+                             supersample=job.supersample, antialias=job.antialias)
         png = encode_png(image)
     except Exception as error:
         return Result(task.index, k, _message(error), 0.0, None)
@@ -94,16 +94,27 @@ def _parse(task: Task):
 
 
 def _style(job, k: int):
-    """The job's k-th style, loaded once per process (and framed by --fit if given)."""
+    """The job's k-th style, loaded once per process (with --margin's framing if given)."""
     from molstyle.style.loader import load_style, load_style_text
     spec = job.styles[k]
-    key = (spec.digest, repr(job.fit))
+    key = (spec.digest, repr(job.margin))
     if key not in _STYLES:
         style = load_style(spec.spec) if spec.builtin else load_style_text(spec.text, spec.spec)
-        if job.fit is not None:
-            style = replace(style, camera=replace(style.camera, margin=job.fit))
+        if job.margin is not None:
+            style = replace(style, camera=replace(style.camera, margin=job.margin))
         _STYLES[key] = style
     return _STYLES[key]
+
+
+def _view(job, molecule, style):
+    """The camera view: the job's turn; with --fit, framed tightly on the visible atoms
+    by the same code as `molview render --fit` (views/resolve.py)."""
+    from molstyle.providers.camera import View, rotation_matrix
+    view = View(rotation=rotation_matrix(*job.angles))
+    if not job.fit:
+        return view
+    from molstyle.views.resolve import fitted
+    return fitted(view, molecule, style, job.size[0] / job.size[1])
 
 
 def encode_png(image) -> bytes:

@@ -111,7 +111,8 @@ def test_bad_arguments_are_one_line_errors(caffeine, call, message):
 def test_frames_count_from_1(gl_ctx):
     water = molstyle.read(TRAJECTORY)
     second = molstyle.render(water, size=SIZE, frame=2, supersample=1)
-    np.testing.assert_array_equal(second, render_array(water, load_builtin("default"), size=SIZE, frame=1, ctx=gl_ctx))
+    np.testing.assert_array_equal(second, render_array(water, load_builtin("default"), size=SIZE, frame=1, ctx=gl_ctx,
+                                                     antialias=True))   # the API anti-aliases, as molview render
     assert (second != molstyle.render(water, size=SIZE, frame=1, supersample=1)).any()
     with pytest.raises(molstyle.MolstyleError, match=f"has frames 1 to {water.n_frames} \\(counted from 1\\)"):
         molstyle.render(water, size=SIZE, frame=water.n_frames + 1)
@@ -227,3 +228,24 @@ def test_scene_save_writes_its_picture(caffeine, tmp_path, gl_ctx):
         path = scene.save(tmp_path / "s.png")
         np.testing.assert_array_equal(pixels(path), scene.render())
     assert scene.renderer is None   # closed
+
+
+def test_render_batch_is_the_batch_command_from_python(tmp_path, gl_ctx):
+    """molstyle.render_batch runs molview batch's pipeline: one image per record and
+    style, each the picture molstyle.render makes of that record."""
+    from tests.batch.conftest import sample_records
+    library = tmp_path / "lib.sdf"
+    library.write_text("".join(text + "$$$$\n" for text in sample_records()))
+    result = molstyle.render_batch([library], tmp_path / "out", styles=["education"], size=SIZE,
+                                   workers=1, fit=True)
+    assert (result.molecules, result.rendered, result.failed) == (2, 2, 0)
+    images = sorted((tmp_path / "out" / "education").glob("*.png"))
+    assert len(images) == 2
+    first = molstyle.read(sample_records()[0], format="sdf")
+    scene = molstyle.Scene(first, style="education", size=SIZE, supersample=1)
+    scene.fit()
+    expected = scene.render()
+    scene.close()
+    assert any(np.array_equal(pixels(p), expected) for p in images)
+    with pytest.raises(molstyle.MolstyleError, match="--margin 9"):
+        molstyle.render_batch([library], tmp_path / "bad", margin=9)

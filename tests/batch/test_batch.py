@@ -119,8 +119,9 @@ def test_view_fit_and_supersample_reach_the_images(tmp_path):
         render_batch([library], out, size=SIZE, workers=1, **options)
         return pixels(out / "default" / "lib.png")
     plain = image()
-    assert drawn(image(fit=2.0)) < 0.5 * drawn(plain)            # half the size: a quarter of the area
-    assert drawn(image(fit=1.0)) > drawn(plain)
+    assert drawn(image(margin=2.0)) < 0.5 * drawn(plain)         # half the size: a quarter of the area
+    assert drawn(image(margin=1.0)) > drawn(plain)
+    assert drawn(image(fit=True)) > drawn(plain)                 # tight framing (FIT_MARGIN 1.05 < 1.1)
     assert not np.array_equal(image(angles=(90.0, 0.0, 0.0)), plain)
     smooth = image(supersample=2)
     assert len(np.unique(smooth.reshape(-1, 3), axis=0)) > len(np.unique(plain.reshape(-1, 3), axis=0))
@@ -172,3 +173,18 @@ def test_an_image_that_cannot_be_written_stops_the_run_in_one_line(tmp_path, cap
     assert err.startswith(f"molview: error: {out / 'default' / 'mol-1.png'}: cannot write the image (")
     assert err.count("\n") == 1
     assert (out / "manifest.csv.part").is_file()       # what was done is kept for --resume
+
+
+def test_fit_is_render_fit_and_antialiasing_is_renders_pixel_for_pixel(tmp_path, capsys):
+    """`batch --fit` frames as `render --fit` does (views/resolve.py), and both anti-alias
+    (FXAA) unless told not to: the same molecule gives the same pixels from both commands."""
+    library = write_library(tmp_path / "lib.sdf", 1)
+    for extra in (["--fit"], ["--fit", "--no-antialias"], ["--view", "30,60,0"]):
+        out = tmp_path / "-".join(extra)
+        assert main(["batch", str(library), "-o", str(out), *SMALL, "--workers", "1", "--quiet", *extra]) == 0
+        png = tmp_path / f"render{'-'.join(extra)}.png"
+        assert main(["render", str(library), "-o", str(png), *SMALL, "--quiet", *extra]) == 0
+        assert np.array_equal(pixels(out / "default" / "lib.png"), pixels(png)), extra
+    capsys.readouterr()
+    fit, unsmoothed = (pixels(tmp_path / k / "default" / "lib.png") for k in ("--fit", "--fit---no-antialias"))
+    assert not np.array_equal(fit, unsmoothed)

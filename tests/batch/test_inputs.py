@@ -94,7 +94,8 @@ def test_an_empty_folder_and_a_bad_style_are_errors(tmp_path, capsys):
 
 
 @pytest.mark.parametrize("args,expected", [
-    (["--fit", "0.5"], "--fit 0.5: expected a framing margin from 1 to 4"),
+    (["--margin", "0.5"], "--margin 0.5: expected a framing margin from 1 to 4"),
+    (["--fit", "--margin", "2"], "--fit and --margin: give one or the other"),
     (["--workers", "0"], "--workers 0: expected at least 1"),
     (["--scheduler", "tcp://127.0.0.1:1", "--executor", "process"], "needs --executor dask"),
     (["--size", "10x10"], "--size '10x10'"),

@@ -1,6 +1,9 @@
-"""Dependencies run one way (DESIGN.md §1): molecule <- shading declarations <- style
-<- providers <- render <- views <- front ends (cli, window, editor, gallery, bench, api). Nothing below
-imports above; the style loader (and `molview validate`) needs no OpenGL."""
+"""Dependencies run one way (DESIGN.md §1): molecule, shading declarations <- style
+<- providers <- render <- views <- front ends (gallery, batch, window, editor, api, cli, bench).
+Nothing below imports above; the style loader (and `molview validate`) needs no OpenGL.
+LAYERS gives each top-level module its true rank: one above the highest of what it
+imports (modules that import each other share one), so the table says where each
+module really sits, and an import that lifts a module is a change the table must show."""
 import ast
 import json
 import subprocess
@@ -13,11 +16,15 @@ from tests.conftest import REPO
 
 PACKAGE = REPO / "molstyle"
 # the rank of each part of the package; a module may import its own rank or lower
-LAYERS = {"errors": 0, "resources": 0, "fileio": 0, "molecule": 1, "shading": 2, "style": 3, "providers": 4,
-          "render": 5,
-          "views": 6,     # view documents: read the renderer's atom styling; cli, window and api use them
-          "naming": 7, "batch": 7, "cli": 7, "window": 7, "editor": 7, "gallery": 7, "bench": 7,
-          "api": 7,       # the Python API: a front end, re-exported only by molstyle/__init__
+LAYERS = {"errors": 0, "resources": 0, "naming": 0,   # file-name patterns: plain strings
+          "shading": 0,   # the effects' property declarations: plain data
+          "fileio": 1, "molecule": 1, "style": 2, "providers": 3, "render": 4,
+          "views": 5,     # view documents: read the renderer's atom styling; batch, window, api use them
+          "gallery": 5,
+          "batch": 6,     # --fit frames with views/resolve.py
+          "window": 6, "editor": 6,   # the window opens the editor panel, the panel drives the window
+          "api": 7,       # the Python API (molstyle.render_batch runs the batch), re-exported by __init__
+          "cli": 7, "bench": 7,       # molview bench's commands parse their options with cli.options
           "__main__": 8, "__init__": 8}
 
 
@@ -67,6 +74,47 @@ def test_every_import_points_down_the_layers():
             if name != "molstyle" and LAYERS[part(name)] > LAYERS[own]:
                 upward.append(f"{path.relative_to(REPO)}:{line}: {own} imports {name}")
     assert upward == []
+
+
+def dependencies():
+    """{part: the other parts it imports}, over every module of the package."""
+    found = {}
+    for path in modules():
+        own = part(".".join(path.relative_to(REPO).with_suffix("").parts))
+        found.setdefault(own, set()).update(part(n) for _, n in imports(path) if n != "molstyle")
+        found[own].discard(own)
+    return found
+
+
+def true_ranks(found):
+    """One above the highest rank imported; a cycle of parts shares one rank."""
+    def reach(start):
+        seen, todo = set(), [start]
+        while todo:
+            for d in found.get(todo.pop(), ()):
+                if d not in seen:
+                    seen.add(d)
+                    todo.append(d)
+        return seen
+    reaches = {p: reach(p) for p in found}
+    ranks = {}
+
+    def rank(p):
+        if p not in ranks:
+            below = [d for d in reaches[p] if p not in reaches.get(d, ())]
+            ranks[p] = 1 + max((rank(d) for d in below), default=-1)
+        return ranks[p]
+    return {p: rank(p) for p in found}
+
+
+def test_the_table_lists_every_module_at_its_true_rank():
+    assert LAYERS == true_ranks(dependencies())
+
+
+def test_true_ranks_see_chains_and_cycles():
+    """The rank computation can fail: a chain climbs, a cycle shares, a leaf is 0."""
+    assert true_ranks({"a": set(), "b": {"a"}, "c": {"b", "d"}, "d": {"c"}, "e": {"c"}}) == \
+        {"a": 0, "b": 1, "c": 2, "d": 2, "e": 3}
 
 
 def test_the_scan_sees_function_level_imports():

@@ -21,9 +21,14 @@ def add_arguments(parser) -> None:
                         help="render N times larger and average down (default 1)")
     parser.add_argument("--view", default="0,0,0", metavar="X,Y,Z",
                         help="rotate every molecule by these angles in degrees about x, y, z")
-    parser.add_argument("--fit", type=float, default=None, metavar="MARGIN",
-                        help="frame each molecule so it fills 1/MARGIN of the smaller side, 1.0 to 4.0 "
+    parser.add_argument("--fit", action="store_true",
+                        help="tight framing of each molecule's visible atoms, as `molview render --fit`")
+    parser.add_argument("--margin", type=float, default=None, metavar="M",
+                        help="frame each molecule so its outline fills 1/M of the smaller side, 1.0 to 4.0 "
                              "(default: the style's camera margin, 1.1)")
+    parser.add_argument("--no-antialias", dest="antialias", action="store_false",
+                        help="no image-space anti-aliasing (FXAA) after the effects (default: on, "
+                             "as in `molview render`)")
     parser.add_argument("--workers", type=int, default=None, metavar="N",
                         help="worker processes (default: the CPU count; with --scheduler: the cluster's)")
     parser.add_argument("--executor", choices=("process", "dask"), default=None,
@@ -35,7 +40,7 @@ def add_arguments(parser) -> None:
                         help="molecules sent to a worker at a time (default: by library size, at most 32)")
     parser.add_argument("--resume", action="store_true",
                         help="skip images an earlier run into DIR made with the same input, style and options")
-    parser.add_argument("--quiet", action="store_true", help="no progress bar and no summary")
+    parser.add_argument("-q", "--quiet", action="store_true", help="no progress bar and no summary")
 
 
 def run(args) -> int:
@@ -45,7 +50,8 @@ def run(args) -> int:
         raise MolstyleError(f"--chunk {args.chunk}: expected at least 1")
     result = render_batch(args.inputs, args.output, styles=args.style or ["default"],
                           size=parse_size(args.size), supersample=args.supersample,
-                          angles=parse_angles(args.view), fit=args.fit, workers=args.workers,
+                          angles=parse_angles(args.view), fit=args.fit, margin=args.margin,
+                          antialias=args.antialias, workers=args.workers,
                           executor=args.executor or ("dask" if args.scheduler else "process"),
                           scheduler=args.scheduler, resume=args.resume, quiet=args.quiet,
                           chunk_size=args.chunk)
