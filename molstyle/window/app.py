@@ -18,6 +18,7 @@ from molstyle.molecule.model import Molecule
 from molstyle.providers.camera import View
 from molstyle.render.accumulate import Accumulation
 from molstyle.render.antialias import jitter
+from molstyle.render.programs import release_context_programs
 from molstyle.render.renderer import Renderer
 from molstyle.window import controls
 from molstyle.window.adaptive import AdaptiveResolution
@@ -367,6 +368,7 @@ class Window:
         self.banner.release()
         self.accumulation.release()
         self.renderer.release()
+        release_context_programs(self.ctx)   # the programs every renderer on it shared
         self.ctx.release()
         self.glfw.destroy_window(self.handle)
         self.glfw.terminate()
