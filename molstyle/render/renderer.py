@@ -20,13 +20,14 @@ from molstyle.render.frame import Frame, SelectionRanges
 from molstyle.render.hull import HullPass
 from molstyle.render.impostors import ImpostorDrawables, choose_geometry
 from molstyle.render.instances import build_geometry, style_atoms
-from molstyle.render.postchain import FULLSCREEN, PostChain
+from molstyle.render.postchain import PostChain
 from molstyle.render.profiler import PassTimer
 from molstyle.render.region import grown, molecule_rect
-from molstyle.render.programs import ProgramCache, set_uniforms
+from molstyle.render.programs import ProgramCache, context_programs
 from molstyle.render.scene import SceneDrawables
 from molstyle.render.shadows import ShadowPass
 from molstyle.render.targets import GBuffer
+from molstyle.render.upscale import Presenter
 from molstyle.style.model import Style
 
 
@@ -43,6 +44,10 @@ def gl_matrix(m: np.ndarray) -> bytes:
 
 
 class Renderer:
+    # programs from the context's shared cache (render/programs.py); False: this
+    # renderer compiles its own (the bench compares the two)
+    share_programs = True
+
     def __init__(self, ctx: moderngl.Context, molecule: Molecule, style: Style,
                  size: Tuple[int, int] = (1024, 768), pixel_ratio: float = 1.0,
                  profile: bool = False, geometry: Optional[str] = None, culling: bool = True,
@@ -61,13 +66,14 @@ class Renderer:
         self._culling: Optional[SceneCulling] = None
         self.view = View()
         self.frame_index = 0
-        self.programs = ProgramCache(ctx)
+        self.programs = context_programs(ctx) if self.share_programs else ProgramCache(ctx)
         self._fxaa = FXAA(ctx, self.programs)
         self.timer = PassTimer(ctx, enabled=profile)
         self.gbuffer = GBuffer(ctx, self.size)
         self.render_scale = 1.0                       # set_render_scale: fewer pixels while interacting
         self._spare_gbuffer: Optional[GBuffer] = None  # the other scale's, kept for the switch back
-        self._present_vao = None
+        self.presenter = Presenter(ctx, self.programs)
+        self.last_frame: Optional[Frame] = None     # the frame render_frame drew last (present)
         self._drawables: Optional[SceneDrawables] = None
         self._geometry_key = None
         self._chain: Optional[PostChain] = None
@@ -85,7 +91,7 @@ class Renderer:
     def render_frame(self) -> moderngl.Texture:
         """Shadow maps, the scene pass into the G-buffer, hull outlines, then the post
         effects in stylesheet order; every pass reads the same Frame."""
-        frame = self.frame()
+        frame = self.last_frame = self.frame()
         self.timer.start_frame()
         with self.timer.measure("shadow"):
             self.shadows.render(frame)
@@ -291,18 +297,12 @@ class Renderer:
     def present(self, texture: moderngl.Texture, target: moderngl.Framebuffer,
                 viewport: Optional[Tuple[int, int, int, int]] = None) -> None:
         """Draw `texture` onto `target`, filling it or only `viewport` (x, y, w, h),
-        as the window's overlays (FPS meter, error strip) do."""
-        program = self.programs.get(FULLSCREEN, "post/copy.frag")
-        if self._present_vao is None:
-            self._present_vao = self.ctx.vertex_array(program, [])
-        full = target.viewport
-        if viewport is not None:
-            target.viewport = viewport
-        target.use()
-        texture.use(location=0)
-        set_uniforms(program, {"t_color": 0})
-        self._present_vao.render(moderngl.TRIANGLES, vertices=3)
-        target.viewport = full
+        as the window's overlays (FPS meter, error strip) do. A frame drawn at a
+        reduced render scale is upscaled by its depth (render/upscale.py)."""
+        frame = self.last_frame
+        # where the frame differs from the flat background, +-1 texel for the 2x2 reads
+        region = None if frame is None else grown(getattr(self._chain, "last_region", None), 2, frame.gbuffer.size)
+        self.presenter.draw(texture, target, viewport, frame, region)
 
     def render_image(self) -> np.ndarray:
         return self.read_pixels(self.render_frame())
@@ -310,8 +310,9 @@ class Renderer:
     def release(self) -> None:
         self._release_spare_gbuffer()
         for part in (self._drawables, self._culling, self.hull, self.shadows, self._chain, self.gbuffer, self.timer,
-                     self._fxaa, self.programs):
+                     self._fxaa, self.presenter):
             if part is not None:
                 part.release()
-        if self._present_vao is not None:
-            self._present_vao.release()
+        if not self.programs.shared:
+            self.programs.release()
+

@@ -43,7 +43,9 @@ def effect_variants(name: str) -> Iterator[Variant]:
 # (antialias.py, accumulate.py), the final copy
 RENDERER_VARIANTS = (*SHADOW_PROGRAMS, *IMPOSTOR_SHADOW_PROGRAMS, *HULL_PROGRAMS,
                      *IMPOSTOR_HULL_PROGRAMS, (FULLSCREEN, "post/copy.frag", {}),
-                     (FULLSCREEN, "post/fxaa.frag", {}), (FULLSCREEN, "post/accumulate.frag", {}),
+                     (FULLSCREEN, "post/fxaa.frag", {}), (FULLSCREEN, "post/upscale.frag", {}),
+                     (FULLSCREEN, "post/upscale_pack.frag", {}),
+                     (FULLSCREEN, "post/accumulate.frag", {}),
                      (FULLSCREEN, "post/accumulate_present.frag", {}))
 
 
