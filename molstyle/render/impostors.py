@@ -128,8 +128,11 @@ class ImpostorDrawables(Drawables):
             return
         targets = self._prepass_targets(gbuffer)
         targets.depth_fbo.use()
-        self._draw_groups("depth", {}, blocks, culled, shaded=False)
-        self.ctx.copy_framebuffer(targets.copy_fbo, gbuffer.normal_fbo)   # one colour + depth, like the copy
+        with frame.timer.measure("depth prepass"):
+            self._draw_groups("depth", {}, blocks, culled, shaded=False)
+        with frame.timer.measure("depth copy"):
+            # all of it: scissored to the molecule, llvmpipe's blit measured slower (1.7 vs 1.2 ms on water)
+            self.ctx.copy_framebuffer(targets.copy_fbo, gbuffer.normal_fbo)   # one colour + depth, like the copy
         gbuffer.fbo.use()
         gbuffer.fbo.depth_mask = False
         self.ctx.depth_func = "<="

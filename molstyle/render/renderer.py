@@ -118,7 +118,8 @@ class Renderer:
                      frame_index=self.frame_index, render_scale=self.render_scale)
 
     def scene_pass(self, frame: Frame) -> None:
-        self.gbuffer.clear(frame.camera.bgcolor)
+        with self.timer.measure("clear"):
+            self.gbuffer.clear(frame.camera.bgcolor)
         self.gbuffer.fbo.use()
         self._gl_state(depth=True)
         values, blocks = self._scene_uniforms(frame.camera)

@@ -1,0 +1,106 @@
+"""Where a small molecule's frame goes: the frame beside the same frame with parts taken out, interleaved.
+
+    python bench/fixed_cost.py [molecules/water.xyz] [--style default] [--size 1024x768] [--frames 40]
+
+Variants, one Renderer each, frames alternating (the view turning 2 degrees a
+frame; a frame is render_frame() + ctx.finish() on the wall clock):
+  frame         as the renderer draws it
+  region-clear  the G-buffer cleared only inside the molecule's rectangle (this
+                frame's and the last one's), not the screen
+  no-prepass    impostors in one pass, no depth pre-pass and no depth copy
+  no-scene      nothing drawn: clears, the Python side and finish() alone
+Then GL timer queries per pass (molstyle/render/profiler.py) of the plain frame.
+"""
+import argparse
+import statistics
+import sys
+import time
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parent.parent
+if str(REPO) not in sys.path:
+    sys.path.insert(0, str(REPO))
+
+from bench.passes import pass_times  # noqa: E402
+from molstyle.cli.options import parse_size  # noqa: E402
+from molstyle.molecule import read_molecule  # noqa: E402
+from molstyle.providers.camera import View, rotation_matrix  # noqa: E402
+from molstyle.render.context import headless_context, renderer_name  # noqa: E402
+from molstyle.render.region import grown  # noqa: E402
+from molstyle.render.renderer import Renderer  # noqa: E402
+from molstyle.style.loader import load_style  # noqa: E402
+
+VARIANTS = ("frame", "region-clear", "no-prepass", "no-scene")
+
+
+def region_clear(renderer: Renderer) -> None:
+    """Clear colour, normal and depth only where this or the last frame put the molecule."""
+    last = {"rect": None}
+
+    def clear(bgcolor):
+        gbuffer = renderer.gbuffer
+        rect = renderer.screen_region(renderer.camera())
+        area = None
+        if rect is not None and last["rect"] is not None:
+            x0, y0 = min(rect[0], last["rect"][0]), min(rect[1], last["rect"][1])
+            x1 = max(rect[0] + rect[2], last["rect"][0] + last["rect"][2])
+            y1 = max(rect[1] + rect[3], last["rect"][1] + last["rect"][3])
+            area = grown((x0, y0, x1 - x0, y1 - y0), 2, gbuffer.size)
+        last["rect"] = rect
+        r, g, b = (c / 255.0 for c in bgcolor)
+        gbuffer.color_fbo.clear(r, g, b, 0.0, viewport=area)
+        gbuffer.normal_fbo.clear(0.5, 0.5, 1.0, 0.0, depth=1.0, viewport=area)
+    renderer.gbuffer.clear = clear
+
+
+def make(ctx, molecule, style, size, variant: str) -> Renderer:
+    renderer = Renderer(ctx, molecule, style, size=size)
+    if variant == "region-clear":
+        region_clear(renderer)
+    elif variant == "no-prepass" and hasattr(renderer._drawables, "use_prepass"):
+        renderer._drawables.use_prepass = False
+    elif variant == "no-scene":
+        renderer._drawables.draw_scene = lambda *args, **kwargs: None
+    return renderer
+
+
+def interleaved(ctx, molecule, style, size, frames: int, warmup: int = 3):
+    renderers = {name: make(ctx, molecule, style, size, name) for name in VARIANTS}
+    times = {name: [] for name in VARIANTS}
+    try:
+        for i in range(warmup + frames):
+            for name in (VARIANTS if i % 2 == 0 else VARIANTS[::-1]):
+                renderer = renderers[name]
+                renderer.set_view(View(rotation=rotation_matrix(0, i * 2.0, 0)))
+                start = time.perf_counter()
+                renderer.render_frame()
+                ctx.finish()
+                if i >= warmup:
+                    times[name].append((time.perf_counter() - start) * 1000.0)
+    finally:
+        for renderer in renderers.values():
+            renderer.release()
+    return times
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("molecule", nargs="?", type=Path, default=REPO / "molecules" / "water.xyz")
+    parser.add_argument("--style", default="default")
+    parser.add_argument("--size", default="1024x768")
+    parser.add_argument("--frames", type=int, default=40)
+    args = parser.parse_args(argv)
+    ctx, size = headless_context(), parse_size(args.size)
+    molecule, style = read_molecule(args.molecule), load_style(args.style)
+    print(f"renderer: {renderer_name(ctx)}; {args.molecule.name} {args.style} {args.size}, {args.frames} frames each")
+    times = interleaved(ctx, molecule, style, size, args.frames)
+    for name in VARIANTS:
+        median = statistics.median(times[name])
+        ratio = statistics.median([a / b for a, b in zip(times[name], times["frame"])])
+        print(f"  {name:12s} {median:6.2f} ms/frame {1000.0 / median:6.1f} FPS  x{ratio:.2f} of the frame, same rounds")
+    passes = pass_times(ctx, molecule, style, size, frames=8)
+    print("  GPU per pass (frame): " + ", ".join(f"{k} {v:.2f}" for k, v in passes.items()))
+
+
+if __name__ == "__main__":
+    main()
