@@ -5,6 +5,8 @@
 Variants, one Renderer each, frames alternating (the view turning 2 degrees a
 frame; a frame is render_frame() + ctx.finish() on the wall clock):
   frame         as the renderer draws it
+  all-maps      the scene programs built with every shadow map's code, as
+                before they left out the maps the style cannot cast
   region-clear  the G-buffer cleared only inside the molecule's rectangle (this
                 frame's and the last one's), not the screen
   no-prepass    impostors in one pass, no depth pre-pass and no depth copy
@@ -26,11 +28,15 @@ from molstyle.cli.options import parse_size  # noqa: E402
 from molstyle.molecule import read_molecule  # noqa: E402
 from molstyle.providers.camera import View, rotation_matrix  # noqa: E402
 from molstyle.render.context import headless_context, renderer_name  # noqa: E402
+from molstyle.render.impostors import (CYLINDER_IMPOSTOR_VERTEX, IMPOSTOR_FRAGMENT,  # noqa: E402
+                                       SPHERE_IMPOSTOR_VERTEX, TESTED)
 from molstyle.render.region import grown  # noqa: E402
 from molstyle.render.renderer import Renderer  # noqa: E402
+from molstyle.render.scene import (CYLINDER_VERTEX, SCENE_FRAGMENT, SPHERE_VERTEX,  # noqa: E402
+                                   scene_defines, vertex_array)
 from molstyle.style.loader import load_style  # noqa: E402
 
-VARIANTS = ("frame", "region-clear", "no-prepass", "no-scene")
+VARIANTS = ("frame", "all-maps", "region-clear", "no-prepass", "no-scene")
 
 
 def region_clear(renderer: Renderer) -> None:
@@ -53,9 +59,33 @@ def region_clear(renderer: Renderer) -> None:
     renderer.gbuffer.clear = clear
 
 
+def all_shadow_maps(renderer: Renderer) -> None:
+    """Rebuild the scene's draws with the code of all four shadow maps (no SHADOW_MAPS)."""
+    drawables = renderer._drawables
+    impostor = drawables.geometry == "impostor"
+    for group in drawables.groups:
+        for kind, draw in group.draws.items():
+            if kind == "depth":
+                continue
+            defines = scene_defines(group.shader, group.connector)
+            if impostor:
+                vertex = CYLINDER_IMPOSTOR_VERTEX if group.connector else SPHERE_IMPOSTOR_VERTEX
+                program = renderer.programs.get(vertex, IMPOSTOR_FRAGMENT,
+                                                {**defines, **TESTED} if kind == "shade" else defines)
+            else:
+                program = renderer.programs.get(CYLINDER_VERTEX if group.connector else SPHERE_VERTEX,
+                                                SCENE_FRAGMENT, defines)
+            draw.vao.release()
+            mesh = drawables.cylinder if group.connector else drawables.sphere
+            draw.program = program
+            draw.vao = vertex_array(renderer.ctx, program, mesh, group.instances, group.connector, draw.colour)
+
+
 def make(ctx, molecule, style, size, variant: str) -> Renderer:
     renderer = Renderer(ctx, molecule, style, size=size)
-    if variant == "region-clear":
+    if variant == "all-maps":
+        all_shadow_maps(renderer)
+    elif variant == "region-clear":
         region_clear(renderer)
     elif variant == "no-prepass" and hasattr(renderer._drawables, "use_prepass"):
         renderer._drawables.use_prepass = False

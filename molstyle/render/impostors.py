@@ -12,7 +12,7 @@ instance arrays (instances.SceneGeometry), so the scene pass, the hull and the
 shadow pass draw either (scene.Drawables); the proxies stand where the meshes do
 (`sphere`, `cylinder`), with the same `a_position` attribute.
 """
-from typing import Dict
+from typing import Dict, Optional
 
 import moderngl
 import numpy as np
@@ -84,8 +84,9 @@ class ImpostorDrawables(Drawables):
     shadow_programs = IMPOSTOR_SHADOW_PROGRAMS
 
     def __init__(self, ctx: moderngl.Context, programs: ProgramCache, geometry: SceneGeometry,
-                 shaders: Dict[str, ResolvedShader]):
+                 shaders: Dict[str, ResolvedShader], shadow_maps: Optional[int] = None):
         self.ctx = ctx
+        self.shadow_maps = shadow_maps             # scene.scene_defines
         self.sphere = Mesh(ctx, *quad())
         self.cylinder = Mesh(ctx, *quad())   # laid along the bond by geometry/cylinder_impostor.vert
         self.groups = []
@@ -101,7 +102,7 @@ class ImpostorDrawables(Drawables):
         group = self._group(self.ctx, shader, connector, data, outline)
         if group is None:
             return
-        defines = scene_defines(shader, connector)
+        defines = scene_defines(shader, connector, self.shadow_maps)
         self._add_draw(group, "single", programs.get(vertex, IMPOSTOR_FRAGMENT, defines))
         # the depth pre-pass reads no colour (its programs have no a_color)
         self._add_draw(group, "depth", programs.get(vertex, IMPOSTOR_DEPTH_FRAGMENT,

@@ -25,7 +25,7 @@ from molstyle.render.profiler import PassTimer
 from molstyle.render.region import grown, molecule_rect
 from molstyle.render.programs import ProgramCache, context_programs
 from molstyle.render.scene import SceneDrawables
-from molstyle.render.shadows import ShadowPass
+from molstyle.render.shadows import ShadowPass, shadow_map_count
 from molstyle.render.targets import GBuffer
 from molstyle.render.upscale import Presenter
 from molstyle.style.model import Style
@@ -196,7 +196,7 @@ class Renderer:
         by_name = dict(shaders.objects)   # the mapping's instances and the rules'
         # the grouping changes with the rules and with which shader draws each group
         key = (style.representation, style.rules, style.mapping.atom, style.mapping.connector,
-               tuple((name, r.shader.name) for name, r in by_name.items()))
+               tuple((name, r.shader.name) for name, r in by_name.items()), shadow_map_count(style.lights))
         if key != self._geometry_key:
             self._build_geometry(by_name, key)
         else:
@@ -284,9 +284,11 @@ class Renderer:
         return choose_geometry(mode, self.molecule.n_atoms)
 
     def _make_drawables(self, geometry, shaders, level):
+        # the scene programs leave out the shadow maps the style cannot cast
+        maps = shadow_map_count(self.style.lights)
         if self.geometry_mode() == "impostor":
-            return ImpostorDrawables(self.ctx, self.programs, geometry, shaders)
-        return SceneDrawables(self.ctx, self.programs, geometry, shaders, level)
+            return ImpostorDrawables(self.ctx, self.programs, geometry, shaders, maps)
+        return SceneDrawables(self.ctx, self.programs, geometry, shaders, level, maps)
 
     # -- output -----------------------------------------------------------------------
 

@@ -34,10 +34,15 @@ SHADOW_PROGRAMS = (("geometry/sphere_depth.vert", DEPTH_FRAGMENT, {}),
                    ("geometry/cylinder_depth.vert", DEPTH_FRAGMENT, {}))
 
 
-def scene_defines(shader: ResolvedShader, connector: bool) -> Dict[str, object]:
+def scene_defines(shader: ResolvedShader, connector: bool, shadow_maps: Optional[int] = None
+                  ) -> Dict[str, object]:
+    """`shadow_maps`: how many shadow maps the style can cast (shadows.shadow_map_count);
+    None: as many as there are samplers."""
     defines = {"SHADING": f'"{shader.shader.glsl}"'}
     if connector:
         defines["CONNECTOR"] = True
+    if shadow_maps is not None:
+        defines["SHADOW_MAPS"] = int(shadow_maps)
     return defines
 
 
@@ -145,8 +150,9 @@ class SceneDrawables(Drawables):
     geometry = "mesh"
 
     def __init__(self, ctx: moderngl.Context, programs: ProgramCache, geometry: SceneGeometry,
-                 shaders: Dict[str, ResolvedShader], sphere_level: int):
+                 shaders: Dict[str, ResolvedShader], sphere_level: int, shadow_maps: Optional[int] = None):
         self.ctx = ctx
+        self.shadow_maps = shadow_maps
         self.sphere = Mesh(ctx, *meshes.icosphere(sphere_level))
         self.cylinder = Mesh(ctx, *meshes.cylinder(meshes.CYLINDER_SEGMENTS[sphere_level]))
         self.sphere_level = sphere_level
@@ -162,4 +168,4 @@ class SceneDrawables(Drawables):
         group = self._group(self.ctx, shader, connector, data, outline)
         if group is not None:
             self._add_draw(group, "single", programs.get(vertex, SCENE_FRAGMENT,
-                                                         scene_defines(shader, connector)))
+                                                         scene_defines(shader, connector, self.shadow_maps)))

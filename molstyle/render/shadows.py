@@ -92,6 +92,12 @@ class Caster:
     matrices: Tuple[np.ndarray, np.ndarray]
 
 
+def shadow_map_count(lights: Sequence) -> int:
+    """How many shadow maps the lights can ask for: at most one per light with a
+    shadow, MAX_CASTERS in all (casters() fills the slots from 0 on)."""
+    return min(MAX_CASTERS, sum(1 for light in lights if light.shadow != "none"))
+
+
 def casters(placed: Sequence[PlacedLight], center: np.ndarray, radius: float
             ) -> Tuple[List[Caster], List[str]]:
     """The lights that cast a shadow this frame, and why others asking for one do not."""

@@ -6,8 +6,8 @@ shader or post effect is checked as GLSL ES 3.00 without being listed anywhere.
 from typing import Dict, Iterator, Tuple
 
 from molstyle.render.effects import effect_passes
-from molstyle.render.impostors import (IMPOSTOR_HULL_PROGRAMS, IMPOSTOR_SHADOW_PROGRAMS,
-                                       impostor_program_variants)
+from molstyle.render.impostors import (IMPOSTOR_FRAGMENT, IMPOSTOR_HULL_PROGRAMS, IMPOSTOR_SHADOW_PROGRAMS,
+                                       SPHERE_IMPOSTOR_VERTEX, TESTED, impostor_program_variants)
 from molstyle.render.postchain import FULLSCREEN
 from molstyle.render.scene import (CYLINDER_VERTEX, HULL_PROGRAMS, SCENE_FRAGMENT, SHADOW_PROGRAMS,
                                    SPHERE_VERTEX)
@@ -31,6 +31,10 @@ def object_variants(glsl: str) -> Iterator[Variant]:
     yield SPHERE_VERTEX, SCENE_FRAGMENT, {"SHADING": f'"{glsl}"'}
     yield CYLINDER_VERTEX, SCENE_FRAGMENT, {"SHADING": f'"{glsl}"', "CONNECTOR": True}
     yield from impostor_program_variants(glsl)
+    # fewer shadow maps than samplers (scene.scene_defines): none, and one
+    for maps in (0, 1):
+        yield SPHERE_VERTEX, SCENE_FRAGMENT, {"SHADING": f'"{glsl}"', "SHADOW_MAPS": maps}
+        yield SPHERE_IMPOSTOR_VERTEX, IMPOSTOR_FRAGMENT, {"SHADING": f'"{glsl}"', "SHADOW_MAPS": maps, **TESTED}
 
 
 def effect_variants(name: str) -> Iterator[Variant]:

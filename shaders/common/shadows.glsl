@@ -5,6 +5,12 @@
 // from the contact on (no detached shadows).
 #define MAX_SHADOWS 4
 #define PCF_TAPS 8
+// SHADOW_MAPS: how many maps the style can cast (render/shadows.py: shadow_map_count);
+// the code for the others is left out. llvmpipe runs both sides of a branch
+// (masked), so an unused map's lookups would cost as much as used ones.
+#ifndef SHADOW_MAPS
+#define SHADOW_MAPS MAX_SHADOWS
+#endif
 
 uniform int u_shadow_index[MAX_LIGHTS];      // light i -> its shadow map + 1; 0: none
 uniform mat4 u_shadow_matrix[MAX_SHADOWS];   // view space -> (shadow-map uv, depth, w)
@@ -24,13 +30,30 @@ const vec2 PCF_DISC[PCF_TAPS] = vec2[PCF_TAPS](
 
 // Samplers cannot be indexed by a variable in GLSL ES 3.00: one branch per map.
 float shadow_test(int map, vec3 coord) {
+#if SHADOW_MAPS >= 2
     if (map == 0) return textureLod(t_shadow0, coord, 0.0);
+#endif
+#if SHADOW_MAPS >= 3
     if (map == 1) return textureLod(t_shadow1, coord, 0.0);
+#endif
+#if SHADOW_MAPS >= 4
     if (map == 2) return textureLod(t_shadow2, coord, 0.0);
+#endif
+#if SHADOW_MAPS <= 1
+    return textureLod(t_shadow0, coord, 0.0);
+#elif SHADOW_MAPS == 2
+    return textureLod(t_shadow1, coord, 0.0);
+#elif SHADOW_MAPS == 3
+    return textureLod(t_shadow2, coord, 0.0);
+#else
     return textureLod(t_shadow3, coord, 0.0);
+#endif
 }
 
 float light_visibility(int i, vec3 pos_view) {
+#if SHADOW_MAPS == 0
+    return 1.0;   // no light casts: u_shadow_index is all 0
+#else
     int map = u_shadow_index[i] - 1;
     if (map < 0) return 1.0;
     vec4 p = u_shadow_matrix[map] * vec4(pos_view, 1.0);
@@ -48,4 +71,5 @@ float light_visibility(int i, vec3 pos_view) {
         lit = shadow_test(map, coord);
     }
     return 1.0 - params.x * (1.0 - lit);
+#endif
 }
