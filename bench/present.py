@@ -3,8 +3,10 @@
     python bench/present.py [molecules/4hhb.pdb] [--style default] [--size 1024x768] [--scale 0.5]
 
 Renders one frame at the scale, then presents it onto a full-size target again
-and again, alternating the two filters; GPU time per present (GL timer query,
-ctx.finish() between) and the median ratio of the same rounds.
+and again, alternating the two filters: the time per present (wall clock,
+ctx.finish() before and after) and the median ratio of the same rounds. Then
+whole moving frames (the view turning 2 degrees a frame: render_frame at the
+scale + present), alternating the filters, as the window draws while dragging.
 """
 import argparse
 import statistics
@@ -18,6 +20,7 @@ if str(REPO) not in sys.path:
 
 from molstyle.cli.options import parse_size  # noqa: E402
 from molstyle.molecule import read_molecule  # noqa: E402
+from molstyle.providers.camera import View, rotation_matrix  # noqa: E402
 from molstyle.render.context import headless_context, renderer_name  # noqa: E402
 from molstyle.render.renderer import Renderer  # noqa: E402
 from molstyle.style.loader import load_style  # noqa: E402
@@ -61,6 +64,19 @@ def main(argv=None):
         print(f"  present {name:12s} median {statistics.median(times[aware]):6.2f} ms")
     ratios = [a / b for a, b in zip(times[True], times[False])]
     print(f"  depth-aware / bilinear per round: median {statistics.median(ratios):.2f}")
+    moving = {True: [], False: []}
+    for i in range(args.rounds // 2 + 2):
+        for aware in ((True, False) if i % 2 else (False, True)):
+            renderer.presenter.edge_aware = aware
+            renderer.set_view(View(rotation=rotation_matrix(0, i * 2.0, 0)))
+            start = time.perf_counter()
+            renderer.present(renderer.render_frame(), target)
+            ctx.finish()
+            if i >= 2:
+                moving[aware].append((time.perf_counter() - start) * 1000.0)
+    for aware, name in ((False, "bilinear"), (True, "depth-aware")):
+        median = statistics.median(moving[aware])
+        print(f"  moving frame + present, {name:12s} median {median:6.1f} ms  {1000.0 / median:5.1f} FPS")
     renderer.release()
     target.release()
     screen.release()
