@@ -14,6 +14,8 @@ precision highp int;
 #include "common/lights.glsl"
 #include "common/shadows.glsl"
 #include "common/surface.glsl"
+#include "common/rim.glsl"
+#include "common/object_id.glsl"
 #include "geometry/impostor_raycast.glsl"
 #include SHADING
 
@@ -24,6 +26,8 @@ const float DEPTH_EPSILON = 2e-5;        // depth units: both passes cast the sa
 
 layout(location = 0) out vec4 o_color;
 layout(location = 1) out vec4 o_normal;
+layout(location = 2) out vec4 o_id;      // only where the G-buffer has an ID target
+flat in vec3 v_object_key;
 
 void main() {
     Hit hit = cast_ray(false);
@@ -42,12 +46,13 @@ void main() {
     s.position = hit.position;
     // shade before discarding: shaders may take derivatives (toon's rim on bonds),
     // which need every fragment of the 2x2 quad still running
-    vec3 color = shade(s);
+    vec3 color = add_rim(s, shade(s));
     if (!hit.found || !inside) discard;
 #ifndef DEPTH_TESTED
     gl_FragDepth = depth;
 #endif
     o_color = vec4(linear_to_srgb(color), 1.0);
+    o_id = object_id(v_object_key);
 #ifdef CONNECTOR
     o_normal = vec4(s.normal * 0.5 + 0.5, 0.5);
 #else

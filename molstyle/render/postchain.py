@@ -95,6 +95,11 @@ class PostFrame:
     def normal(self) -> moderngl.Texture:
         return self.gbuffer.normal
 
+    @property
+    def id(self) -> moderngl.Texture:
+        """The object IDs (shaders/common/object_id.glsl), there when the effect needs "id"."""
+        return self.gbuffer.id
+
     def program(self, fragment: str, defines: Mapping[str, object] = None) -> moderngl.Program:
         return self.programs.get(FULLSCREEN, fragment, defines)
 
@@ -150,6 +155,8 @@ class PostChain:
         self.programs = programs
         self.resolved = tuple(effects)
         self.effects = [effect_pass(r.shader.name)() for r in self.resolved]
+        # the scene pass writes object IDs only for a chain that reads them
+        self.needs_id = any("id" in r.shader.needs for r in self.resolved)
         self.scratch = Scratch(ctx)
         self.vaos: dict = {}
 

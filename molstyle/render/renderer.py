@@ -25,6 +25,7 @@ from molstyle.render.programs import ProgramCache, set_uniforms
 from molstyle.render.scene import SceneDrawables
 from molstyle.render.shadows import ShadowPass
 from molstyle.render.targets import GBuffer
+from molstyle.shading.properties import srgb_to_linear
 from molstyle.style.model import Style
 
 
@@ -98,6 +99,7 @@ class Renderer:
                      frame_index=self.frame_index)
 
     def scene_pass(self, frame: Frame) -> None:
+        self.gbuffer.use_id(self._chain.needs_id)
         self.gbuffer.clear(frame.camera.bgcolor)
         self.gbuffer.fbo.use()
         self._gl_state(depth=True)
@@ -142,7 +144,10 @@ class Renderer:
         colors = np.zeros((MAX_LIGHTS, 3), "f4")
         for i, light in enumerate(placed):
             vectors[i], colors[i] = light.vector, light.color
-        values = {"u_orthographic": camera.orthographic, "u_light_count": len(placed)}
+        values = {"u_orthographic": camera.orthographic, "u_light_count": len(placed),
+                  # what X-Toon fades far atoms into, and over which depths
+                  "u_background": tuple(srgb_to_linear(c) for c in camera.bgcolor),
+                  "u_depth_range": self.depth_range(camera)}
         blocks = {"u_view": gl_matrix(camera.view), "u_projection": gl_matrix(camera.projection),
                   "u_light_vector": vectors.tobytes(), "u_light_color": colors.tobytes()}
         self.shadows.add_uniforms(values, blocks)

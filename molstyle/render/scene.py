@@ -8,6 +8,7 @@ group's draws by kind ("single": the one-pass scene; impostors add "depth", the
 pre-pass, and "shade", the shading after it), their hull and shadow programs, and
 `draw_scene(frame, values, blocks, culled)`. The passes never ask which one they have.
 """
+import zlib
 from dataclasses import dataclass, field
 from typing import Dict, List, Optional
 
@@ -24,7 +25,8 @@ SPHERE_VERTEX = "geometry/sphere.vert"
 CYLINDER_VERTEX = "geometry/cylinder.vert"
 # Uniforms the renderer sets on every scene program, beside the shader's own properties.
 SCENE_UNIFORMS = frozenset({"u_view", "u_projection", "u_orthographic", "u_light_count",
-                            "u_light_vector", "u_light_color"})
+                            "u_light_vector", "u_light_color", "u_background", "u_depth_range",
+                            "u_object_group"})
 # the mesh hull and shadow programs: atoms, then bonds (impostors bring their own)
 HULL_FRAGMENT = "hull.frag"
 HULL_PROGRAMS = (("geometry/hull_sphere.vert", HULL_FRAGMENT, {}),
@@ -79,6 +81,12 @@ class Group:
     outline: Optional[np.ndarray] = None   # half-bond groups: the bonds their hull outlines
 
 
+def object_group(instance: str) -> int:
+    """The ID target's 8 group bits (1..255) for a shader instance: groups drawn by
+    different instances (a rule's selection) get different IDs."""
+    return zlib.crc32(instance.encode("utf-8")) % 255 + 1
+
+
 def draw_instances(vao, program, count: int, values, blocks) -> None:
     """Set plain uniforms and raw-bytes blocks, then draw `count` instances."""
     if count == 0:
@@ -117,8 +125,8 @@ class Drawables:
         for i, group in enumerate(self.groups):
             draw = group.draws[kind]
             vao, count = culled.draw(i, kind) if culled else (draw.vao, group.count)
-            draw_instances(vao, draw.program, count,
-                           {**values, **group.shader.uniforms} if shaded else values, blocks)
+            own = {**group.shader.uniforms, "u_object_group": object_group(group.shader.instance)}
+            draw_instances(vao, draw.program, count, {**values, **own} if shaded else values, blocks)
 
     def draw_scene(self, frame, values, blocks, culled=None) -> None:
         """The scene pass into frame.gbuffer (cleared, bound, depth test on)."""

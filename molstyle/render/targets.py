@@ -23,7 +23,9 @@ class GBuffer:
     """colour (sRGB-encoded RGBA8, alpha = coverage), view normal (RGBA8), depth."""
 
     def __init__(self, ctx: moderngl.Context, size: Tuple[int, int]):
+        self.ctx = ctx
         self.size = size
+        self.id = None   # the object-ID target (RGBA8), only while an effect needs "id" (use_id)
         self.color = _color_texture(ctx, size)
         self.normal = ctx.texture(size, 4, dtype="f1")
         self.normal.filter = (moderngl.NEAREST, moderngl.NEAREST)
@@ -45,6 +47,29 @@ class GBuffer:
         # background normal faces the viewer with alpha 0 (no object)
         self.color_fbo.clear(r, g, b, 0.0)
         self.normal_fbo.clear(0.5, 0.5, 1.0, 0.0, depth=1.0)
+        if self.id is not None:
+            self.id_fbo.clear(0.0, 0.0, 0.0, 0.0)   # ID 0: no object
+
+    def use_id(self, wanted: bool) -> None:
+        """Give the scene pass an object-ID target (shaders/common/object_id.glsl) or take
+        it away: allocated only while a post effect reads it, so other styles pay nothing."""
+        if wanted == (self.id is not None):
+            return
+        if wanted:
+            self.id = self.ctx.texture(self.size, 4, dtype="f1")
+            self.id.filter = (moderngl.NEAREST, moderngl.NEAREST)
+            self.id.repeat_x = self.id.repeat_y = False
+            self.id_fbo = self.ctx.framebuffer(color_attachments=[self.id])
+            self._plain_fbo, self.fbo = self.fbo, self.ctx.framebuffer(
+                color_attachments=[self.color, self.normal, self.id], depth_attachment=self.depth)
+        else:
+            self._release_id()
+
+    def _release_id(self) -> None:
+        if self.id is not None:
+            for obj in (self.fbo, self.id_fbo, self.id):
+                obj.release()
+            self.fbo, self.id = self._plain_fbo, None
 
     def target_for(self, texture: moderngl.Texture) -> moderngl.Framebuffer:
         return self.color_fbo if texture is self.color else self.spare_fbo
@@ -53,6 +78,7 @@ class GBuffer:
         return self.spare if texture is self.color else self.color
 
     def release(self) -> None:
+        self._release_id()
         for obj in (self.fbo, self.spare_fbo, self.color_fbo, self.normal_fbo, self.color, self.normal,
                     self.depth, self.spare):
             obj.release()

@@ -1,11 +1,12 @@
 """`basic`: physically based shading (GGX / Schlick, metallic-roughness)."""
 from molstyle.shading.outline import HullOutline
+from molstyle.shading.rim import RimLight
 from molstyle.shading.properties import Float
 from molstyle.shading.registry import ObjectShader, register_object
 
 
 @register_object("basic")
-class Basic(HullOutline, ObjectShader):
+class Basic(RimLight, HullOutline, ObjectShader):
     summary = "physically based shading: GGX specular, Schlick Fresnel, metallic-roughness"
     glsl = "shading/basic.glsl"
 

@@ -1,11 +1,12 @@
 """`default`: plain Phong shading, the reference style for benchmarks."""
 from molstyle.shading.outline import HullOutline
+from molstyle.shading.rim import RimLight
 from molstyle.shading.properties import Float
 from molstyle.shading.registry import ObjectShader, register_object
 
 
 @register_object("default")
-class Phong(HullOutline, ObjectShader):
+class Phong(RimLight, HullOutline, ObjectShader):
     summary = "plain Phong shading (diffuse + specular + ambient); the benchmark reference"
     glsl = "shading/phong.glsl"
 

@@ -133,6 +133,52 @@ class FloatList(Property):
         return tuple(float(v) for v in value)
 
 
+class Option(Property):
+    """One of a fixed set of words; the shader gets the word's index (an int uniform)."""
+
+    kind = "choice"
+
+    def __init__(self, default: str, choices: Sequence[str], *, help: str):
+        super().__init__(default, help=help)
+        self.choices = tuple(choices)
+
+    def range_text(self) -> str:
+        return " | ".join(self.choices)
+
+    def json_schema(self) -> dict:
+        return {"type": "string", "enum": list(self.choices), "default": self.default,
+                "description": self.help}
+
+    def to_uniform(self, value):
+        return self.choices.index(value)
+
+
+class ColorList(Property):
+    """A short list of [r, g, b] colours (a ramp's stops), 0-255 in the stylesheet.
+
+    The shader gets `vec4 u_<name>[max_items]`: linear colours with w = 1, then
+    unused entries (0, 0, 0, 0), so it can count the stops itself."""
+
+    kind = "color list"
+
+    def __init__(self, default: Sequence[Sequence[int]], *, help: str, min_items: int = 1,
+                 max_items: int = 8):
+        super().__init__(tuple(tuple(c) for c in default), help=help)
+        self.min_items, self.max_items = min_items, max_items
+
+    def range_text(self) -> str:
+        return f"{self.min_items}..{self.max_items} colours"
+
+    def json_schema(self) -> dict:
+        return {"type": "array", "items": color_schema("a colour stop [r, g, b], 0-255"),
+                "minItems": self.min_items, "maxItems": self.max_items,
+                "default": [list(c) for c in self.default], "description": self.help}
+
+    def to_uniform(self, value):
+        stops = [(*(srgb_to_linear(c) for c in rgb), 1.0) for rgb in value]
+        return tuple(stops + [(0.0, 0.0, 0.0, 0.0)] * (self.max_items - len(stops)))
+
+
 # The stylesheet schema defines the selection language once (molstyle/style/rules.py).
 SELECTION_REF = "#/$defs/selection"
 

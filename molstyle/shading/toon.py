@@ -5,12 +5,13 @@ hull outline is an extra pass (molstyle/render/hull.py) that reads `hull_size`
 and `outline_color` from here. docs/styles.md compares the outline methods.
 """
 from molstyle.shading.outline import HullOutline
+from molstyle.shading.rim import RimLight
 from molstyle.shading.properties import Color, Float, Int
 from molstyle.shading.registry import ObjectShader, register_object
 
 
 @register_object("toon")
-class Toon(HullOutline, ObjectShader):
+class Toon(RimLight, HullOutline, ObjectShader):
     summary = "comic shading: `steps` hard bands of a modified Lambert term, optional outlines"
     glsl = "shading/toon.glsl"
 

@@ -20,6 +20,7 @@ _TYPED = {
     "bool": bool,
     "color": lambda v: tuple(int(c) for c in v),
     "float list": lambda v: tuple(float(x) for x in v),
+    "color list": lambda v: tuple(tuple(int(c) for c in rgb) for rgb in v),
     "choice": str,
     "text": str,
     "text list": lambda v: tuple(str(x) for x in v),

@@ -49,6 +49,8 @@ def expectation(prop: Property) -> str:
         return f"a list of {count}" + _range(prop.min, prop.max)
     if kind == "choice":
         return "one of " + quoted(prop.choices)
+    if kind == "color list":
+        return f"a list of {prop.min_items} to {prop.max_items} colours [r, g, b] of whole numbers 0-255"
     if kind == "text":
         return "the name of a shader instance, in double quotes"
     if kind == "text list":

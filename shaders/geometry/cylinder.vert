@@ -12,6 +12,7 @@ in vec3 a_color;         // linear RGB
 out vec3 v_position;
 out vec3 v_normal;
 out vec3 v_color;
+flat out vec3 v_object_key;   // the atom's position: its object ID (common/object_id.glsl)
 
 void main() {
     vec3 axis = a_end - a_start;
@@ -25,5 +26,6 @@ void main() {
     v_position = view_pos.xyz;
     v_normal = mat3(u_view) * radial;
     v_color = a_color;
+    v_object_key = a_start;
     gl_Position = u_projection * view_pos;
 }

@@ -27,6 +27,7 @@ out vec3 v_position;
 out vec3 v_offset;
 flat out vec4 v_axis_radius;
 flat out vec3 v_color;
+flat out vec3 v_object_key;   // the atom's position: its object ID (common/object_id.glsl)
 
 // In perspective the image plane is "tan space" (x/depth, y/depth); in
 // orthographic plain view-space x, y. A sphere of radius r around p stays within
@@ -73,5 +74,6 @@ void main() {
     v_offset = point - start;
     v_axis_radius = vec4(end - start, radius);
     v_color = a_color;
+    v_object_key = a_start;
     gl_Position = visible ? u_projection * vec4(point, 1.0) : vec4(0.0, 0.0, 2.0, 1.0);
 }

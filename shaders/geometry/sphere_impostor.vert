@@ -25,6 +25,7 @@ out vec3 v_position;
 out vec3 v_offset;
 flat out vec4 v_axis_radius;
 flat out vec3 v_color;
+flat out vec3 v_object_key;   // the atom's position: its object ID (common/object_id.glsl)
 
 void main() {
     vec3 center = (u_view * vec4(a_center, 1.0)).xyz;
@@ -55,5 +56,6 @@ void main() {
     v_position = center + v_offset;
     v_axis_radius = vec4(0.0, 0.0, 0.0, radius);
     v_color = a_color;
+    v_object_key = a_center;
     gl_Position = u_projection * vec4(v_position, 1.0);
 }

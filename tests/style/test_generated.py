@@ -31,6 +31,9 @@ def value_of(prop):
         return st.booleans()
     if kind == "color":
         return st.lists(st.integers(0, 255), min_size=3, max_size=3)
+    if kind == "color list":
+        rgb = st.lists(st.integers(0, 255), min_size=3, max_size=3)
+        return st.lists(rgb, min_size=prop.min_items, max_size=prop.max_items)
     if kind == "float list":
         size = prop.length or 3
         values = st.lists(st.floats(low, high, allow_nan=False), min_size=size, max_size=size)
@@ -85,6 +88,11 @@ def stylesheets(draw):
     return doc
 
 
+def plain(value):
+    """A loaded value as JSON has it: tuples (of tuples) as lists."""
+    return [plain(v) for v in value] if isinstance(value, tuple) else value
+
+
 @SETTINGS
 @given(stylesheets())
 def test_valid_stylesheets_load_with_their_values(doc):
@@ -94,8 +102,7 @@ def test_valid_stylesheets_load_with_their_values(doc):
         loaded = style.shaders[instance["name"]]
         assert set(loaded.properties) == set(registry()[instance["shader"]].properties())
         for key, value in instance.get("properties", {}).items():
-            got = loaded.properties[key]
-            assert (list(got) if isinstance(got, tuple) else got) == value
+            assert plain(loaded.properties[key]) == value
     for key, value in doc.get("camera", {}).items():
         got = getattr(style.camera, key)
         assert (list(got) if isinstance(got, tuple) else got) == value
