@@ -4,7 +4,7 @@
 // when a pixel of another object lies within u_width_px of it and that pixel is
 // nearer (so the line lies on the farther object, and the nearer keeps its
 // shape, as in Mol*'s illustrative outlines); the background counts as the
-// farthest. The ink fades over the last pixel of the width: anti-aliased.
+// farthest (ties: see inks()). The ink fades over the last pixel of the width: anti-aliased.
 precision highp float;
 precision highp int;
 #include "common/color.glsl"
@@ -24,6 +24,16 @@ bool same(vec4 a, vec4 b) {
     return u_level == 0 ? all(equal(a, b)) : a.a == b.a;
 }
 
+// Does `other` (at depth d) ink a pixel of `here` (at depth here_depth)? Where
+// the two are as near, as where a bond's halves meet, the larger ID inks the
+// smaller, so the line is drawn once, on one side.
+bool inks(vec4 here, float here_depth, vec4 other, float d) {
+    if (abs(d - here_depth) > 1e-6) return d < here_depth;
+    vec4 order = sign(other - here);
+    float first = order.a != 0.0 ? order.a : order.b != 0.0 ? order.b : order.g != 0.0 ? order.g : order.r;
+    return first > 0.0;
+}
+
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     ivec2 last = textureSize(t_id, 0) - 1;
@@ -40,7 +50,7 @@ void main() {
             vec4 other = texelFetch(t_id, at, 0);
             if (other.a == 0.0 || same(here, other)) continue;   // the background never inks
             if (here_empty && !u_background) continue;
-            if (!here_empty && texelFetch(t_depth, at, 0).r >= depth) continue;
+            if (!here_empty && !inks(here, depth, other, texelFetch(t_depth, at, 0).r)) continue;
             nearest = distance;
         }
     }
