@@ -193,7 +193,7 @@ def test_mapping_names_a_missing_instance():
 def test_post_shader_mapped_to_atoms_names_both():
     text = one_line({"shaders": [{"name": "outline", "shader": "edgePost"}], "mapping": {"atom": "outline"}})
     assert only_problem(text) == (at(text, '"outline"', last=True) + ": mapping.atom: atom needs an "
-                                  "object shader instance (basic, default or toon), "
+                                  "object shader instance (basic, gooch, hatch, default, toon or xtoon), "
                                   'but "outline" is a post effect instance (shader edgePost)')
 
 
