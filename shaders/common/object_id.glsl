@@ -5,13 +5,20 @@
 // selection), 1..255, so the cleared background (0) is no object.
 uniform int u_object_group;
 
-vec4 object_id(vec3 key) {
-    uvec3 bits = floatBitsToUint(key);
-    uint h = (bits.x * 0x8da6b343u) ^ (bits.y * 0xd8163841u) ^ (bits.z * 0xcb1ab31fu);
+// One round of a 32-bit integer hash (the "lowbias32" mixer): every input bit
+// moves about half the output bits.
+uint mix_bits(uint h) {
     h ^= h >> 16u;
     h *= 0x7feb352du;
     h ^= h >> 15u;
     h *= 0x846ca68bu;
     h ^= h >> 16u;
+    return h;
+}
+
+vec4 object_id(vec3 key) {
+    // chained, not x ^ y ^ z: mirrored atoms (x, y) and (-x, -y) must differ
+    uvec3 bits = floatBitsToUint(key);
+    uint h = mix_bits(mix_bits(mix_bits(bits.x) ^ bits.y) ^ bits.z);
     return vec4(vec3(uvec3(h, h >> 8u, h >> 16u) & 255u), float(u_object_group)) / 255.0;
 }

@@ -20,6 +20,10 @@ uniform bool u_background;
 
 out vec4 o_color;
 
+const ivec2 CORNERS[4] = ivec2[4](ivec2(-1, -1), ivec2(1, -1), ivec2(-1, 1), ivec2(1, 1));
+const ivec2 AROUND[8] = ivec2[8](ivec2(1, 0), ivec2(-1, 0), ivec2(0, 1), ivec2(0, -1),
+                                 ivec2(1, 1), ivec2(-1, 1), ivec2(1, -1), ivec2(-1, -1));
+
 bool same(vec4 a, vec4 b) {
     return u_level == 0 ? all(equal(a, b)) : a.a == b.a;
 }
@@ -39,20 +43,37 @@ void main() {
     ivec2 last = textureSize(t_id, 0) - 1;
     vec4 color = texelFetch(t_color, pixel, 0);
     vec4 here = texelFetch(t_id, pixel, 0);
+    // most pixels lie inside one object or in the background: when the window's
+    // four corners show this pixel's ID, skip the search. A straight border within
+    // u_reach of the pixel always has a corner beyond it; an object under u_reach
+    // pixels across, hidden between the corners, may go unlined.
+    bool uniform_window = true;
+    for (int k = 0; k < 4; ++k) {
+        ivec2 at = clamp(pixel + CORNERS[k] * u_reach, ivec2(0), last);
+        uniform_window = uniform_window && all(equal(texelFetch(t_id, at, 0), here));
+    }
+    if (uniform_window) {
+        o_color = color;
+        return;
+    }
     bool here_empty = here.a == 0.0;
     float depth = here_empty ? 2.0 : texelFetch(t_depth, pixel, 0).r;
-    float nearest = 1e9;              // distance to the nearest pixel that inks this one
-    for (int y = -u_reach; y <= u_reach; ++y) {
-        for (int x = -u_reach; x <= u_reach; ++x) {
-            float distance = length(vec2(x, y));
-            if (distance >= nearest || distance > u_width_px + 0.5 || (x == 0 && y == 0)) continue;
-            ivec2 at = clamp(pixel + ivec2(x, y), ivec2(0), last);
+    // rings of 8 directions at 1, 2, ... pixels, nearest first: the first ring
+    // that inks this pixel ends the search (a diagonal sample is sqrt 2 further)
+    float nearest = 1e9;
+    for (int r = 1; r <= u_reach; ++r) {
+        for (int k = 0; k < 8; ++k) {
+            ivec2 offset = AROUND[k] * r;
+            float distance = length(vec2(offset));
+            if (distance >= nearest || distance > u_width_px + 0.5) continue;
+            ivec2 at = clamp(pixel + offset, ivec2(0), last);
             vec4 other = texelFetch(t_id, at, 0);
             if (other.a == 0.0 || same(here, other)) continue;   // the background never inks
             if (here_empty && !u_background) continue;
             if (!here_empty && !inks(here, depth, other, texelFetch(t_depth, at, 0).r)) continue;
             nearest = distance;
         }
+        if (nearest <= float(r)) break;
     }
     float ink = clamp(u_width_px + 0.5 - nearest, 0.0, 1.0);
     o_color = vec4(mix(color.rgb, linear_to_srgb(u_line_color), ink), max(color.a, ink));
