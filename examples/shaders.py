@@ -27,13 +27,20 @@ SPACEFILL = {"atom_radius": "vdw", "atom_scale": 1.0, "bond_radius": 0.0}
 ROWS = (("caffeine.xyz", None, (0.0, 0.0, 0.0)), ("4hhb.pdb", SPACEFILL, (0.0, 30.0, 0.0)))
 
 
-def inline(shader, properties=None, post=None, bgcolor=(255, 255, 255)):
+# X-Toon's figures light from the upper left, so that its bands show
+KEY_LIGHT = [{"type": "directional", "position": [-6, 8, 8], "color": [255, 255, 255],
+              "intensity": 1.0, "shadow": "none", "movable": True}]
+
+
+def inline(shader, properties=None, post=None, bgcolor=(255, 255, 255), lights=None):
     doc = {"camera": {"bgcolor": list(bgcolor)},
            "shaders": [{"name": "o", "shader": shader, "properties": properties or {}}],
            "mapping": {"atom": "o", "connector": "o", "post_effects": []}}
     if post:
         doc["shaders"].append({"name": "p", "shader": post[0], "properties": post[1]})
         doc["mapping"]["post_effects"] = ["p"]
+    if lights:
+        doc["lights"] = lights
     return doc
 
 
@@ -52,8 +59,9 @@ def by_chain():
 COLUMNS = (
     ("technical (gooch + outlinePost)", "technical"),
     ("print (hatch + outlinePost)", "print"),
-    ("xtoon, detail by depth", inline("xtoon", {"near": 0.1, "far": 1.0, "fade": 0.9})),
-    ("xtoon, by orientation", inline("xtoon", {"detail": "orientation", "silhouette": 1.5, "fade": 1.0})),
+    ("xtoon, detail by depth", inline("xtoon", {"near": 0.1, "far": 1.0, "fade": 0.9}, lights=KEY_LIGHT)),
+    ("xtoon, by orientation", inline("xtoon", {"detail": "orientation", "silhouette": 1.5, "fade": 1.0},
+                                       lights=KEY_LIGHT)),
     ("default + rim light", inline("default", {"rim_width": 0.35, "rim_color": [120, 170, 255]},
                                    bgcolor=(20, 24, 40))),
     ("outlinePost: atoms; chains (below)", (inline("default", {"ambient": 0.6},
