@@ -96,3 +96,16 @@ def test_half_bond_shares_its_atoms_id(gl_ctx):
     row = ink(image[64])
     assert row[60:68].any()                             # the middle of the bond
     assert not row[:56].any() and not row[72:].any()    # atoms and their half-bonds: one object each
+
+
+def test_mesh_geometry_writes_the_same_ids(gl_ctx):
+    # both geometry back-ends carry the atom's key to the ID target
+    images = []
+    for geometry in ("impostor", "mesh"):
+        doc = stylesheet("default", FLAT_WHITE, post=[("outlinePost", {})], lights=FRONT_LIGHT,
+                         representation={**SPACEFILL, "geometry": geometry,
+                                         "element_colors": {"C": [255, 255, 255]}})
+        images.append(render(gl_ctx, PAIR, doc))
+    impostor, mesh = images
+    assert ink(seam(mesh)).any()
+    assert (ink(impostor) != ink(mesh)).mean() < 0.02   # the mesh's silhouette is faceted, a little
