@@ -104,6 +104,7 @@ class Renderer:
         self.gbuffer.fbo.use()
         self._gl_state(depth=True)
         values, blocks = self._scene_uniforms(frame.camera)
+        values["u_pixel_scale"] = frame.pixel_scale   # screen-space sizes (hatch strokes) per style pixel
         culled = self._culling.update(frame.camera, self.gbuffer.size) if self.culling else None
         self._drawables.draw_scene(frame, values, blocks, culled)
 

@@ -20,7 +20,7 @@ class Hatch(RimLight, HullOutline, ObjectShader):
         "where the strokes lie: screen (parallel lines on the image) or object (planes through the "
         "molecule: strokes curve over each atom and turn with it)"))
     spacing = Float(6.0, min=2.0, max=64.0, help=(
-        "screen space: pixels between neighbouring strokes; object space: the fewest pixels between them "
+        "screen space: pixels (times the screen's pixel ratio) between neighbouring strokes; object space: the fewest pixels between them "
         "(where strokes crowd, as in a far or small atom, every second one goes, as in a tonal art map's mip levels)"))
     object_spacing = Float(0.25, min=0.02, max=4.0, help="object space: ångström between neighbouring strokes")
     line_width = Float(0.5, min=0.05, max=1.0, help="stroke width in the darkest tone, a fraction of the spacing")

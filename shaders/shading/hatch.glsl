@@ -18,6 +18,7 @@ uniform vec3 u_paper;
 uniform float u_albedo;
 uniform float u_ambient;
 uniform mat4 u_view;
+uniform float u_pixel_scale;   // device pixels per style pixel (pixel ratio x render scale)
 
 const float HATCH_TURNS[4] = float[4](0.0, 90.0, 45.0, 135.0);   // degrees after u_angle
 
@@ -42,11 +43,11 @@ float stroke_coordinate(Surface s, float degrees, out float level_blend) {
     vec2 d = vec2(cos(a), sin(a));
     level_blend = 0.0;
     if (u_space == 0) {
-        return dot(gl_FragCoord.xy, vec2(-d.y, d.x)) / u_spacing;
+        return dot(gl_FragCoord.xy, vec2(-d.y, d.x)) / (u_spacing * u_pixel_scale);
     }
     vec3 q = transpose(mat3(u_view)) * (s.position - u_view[3].xyz);   // molecule frame
     float c = dot(q, vec3(-d.y, d.x, 0.0)) / u_object_spacing;
-    float level = max(log2(u_spacing * max(fwidth(c), 1e-6)), 0.0);
+    float level = max(log2(u_spacing * u_pixel_scale * max(fwidth(c), 1e-6)), 0.0);
     level_blend = fract(level);
     return c / exp2(floor(level));
 }

@@ -111,3 +111,22 @@ def test_ambient_lightens_the_unlit_side(gl_ctx):
     dark = hatch(gl_ctx, lights=BACK_LIGHT, ambient=0.0)
     light = hatch(gl_ctx, lights=BACK_LIGHT, ambient=0.8)
     assert ink_fraction(dark) > ink_fraction(light) + 0.2
+
+
+def test_stroke_spacing_follows_the_pixel_scale(gl_ctx):
+    # at half the render scale (the window while the view moves) there are as many
+    # strokes across the atom: the spacing is in style pixels, not device pixels
+    import json
+    from molstyle.render.renderer import Renderer
+    from molstyle.style.loader import load_style_text
+    doc = stylesheet("hatch", {**SCREEN, "angle": 0.0, "layers": 1, "spacing": 6.0}, lights=BACK_LIGHT,
+                     representation=SPACEFILL)
+    renderer = Renderer(gl_ctx, SPHERE, load_style_text(json.dumps(doc)), size=(256, 256))
+    full = renderer.render_image()
+    renderer.set_render_scale(0.5)
+    half = renderer.render_image()
+    renderer.release()
+    assert half.shape[0] == 128
+    strokes_full = crossings(full[32:224, 128])
+    strokes_half = crossings(half[16:112, 64])
+    assert strokes_full > 10 and abs(strokes_full - strokes_half) <= 2
