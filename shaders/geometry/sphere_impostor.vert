@@ -39,6 +39,7 @@ out vec3 v_position;
 out vec3 v_offset;
 flat out vec4 v_axis_radius;
 flat out vec3 v_color;
+flat out vec3 v_object_key;   // the atom's position: its object ID (common/object_id.glsl)
 
 void main() {
     vec3 center = (u_view * vec4(a_center, 1.0)).xyz;
@@ -70,6 +71,7 @@ void main() {
     v_position = center + v_offset;
     v_axis_radius = vec4(0.0, 0.0, 0.0, radius);
     v_color = a_color;
+    v_object_key = a_center;
     gl_Position = u_projection * vec4(v_position, 1.0);
 #ifdef FRONT_PLANE
     // in front of the near plane the quad would be clipped away though its object

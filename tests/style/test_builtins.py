@@ -10,7 +10,8 @@ from molstyle.style.schema import SCHEMA_FILE, SCHEMA_ID
 from molstyle.style.sources import builtin_names
 
 REPO = Path(__file__).resolve().parents[2]
-EXPECTED = {"default", "education", "education-dot", "education-hull", "scientific", "advertisement"}
+EXPECTED = {"default", "education", "education-dot", "education-hull", "scientific", "advertisement",
+            "technical", "print"}
 
 
 def test_the_built_in_styles_are_there():

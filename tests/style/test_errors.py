@@ -195,7 +195,7 @@ def test_mapping_names_a_missing_instance():
 def test_post_shader_mapped_to_atoms_names_both():
     text = one_line({"shaders": [{"name": "outline", "shader": "edgePost"}], "mapping": {"atom": "outline"}})
     assert only_problem(text) == (at(text, '"outline"', last=True) + ": mapping.atom: atom needs an "
-                                  "object shader instance (basic, default or toon), "
+                                  "object shader instance (basic, gooch, hatch, default, toon or xtoon), "
                                   'but "outline" is a post effect instance (shader edgePost)')
 
 
@@ -203,7 +203,7 @@ def test_object_shader_in_post_effects_names_both():
     data = toon()
     data["mapping"]["post_effects"] = ["t"]
     assert only_problem(data).endswith('mapping.post_effects[0]: post_effects needs a post effect instance '
-                                       '(dofPost, edgePost or ssaoPost), but "t" is an object shader instance (shader toon)')
+                                       '(dofPost, edgePost, outlinePost, ssaoPost or vignettePost), but "t" is an object shader instance (shader toon)')
 
 
 def test_an_explicit_default_instance_of_the_wrong_kind():
