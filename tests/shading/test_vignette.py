@@ -1,15 +1,27 @@
 """`vignettePost`: the image fades toward a colour at its edges, one test per property."""
+import json
+
 import numpy as np
 
-from tests.shading.probe import SPHERE, render, stylesheet
+from molstyle.render.renderer import Renderer
+from molstyle.style.loader import load_style_text
+from tests.scenes import sphere_view
+from tests.shading.probe import SIZE, SPHERE, stylesheet
 
 CORNER, CENTRE, MIDWAY = (2, 2), (64, 64), (64, 16)   # MIDWAY: d = 0.53 from the centre
 
 
 def vignetted(gl_ctx, **properties):
+    """The small sphere amid background: pinned to the bounding-sphere framing (at
+    least 0.5 Å) the positions above were chosen with, not the tight fit."""
     doc = stylesheet("default", post=[("vignettePost", properties)],
                      representation={"atom_scale": 0.2})
-    return render(gl_ctx, SPHERE, doc).astype(int)
+    style = load_style_text(json.dumps(doc))
+    renderer = Renderer(gl_ctx, SPHERE, style, size=SIZE)
+    renderer.set_view(sphere_view(SPHERE, style, SIZE[0] / SIZE[1]))
+    image = renderer.render_image()
+    renderer.release()
+    return image.astype(int)
 
 
 def test_strength_darkens_the_corners(gl_ctx):
