@@ -4,6 +4,8 @@ from typing import Optional
 
 import numpy as np
 
+from molstyle.molecule.residues import Residues
+
 
 @dataclass(eq=False)
 class Molecule:
@@ -35,6 +37,7 @@ class Molecule:
     warnings: list = field(default_factory=list)
     bond_source: str = ""   # "file", "perceived" or "file+perceived"
     records: int = 1        # molecules in the file (SDF records); only the first is read
+    residues: Optional[Residues] = None   # PDB/mmCIF: per-residue chain, trace, secondary structure
 
     @property
     def n_atoms(self) -> int:

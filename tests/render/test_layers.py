@@ -13,7 +13,7 @@ from tests.conftest import REPO
 
 PACKAGE = REPO / "molstyle"
 # the rank of each part of the package; a module may import its own rank or lower
-LAYERS = {"errors": 0, "resources": 0, "fileio": 0, "molecule": 1, "shading": 2, "style": 3, "providers": 4,
+LAYERS = {"errors": 0, "resources": 0, "fileio": 0, "molecule": 1, "shading": 2, "style": 3, "providers": 4, "geometry": 4,
           "render": 5, "cli": 6, "window": 6, "editor": 6, "gallery": 6, "bench": 6, "__main__": 7, "__init__": 7}
 
 

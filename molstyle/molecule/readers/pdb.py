@@ -15,6 +15,8 @@ from molstyle.molecule.bonds import merge_bonds, perceive_bonds
 from molstyle.molecule.elements import symbols as element_symbols
 from molstyle.molecule.model import Molecule
 from molstyle.molecule.readers.common import check_positions, fail
+from molstyle.molecule.residues import build_residues
+from molstyle.molecule.secondary import assign_computed, assign_from_file
 
 # gemmi's own phrasing of where it stopped, turned into ours.
 _GEMMI_LINE = re.compile(r"^(?:Problem in line|string:)\s*(\d+)\S*[:\s]\s*(.*)$", re.S)
@@ -73,7 +75,7 @@ def _from_structure(structure: gemmi.Structure, source: str, fmt: str, frame_pol
     conect, conect_orders = _conect_bonds(structure, flat.serials[first])
     if len(conect):
         bonds, orders = merge_bonds(bonds, orders, conect, conect_orders)
-    return Molecule(
+    molecule = Molecule(
         elements=element_symbols(numbers), numbers=numbers,
         frames=frames.astype(np.float32), bonds=bonds, bond_orders=orders, format=fmt,
         charges=flat.charge[first].astype(np.int8),
@@ -84,6 +86,19 @@ def _from_structure(structure: gemmi.Structure, source: str, fmt: str, frame_pol
         hetero=flat.het_flags[first] == ord("H"),
         warnings=warnings, bond_source="file+perceived" if len(conect) else "perceived",
     )
+    molecule.residues = _residues(molecule, flat.icodes[first], structure)
+    return molecule
+
+
+def _residues(molecule: Molecule, icodes, structure):
+    """Residues with the file's secondary structure, or P-SEA's where it has none."""
+    icode = np.char.strip(np.ascontiguousarray(icodes, np.uint8).view("S1").astype(str))
+    residues = build_residues(molecule.chains, molecule.residue_numbers, icode,
+                              molecule.residue_names, molecule.atom_names, molecule.elements,
+                              molecule.frames[0])
+    if not assign_from_file(residues, structure):
+        assign_computed(residues, molecule.frames[0])
+    return residues
 
 
 def _strings(table: np.ndarray) -> np.ndarray:
