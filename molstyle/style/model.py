@@ -58,6 +58,21 @@ class Representation:
     element_colors: Mapping[str, RGB] = field(default_factory=frozen_map)
     element_radii: Mapping[str, float] = field(default_factory=frozen_map)  # ångström, before scale
     geometry: str = "auto"               # "auto" | "mesh" | "impostor" (render/impostors.py)
+    mode: str = "ball-and-stick"         # one of MODES: how every atom is drawn (rules override)
+    cartoon_coloring: str = "chain"      # "chain" | "secondary" | "rainbow" | "uniform"
+    cartoon_color: RGB = (200, 200, 200)  # cartoon_coloring "uniform"
+    helix_color: RGB = (230, 90, 120)    # cartoon_coloring "secondary"
+    strand_color: RGB = (250, 200, 70)
+    coil_color: RGB = (220, 220, 220)
+    tube_radius: float = 0.35            # ångström: the coil's tube
+    helix_width: float = 2.4             # ångström: the helix ribbon
+    helix_thickness: float = 0.5
+    strand_width: float = 2.0            # ångström: the strand arrow (its head 1.5x wider)
+    strand_thickness: float = 0.5
+
+
+# how atoms are drawn (representation.mode, a rule's representation)
+MODES = ("ball-and-stick", "spacefill", "licorice", "cartoon", "hidden")
 
 
 @dataclass(frozen=True)
@@ -74,6 +89,7 @@ class Rule:
     color: Optional[RGB] = None           # 0-255, over the element colour
     radius_scale: Optional[float] = None  # multiplies the atom's radius
     visible: Optional[bool] = None
+    representation: Optional[str] = None  # one of MODES
 
 
 @dataclass(frozen=True)

@@ -98,7 +98,8 @@ def build_rule(given: Mapping) -> Rule:
                 atom=given.get("atom"), connector=given.get("connector"),
                 color=None if color is None else tuple(int(c) for c in color),
                 radius_scale=None if scale is None else float(scale),
-                visible=None if visible is None else bool(visible))
+                visible=None if visible is None else bool(visible),
+                representation=given.get("representation"))
 
 
 def build_rules(given: Iterable[Mapping]) -> Tuple[Rule, ...]:

@@ -11,7 +11,7 @@ from typing import Dict, Iterator, NamedTuple
 from molstyle.shading.properties import (Bool, Color, Float, FloatList, Int, Property,
                                         Selection)
 from molstyle.shading.registry import registry
-from molstyle.style.model import (CameraSettings, LightSettings, Representation, Rule,
+from molstyle.style.model import (MODES, CameraSettings, LightSettings, Representation, Rule,
                                   ShaderMapping)
 
 NAME_LENGTH = 64
@@ -161,7 +161,7 @@ class LightSection(Section):
 
 class RepresentationSection(Section):
     key, model = "representation", Representation
-    summary = "how atoms and bonds become spheres and cylinders"
+    summary = "how atoms and bonds become spheres and cylinders, and polymers a cartoon"
     atom_radius = Choice(_REPR["atom_radius"], ("covalent", "vdw"), help="which radius table sizes the atoms")
     atom_scale = Float(_REPR["atom_scale"], min=0.01, max=4.0, help="sphere radius = table radius * atom_scale (1 with vdw: space-filling)")
     bond_radius = Float(_REPR["bond_radius"], min=0.0, max=2.0, help="cylinder radius in angstrom (0 hides the bonds)")
@@ -172,6 +172,23 @@ class RepresentationSection(Section):
     geometry = Choice(_REPR["geometry"], ("auto", "mesh", "impostor"),
                       help="impostor: ray-cast spheres and cylinders, exact and the fastest on "
                            "every size measured; mesh: triangle meshes; auto: impostors")
+    mode = Choice(_REPR["mode"], MODES,
+                  help="how atoms are drawn: ball-and-stick; spacefill (van der Waals spheres, no "
+                       "bonds); licorice (sticks, atoms the bond radius); cartoon (polymer chains as "
+                       "tube, helix ribbons and strand arrows; other atoms not drawn); hidden")
+    cartoon_coloring = Choice(_REPR["cartoon_coloring"], ("chain", "secondary", "rainbow", "uniform"),
+                              help="cartoon colour: by chain, by secondary structure (helix_color, "
+                                   "strand_color, coil_color), rainbow N to C in each chain, or cartoon_color")
+    cartoon_color = Color(_REPR["cartoon_color"], help="cartoon colour [r, g, b] when cartoon_coloring is uniform")
+    helix_color = Color(_REPR["helix_color"], help="helices' colour when cartoon_coloring is secondary")
+    strand_color = Color(_REPR["strand_color"], help="strands' colour when cartoon_coloring is secondary")
+    coil_color = Color(_REPR["coil_color"], help="coil's colour when cartoon_coloring is secondary")
+    tube_radius = Float(_REPR["tube_radius"], min=0.05, max=2.0, help="cartoon tube (coil) radius in angstrom")
+    helix_width = Float(_REPR["helix_width"], min=0.2, max=6.0, help="helix ribbon width in angstrom")
+    helix_thickness = Float(_REPR["helix_thickness"], min=0.05, max=2.0, help="helix ribbon thickness in angstrom")
+    strand_width = Float(_REPR["strand_width"], min=0.2, max=6.0,
+                         help="strand width in angstrom (the arrow head is 1.5 times wider)")
+    strand_thickness = Float(_REPR["strand_thickness"], min=0.05, max=2.0, help="strand thickness in angstrom")
 
 
 class RuleSection(Section):
@@ -187,6 +204,7 @@ class RuleSection(Section):
     color = Color(None, help="colour [r, g, b], 0-255, of the selected atoms (and their bond halves)")
     radius_scale = Float(None, min=0.01, max=10.0, help="multiplies the selected atoms' radii")
     visible = Bool(None, help="false hides the selected atoms and every bond that touches them")
+    representation = Choice(None, MODES, help="how the selected atoms are drawn (representation.mode's choices)")
 
 
 OBJECT_SECTIONS = (CameraSection, MappingSection, RepresentationSection)   # a single object each
