@@ -33,7 +33,7 @@ HULL_UNIFORMS = frozenset({"u_hull_size", "u_hull_aspect", "u_hull_limit", "u_ou
                            "u_view", "u_projection"})
 
 
-def hull_size(group: Group) -> float:
+def hull_size(group) -> float:
     """The group's hull width; 0 for shaders without a hull (or with it off)."""
     return float(group.shader.properties.get("hull_size", 0.0))
 
@@ -76,6 +76,7 @@ class HullPass:
                  molecule: Molecule, rep: Representation, frame: int):
         self.ctx = ctx
         self.groups: List[HullGroup] = []
+        self.cartoon = drawables.cartoon
         radii = atom_radii(molecule, rep)
         self.atom_radius = float(np.median(radii)) if len(radii) else 0.5
         # per shader instance: enlarged atoms (a rule's radius_scale) get a wider line
@@ -110,7 +111,10 @@ class HullPass:
     def draw(self, frame) -> None:
         """Draw the hulls that are on into frame.gbuffer (after the scene pass)."""
         active = [group for group in self.groups if hull_size(group.source) > 0.0]
-        if not active:
+        cartoon = [(g, program, vao) for g, program, vao in
+                   (self.cartoon.hull_groups() if self.cartoon is not None else ())
+                   if hull_size(g) > 0.0]
+        if not active and not cartoon:
             return
         camera = frame.camera
         frame.gbuffer.fbo.use()
@@ -126,6 +130,12 @@ class HullPass:
             group.program["u_view"].write(view)
             group.program["u_projection"].write(projection)
             group.vao.render(moderngl.TRIANGLES, instances=group.count)
+        for group, program, vao in cartoon:   # the cartoon's own mesh, pushed out the same way
+            set_uniforms(program, {**hull_uniforms(camera, hull_size(group), self.cartoon.hull_radius),
+                                   "u_outline_color": group.shader.uniforms["u_outline_color"]})
+            program["u_view"].write(view)
+            program["u_projection"].write(projection)
+            vao.render(moderngl.TRIANGLES)
         self.ctx.cull_face = "back"
 
     def release(self) -> None:

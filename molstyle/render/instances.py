@@ -18,7 +18,9 @@ from molstyle.molecule import elements
 from molstyle.molecule.model import Molecule
 from molstyle.molecule.selection import select
 from molstyle.providers.camera import Bounds
-from molstyle.style.model import Representation, Rule
+from molstyle.style.model import MODES, Representation, Rule
+
+BALL_AND_STICK, SPACEFILL, LICORICE, CARTOON, HIDDEN = range(len(MODES))
 
 
 # The instance rows below as vertex attributes: (connector, colour) -> moderngl buffer
@@ -96,7 +98,21 @@ class AtomStyling:
     bond_group: np.ndarray     # (N,) index into names: the instance drawing the half-bond at it
     colors: np.ndarray         # (N, 3) float32 linear
     radii: np.ndarray          # (N,) float32 sphere radii
-    visible: np.ndarray        # (N,) bool
+    visible: np.ndarray        # (N,) bool: drawn, as a sphere or in the cartoon
+    mode: Optional[np.ndarray] = None     # (N,) int8 index into MODES
+    colored: Optional[np.ndarray] = None  # (N,) bool: a rule gave the colour
+
+    def spheres(self) -> np.ndarray:
+        """(N,) bool: atoms drawn as spheres (the cartoon draws its own)."""
+        if self.mode is None:
+            return self.visible
+        return self.visible & (self.mode <= LICORICE)
+
+    def sticks(self) -> np.ndarray:
+        """(N,) bool: atoms with a half-bond (spacefill spheres hide theirs)."""
+        if self.mode is None:
+            return self.visible
+        return self.visible & ((self.mode == BALL_AND_STICK) | (self.mode == LICORICE))
 
 
 def style_atoms(molecule: Molecule, rep: Representation, atom_shader: str, connector_shader: str,
@@ -106,8 +122,10 @@ def style_atoms(molecule: Molecule, rep: Representation, atom_shader: str, conne
     atom_group = np.zeros(molecule.n_atoms, np.int32)
     bond_group = np.full(molecule.n_atoms, names.index(connector_shader), np.int32)
     colors = atom_colors(molecule, rep)
-    radii = atom_radii(molecule, rep)
+    scale = np.ones(molecule.n_atoms, np.float32)
     visible = np.ones(molecule.n_atoms, bool)
+    mode = np.full(molecule.n_atoms, MODES.index(rep.mode), np.int8)
+    colored = np.zeros(molecule.n_atoms, bool)
     for rule in rules:
         mask = select(molecule, rule.select)
         for instance, target in ((rule.atom, atom_group), (rule.connector, bond_group)):
@@ -117,11 +135,27 @@ def style_atoms(molecule: Molecule, rep: Representation, atom_shader: str, conne
                 target[mask] = names.index(instance)
         if rule.color is not None:
             colors[mask] = srgb_to_linear(rule.color)
+            colored |= mask
         if rule.radius_scale is not None:
-            radii[mask] *= np.float32(rule.radius_scale)
+            scale[mask] *= np.float32(rule.radius_scale)
         if rule.visible is not None:
             visible[mask] = rule.visible
-    return AtomStyling(tuple(names), atom_group, bond_group, colors, radii, visible)
+        if rule.representation is not None:
+            mode[mask] = MODES.index(rule.representation)
+    visible &= mode != HIDDEN
+    radii = mode_radii(molecule, rep, mode) * scale
+    return AtomStyling(tuple(names), atom_group, bond_group, colors, radii, visible, mode, colored)
+
+
+def mode_radii(molecule: Molecule, rep: Representation, mode: np.ndarray) -> np.ndarray:
+    """Sphere radii by each atom's mode: ball-and-stick as the representation says,
+    spacefill the van der Waals radius, licorice the bond radius."""
+    radii = atom_radii(molecule, rep)
+    spacefill = mode == SPACEFILL
+    if spacefill.any():
+        radii[spacefill] = np.asarray(elements.vdw_radii(molecule.numbers[spacefill]), np.float32)
+    radii[mode == LICORICE] = max(rep.bond_radius, 0.05)
+    return radii
 
 
 @dataclass(frozen=True)
@@ -143,8 +177,9 @@ def build_geometry(molecule: Molecule, rep: Representation, atom_shader: str,
     styling = styling or style_atoms(molecule, rep, atom_shader, connector_shader, rules)
     positions = molecule.positions(frame).astype(np.float32)
     atoms = {}
+    spheres = styling.spheres()
     for index, name in enumerate(styling.names):
-        mask = (styling.atom_group == index) & styling.visible
+        mask = (styling.atom_group == index) & spheres
         if mask.any():
             atoms[name] = AtomInstances(positions[mask], styling.radii[mask], styling.colors[mask])
     bonds, outlines = {}, {}
@@ -157,7 +192,10 @@ def _bond_groups(positions, pairs, styling: AtomStyling, rep: Representation):
     """Half-bonds grouped by the instance at their atom; hull outlines per group."""
     halves = half_bonds(positions, pairs, styling.colors, rep)
     a, b = pairs[:, 0], pairs[:, 1]
-    shown = styling.visible[a] & styling.visible[b]
+    sticks = styling.sticks()
+    # a bond needs both atoms as spheres; each half shows where its atom has sticks
+    spheres = styling.spheres()
+    shown = spheres[a] & spheres[b] & sticks[a] & sticks[b]
     group_a, group_b = styling.bond_group[a], styling.bond_group[b]
     half_group = np.concatenate([group_a, group_b])
     half_shown = np.concatenate([shown, shown])

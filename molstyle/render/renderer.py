@@ -13,6 +13,7 @@ from molstyle.providers.camera import Camera, CameraProvider, View
 from molstyle.providers.lights import MAX_LIGHTS, LightProvider
 from molstyle.providers.shaders import ShaderProvider
 from molstyle.render import meshes
+from molstyle.render.cartoon import CartoonDrawables
 from molstyle.render.culling import SceneCulling
 from molstyle.render.frame import Frame, SelectionRanges
 from molstyle.render.hull import HullPass
@@ -103,6 +104,8 @@ class Renderer:
         self._gl_state(depth=True)
         values, blocks = self._scene_uniforms(frame.camera)
         culled = self._culling.update(frame.camera, self.gbuffer.size) if self.culling else None
+        if self._drawables.cartoon is not None:   # first: the atoms' depth pre-pass tests against it
+            self._drawables.cartoon.draw_scene(values, blocks)
         self._drawables.draw_scene(frame, values, blocks, culled)
 
     # -- what the frame needs ---------------------------------------------------------
@@ -246,6 +249,10 @@ class Renderer:
             self._culling.release()
             self.hull.release()
         self._drawables = self._make_drawables(geometry, shaders, level)
+        self._drawables.cartoon = CartoonDrawables(self.ctx, self.programs, self.molecule, self._styling,
+                                                   rep, self.frame_index, shaders)
+        if self._drawables.cartoon.groups:   # the ribbons reach past the trace atoms
+            self._max_radius = max(self._max_radius, self._drawables.cartoon.hull_radius)
         self._culling = SceneCulling(self.ctx, self._drawables)
         self.hull = HullPass(self.ctx, self.programs, self._drawables, self.molecule, rep, self.frame_index)
         self._geometry_key = key

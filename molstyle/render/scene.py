@@ -99,6 +99,7 @@ class Drawables:
     sphere: Mesh              # the atom's unit mesh (an impostor's quad)
     cylinder: Mesh            # the half-bond's
     groups: List[Group]
+    cartoon = None            # cartoon.CartoonDrawables: drawn first, then the atoms
 
     def _group(self, ctx, shader, connector, data, outline) -> Optional[Group]:
         if len(data) == 0:
@@ -128,8 +129,12 @@ class Drawables:
         """New property values for the same shader instances (uniforms only)."""
         for group in self.groups:
             group.shader = shaders[group.shader.instance]
+        if self.cartoon is not None:
+            self.cartoon.update_shaders(shaders)
 
     def release(self) -> None:
+        if self.cartoon is not None:
+            self.cartoon.release()
         for group in self.groups:
             for draw in group.draws.values():
                 draw.vao.release()

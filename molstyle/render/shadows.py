@@ -168,6 +168,8 @@ class ShadowPass:
                 program["u_view"].write(object_to_light)
                 program["u_projection"].write(projection.T.astype("f4").tobytes())
                 vao.render(moderngl.TRIANGLES, instances=count)
+            if drawables.cartoon is not None:
+                drawables.cartoon.draw_depth(object_to_light, projection.T.astype("f4").tobytes())
         self.ctx.polygon_offset = (0.0, 0.0)
         self.ctx.cull_face = "back"
 

@@ -5,6 +5,7 @@ shader or post effect is checked as GLSL ES 3.00 without being listed anywhere.
 """
 from typing import Dict, Iterator, Tuple
 
+from molstyle.render.cartoon import MESH_HULL_PROGRAM, MESH_SHADOW_PROGRAM, MESH_VERTEX
 from molstyle.render.effects import effect_passes
 from molstyle.render.impostors import (IMPOSTOR_HULL_PROGRAMS, IMPOSTOR_SHADOW_PROGRAMS,
                                        impostor_program_variants)
@@ -30,6 +31,7 @@ def object_variants(glsl: str) -> Iterator[Variant]:
     """The scene programs of one object shader (its shading-function file)."""
     yield SPHERE_VERTEX, SCENE_FRAGMENT, {"SHADING": f'"{glsl}"'}
     yield CYLINDER_VERTEX, SCENE_FRAGMENT, {"SHADING": f'"{glsl}"', "CONNECTOR": True}
+    yield MESH_VERTEX, SCENE_FRAGMENT, {"SHADING": f'"{glsl}"'}
     yield from impostor_program_variants(glsl)
 
 
@@ -41,7 +43,8 @@ def effect_variants(name: str) -> Iterator[Variant]:
 
 # the renderer's own passes, whatever the style: shadows, hulls, the final copy
 RENDERER_VARIANTS = (*SHADOW_PROGRAMS, *IMPOSTOR_SHADOW_PROGRAMS, *HULL_PROGRAMS,
-                     *IMPOSTOR_HULL_PROGRAMS, (FULLSCREEN, "post/copy.frag", {}))
+                     *IMPOSTOR_HULL_PROGRAMS, MESH_SHADOW_PROGRAM, MESH_HULL_PROGRAM,
+                     (FULLSCREEN, "post/copy.frag", {}))
 
 
 def _all_variants() -> Iterator[Variant]:

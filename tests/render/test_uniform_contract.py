@@ -6,6 +6,7 @@ catches a renamed property or a forgotten upload (cf. Mol*'s checkActiveUniforms
 import moderngl
 import pytest
 
+from molstyle.render.cartoon import MESH_HULL_PROGRAM
 from molstyle.render.effects import effect_passes
 from molstyle.render.hull import HULL_UNIFORMS
 from molstyle.render.impostors import IMPOSTOR_HULL_PROGRAMS
@@ -37,7 +38,8 @@ def test_active_uniforms_are_declared(gl_ctx, shader):
     if shader.kind == OBJECT:
         checks = [(v, SCENE_UNIFORMS | SHADOW_UNIFORMS) for v in object_variants(shader.glsl)]
         if "hull_size" in shader.properties():   # the hull pass draws its outline
-            checks += [(v, HULL_UNIFORMS) for v in HULL_PROGRAMS + IMPOSTOR_HULL_PROGRAMS]
+            checks += [(v, HULL_UNIFORMS) for v in HULL_PROGRAMS + IMPOSTOR_HULL_PROGRAMS
+                       + (MESH_HULL_PROGRAM,)]
     else:
         effect = effect_passes()[shader.name]
         checks = [(v, POST_UNIFORMS | effect.internal_uniforms) for v in effect_variants(shader.name)]
