@@ -118,7 +118,7 @@ class Renderer:
         """The molecule's own front and back as view distances (for DoF)."""
         key = (camera.view.tobytes(), self.frame_index)
         if key != self._depth_range_key:
-            positions = self.molecule.positions(self.frame_index)
+            positions = self._drawn_positions()
             distance = -(positions @ camera.view[2, :3] + camera.view[2, 3])
             reach = self._max_radius
             self._depth_range = (float(distance.min() - reach), float(distance.max() + reach))
@@ -133,10 +133,17 @@ class Renderer:
         key = (camera.view.tobytes(), camera.projection.tobytes(), self.frame_index, self.gbuffer.size)
         if key != self._region_key:
             # 1.3: the hull outline is at most 0.3 of an atom's radius (render/hull.py)
-            self._region = molecule_rect(self.molecule.positions(self.frame_index),
+            self._region = molecule_rect(self._drawn_positions(),
                                          1.3 * self._max_radius + 0.01, camera, self.gbuffer.size)
             self._region_key = key
         return self._region
+
+    def _drawn_positions(self) -> np.ndarray:
+        """This frame's positions of the drawn atoms (all where none is drawn): hidden
+        waters do not stretch the depth range or the post effects' region."""
+        positions = self.molecule.positions(self.frame_index)
+        visible = self._styling.visible
+        return positions[visible] if visible.any() else positions
 
     def _scene_uniforms(self, camera: Camera):
         """Per-frame scene uniforms: plain values, and matrices/arrays as raw bytes."""
