@@ -8,10 +8,17 @@ from typing import List, Sequence
 
 from molstyle.errors import MolstyleError
 from molstyle.resources import molecules_dir
+from molstyle.style.model import Rule, frozen_map
 
 
 REFERENCE_STYLE = "default"
-STYLES = ("default", "education", "scientific", "advertisement")
+# `default` with every atom in ball-and-stick, and with the protein in cartoon (the
+# rest as ball-and-stick, waters too): the same shading, two representations
+REPRESENTATION_CASES = {
+    "ball-and-stick": (),
+    "cartoon": (Rule(select=frozen_map({"protein": True}), representation="cartoon"),),
+}
+STYLES = ("default", "education", "scientific", "advertisement", *REPRESENTATION_CASES)
 # name -> file, in the order of the reference benchmark set (small to large)
 MOLECULES = {
     "water": "water.xyz",
@@ -56,6 +63,15 @@ def style_names(extra: Sequence[str] = (), only: Sequence[str] = ()) -> List[str
     if REFERENCE_STYLE in names:
         names.remove(REFERENCE_STYLE)
     return [REFERENCE_STYLE] + names
+
+
+def load_case_style(name: str, load_style):
+    """A style by name or path; the representation cases are `default` with their rules."""
+    if name in REPRESENTATION_CASES:
+        import dataclasses
+        return dataclasses.replace(load_style(REFERENCE_STYLE), name=name,
+                                   rules=REPRESENTATION_CASES[name])
+    return load_style(name)
 
 
 def style_label(name: str) -> str:

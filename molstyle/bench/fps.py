@@ -74,7 +74,8 @@ def benchmark(args) -> dict:
     molecules = cases.molecule_cases(args.molecules or list(cases.MOLECULES))
     only = [s.strip() for s in args.styles.split(",") if s.strip()] if args.styles else ()
     names = cases.style_names(args.style, only)
-    styles = {cases.style_label(n): _with_geometry(load_style(n), args.geometry) for n in names}
+    styles = {cases.style_label(n): _with_geometry(cases.load_case_style(n, load_style), args.geometry)
+              for n in names}
     loaded = [(m, cases.read_molecule(m.path)) for m in molecules]
     schedules = [_schedule(args, molecule.n_atoms) for _, molecule in loaded]
     progress = Progress(sum((s.warmup + s.frames) * len(styles) for s in schedules),

@@ -118,7 +118,7 @@ def run(args) -> dict:
     size = parse_size(args.size)
     case = cases.find_molecule(args.molecule)
     molecule = cases.read_molecule(case.path)
-    base = load_style("default")
+    base = dataclasses.replace(load_style("default"), rules=())   # every atom, as VTK draws them
     pairings = [PAIRINGS[int(i)] for i in args.only.split(",")] if args.only else PAIRINGS
     styles = [our_style(base, rep, ssao) for rep, ssao in pairings]
     worker = VtkWorker({

@@ -7,6 +7,7 @@ import json
 import sys
 
 from molstyle.molecule import read_molecule
+from molstyle.molecule.residues import HELIX, STRAND
 
 NAME = "info"
 HELP = "show a molecule file's format, atoms, bonds, frames, elements and bounding box"
@@ -43,9 +44,23 @@ def summarize(molecule) -> dict:
     }
     if molecule.chains is not None:
         summary["chains"] = len(set(molecule.chains.tolist()))
+    if molecule.residues is not None:
+        summary.update(polymer_summary(molecule.residues))
     if molecule.cell is not None:
         summary["cell"] = molecule.cell.round(6).tolist()
     return summary
+
+
+def polymer_summary(residues) -> dict:
+    """Polymer chains, their residues, and the helices and strands with their source."""
+    polymer = residues.polymer()
+    return {
+        "polymer_chains": len(set(residues.chain[polymer].tolist())),
+        "residues": int(residues.n_residues),
+        "polymer_residues": int(polymer.sum()),
+        "secondary_structure": {"helices": residues.segments(HELIX), "strands": residues.segments(STRAND),
+                                "source": residues.secondary_source},
+    }
 
 
 def as_text(summary: dict) -> str:
@@ -62,6 +77,11 @@ def as_text(summary: dict) -> str:
         lines.append(f"  records:  {summary['records']} (showing the first)")
     if "chains" in summary:
         lines.append(f"  chains:   {summary['chains']}")
+    if "secondary_structure" in summary:
+        ss = summary["secondary_structure"]
+        lines.append(f"  polymer:  {summary['polymer_chains']} chains, {summary['polymer_residues']} of "
+                     f"{summary['residues']} residues; {ss['helices']} helices, {ss['strands']} strands "
+                     f"({ss['source']})")
     lines += [
         f"  elements: {elements}",
         f"  bbox:     min {_vector(bbox['min'])}  max {_vector(bbox['max'])}  "
