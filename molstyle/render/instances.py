@@ -80,12 +80,10 @@ def atom_colors(molecule: Molecule, rep: Representation) -> np.ndarray:
     return srgb_to_linear(colors)
 
 
-def bounds(molecule: Molecule, radii: np.ndarray, visible: Optional[np.ndarray] = None) -> Bounds:
-    """A sphere around every atom of every frame, so the camera holds still in playback;
-    only around the drawn atoms where some are hidden (a protein's waters)."""
+def bounds(molecule: Molecule, radii: np.ndarray) -> Bounds:
+    """A sphere around every atom of every frame (hidden ones too), so the camera holds
+    still in playback and when a rule hides or shows atoms."""
     frames = molecule.frames
-    if visible is not None and visible.any() and not visible.all():
-        frames, radii = frames[:, visible], radii[visible]
     low = frames.min(axis=(0, 1)) - radii.max(initial=0.0)
     high = frames.max(axis=(0, 1)) + radii.max(initial=0.0)
     center = (low + high) / 2.0
@@ -188,8 +186,7 @@ def build_geometry(molecule: Molecule, rep: Representation, atom_shader: str,
     bonds, outlines = {}, {}
     if rep.bond_radius > 0 and molecule.n_bonds:
         bonds, outlines = _bond_groups(positions, molecule.bonds, styling, rep)
-    return SceneGeometry(atoms, bonds, bounds(molecule, styling.radii, styling.visible), outlines,
-                         styling.radii)
+    return SceneGeometry(atoms, bonds, bounds(molecule, styling.radii), outlines, styling.radii)
 
 
 def _bond_groups(positions, pairs, styling: AtomStyling, rep: Representation):

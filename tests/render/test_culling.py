@@ -6,6 +6,8 @@ post effects), 4HHB and 9BHH (impostors) whole, zoomed in until the frustum cuts
 them, turning, in orthographic, at a reduced render scale, and with the depth
 pre-pass forced on and off.
 """
+import dataclasses
+
 import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
@@ -15,7 +17,13 @@ from molstyle.molecule.model import Molecule
 from molstyle.providers.camera import View, rotation_matrix
 from molstyle.render import culling
 from molstyle.render.renderer import Renderer
-from molstyle.style.loader import load_style
+from molstyle.style import loader
+
+
+def load_style(name):
+    """A built-in style drawing every atom (culling cuts atom and bond instances; the
+    built-ins draw a protein as a cartoon)."""
+    return dataclasses.replace(loader.load_style(name), rules=())
 from tests.conftest import BUNDLED_MOLECULES
 from tests.scenes import foreground
 

@@ -202,7 +202,7 @@ def test_object_shader_in_post_effects_names_both():
     data = toon()
     data["mapping"]["post_effects"] = ["t"]
     assert only_problem(data).endswith('mapping.post_effects[0]: post_effects needs a post effect instance '
-                                       '(dofPost, edgePost or ssaoPost), but "t" is an object shader instance (shader toon)')
+                                       '(depthCuePost, dofPost, edgePost or ssaoPost), but "t" is an object shader instance (shader toon)')
 
 
 def test_an_explicit_default_instance_of_the_wrong_kind():
