@@ -68,3 +68,20 @@ def test_bad_file_in_a_real_process(tmp_path):
     assert result.returncode == 2 and result.stdout == ""
     assert "Traceback" not in result.stderr
     assert result.stderr.splitlines() == [f"molview: error: {path}: line 5: not UTF-8 text (byte 0xff)"]
+
+
+def test_json_reports_polymer_chains_residues_and_secondary_structure(bundled, capsys, tmp_path):
+    crambin = json.loads(info(capsys, "--json", bundled / "1crn.pdb")[1])
+    assert (crambin["polymer_chains"], crambin["polymer_residues"]) == (1, 46)
+    assert crambin["secondary_structure"] == {"helices": 2, "strands": 2, "source": "file"}
+    hemoglobin = json.loads(info(capsys, "--json", bundled / "4hhb.pdb")[1])
+    assert hemoglobin["polymer_chains"] == 4 and hemoglobin["polymer_residues"] == 574
+    assert hemoglobin["residues"] > 574   # hemes, phosphate, waters
+    bare = tmp_path / "bare.pdb"
+    bare.write_text("".join(line for line in (bundled / "1crn.pdb").read_text().splitlines(True)
+                            if not line.startswith(("HELIX", "SHEET"))))
+    computed = json.loads(info(capsys, "--json", bare)[1])["secondary_structure"]
+    assert computed["source"] == "computed" and computed["helices"] == 2
+    assert "secondary_structure" not in json.loads(info(capsys, "--json", bundled / "caffeine.sdf")[1])
+    status, text, _ = info(capsys, bundled / "1crn.pdb")
+    assert "2 helices, 2 strands (file)" in text

@@ -9,7 +9,8 @@ from molstyle.style.loader import load_style
 from molstyle.style.sources import builtin_names
 
 REPO = Path(__file__).resolve().parents[2]
-EXPECTED = {"default", "education", "education-dot", "education-hull", "scientific", "advertisement"}
+EXPECTED = {"default", "education", "education-dot", "education-hull", "scientific", "advertisement",
+            "illustrative"}
 
 
 def test_the_built_in_styles_are_there():
@@ -90,3 +91,28 @@ def test_a_local_file_wins_over_a_built_in_name(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     (tmp_path / "education.json").write_text('{"description": "mine"}')
     assert load_style("education.json").description == "mine"
+
+
+@pytest.mark.parametrize("name", sorted(builtin_names()))
+def test_every_built_in_draws_a_protein_as_cartoon_and_hides_its_waters(name):
+    from molstyle.molecule import read_molecule
+    from molstyle.render.instances import CARTOON, style_atoms
+    from molstyle.molecule.selection import select
+    hemoglobin = read_molecule(REPO / "molecules" / "4hhb.pdb")
+    style = load_style(name)
+    styling = style_atoms(hemoglobin, style.representation, style.mapping.atom,
+                          style.mapping.connector, style.rules)
+    protein = select(hemoglobin, {"protein": True})
+    water = select(hemoglobin, {"water": True})
+    assert (styling.mode[protein] == CARTOON).all()
+    assert not styling.visible[water].any()
+    assert styling.spheres()[select(hemoglobin, {"residue": ["HEM"]})].all()
+
+
+def test_illustrative_is_flat_outlined_and_occluded():
+    style = load_style("illustrative")
+    flat = style.shaders[style.mapping.atom]
+    assert flat.shader == "toon" and flat.properties["steps"] <= 2
+    assert [style.shaders[n].shader for n in style.mapping.post_effects] == \
+        ["ssaoPost", "edgePost", "depthCuePost"]
+    assert style.representation.cartoon_coloring == "chain"
