@@ -45,11 +45,14 @@ class CartoonMesh:
 
 
 def detail(n_residues: int):
-    """(samples per residue, ring vertices): finer for small proteins."""
+    """(samples per residue, ring vertices): finer for small proteins; on a CPU
+    rasteriser vertices cost, and a large protein's residues are small on screen."""
     if n_residues > 4000:
         return 4, 8
-    if n_residues > 1000:
-        return 6, 10
+    if n_residues > 1500:
+        return 5, 10
+    if n_residues > 300:
+        return 6, 12
     return 8, 16
 
 
