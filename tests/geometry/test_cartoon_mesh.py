@@ -130,3 +130,25 @@ def test_ribbon_and_tube_sizes_follow_the_shape():
         mesh = build_cartoon(coil.residues, coil.positions(0), everything(coil),
                              CartoonShape(tube_radius=radius), samples=4, ring=16)
         assert np.median(_widths(mesh, 16)) == pytest.approx(2 * radius, rel=0.02)
+
+
+def nucleotides(spacing, n=6):
+    """A strand of n nucleotides along x: P, C4' and C1' each, `spacing` apart."""
+    from molstyle.molecule.residues import build_residues
+    names = np.tile(["P", "C4'", "C1'"], n)
+    symbols = np.tile(["P", "C", "C"], n)
+    base = np.repeat(np.arange(n) * spacing, 3)
+    positions = np.column_stack([base, np.tile([0.0, 1.5, 3.0], n), np.zeros(3 * n)])
+    return build_residues(np.full(3 * n, "B"), np.repeat(np.arange(1, n + 1), 3), np.full(3 * n, ""),
+                          np.full(3 * n, "DA"), names, symbols, positions), positions
+
+
+def test_nucleic_acids_run_through_their_phosphates():
+    from molstyle.molecule.residues import NUCLEIC
+    residues, positions = nucleotides(6.5)
+    assert (residues.kind == NUCLEIC).all()
+    assert np.array_equal(residues.trace, np.arange(6) * 3)         # the P atoms
+    mesh = build_cartoon(residues, positions, np.ones(6, bool), samples=4, ring=8)
+    assert mesh.segments == 1 and (mesh.helices, mesh.strands) == (0, 0)
+    far, positions = nucleotides(9.0)                                 # too far for a backbone step
+    assert build_cartoon(far, positions, np.ones(6, bool)).segments == 0
