@@ -270,3 +270,20 @@ def test_description_and_extends_are_edited_as_the_file_s_own_keys(sheet):
     assert document.style.description == "mine"
     assert document.apply(_set_or_drop("extends", ""))
     assert "extends" not in document.own and not document.inherited
+
+
+def test_the_representation_controls_come_from_the_declarations(sheet):
+    """mode and the cartoon's keys in the representation group; a rule's representation
+    a combo of the same modes; editing either changes the style."""
+    from molstyle.style.model import MODES
+    document = StyleDocument(str(sheet))
+    labels = {c.label: c for c in groups_by_id(document)["representation"].controls}
+    assert {"mode", "cartoon_coloring", "tube_radius", "helix_width", "strand_width"} <= set(labels)
+    assert labels["mode"].choices == MODES
+    document.set(("representation", "mode"), "cartoon")
+    assert document.style.representation.mode == "cartoon"
+    document.list_edit(("rules",), "insert", 0, {"select": {"water": True}})
+    rule = {c.label: c for c in groups_by_id(document)["rules.0"].controls}
+    assert rule["representation"].choices == MODES and rule["representation"].optional
+    document.set(("rules", 0, "representation"), "hidden")
+    assert document.style.rules[0].representation == "hidden"
