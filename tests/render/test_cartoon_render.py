@@ -106,3 +106,37 @@ def test_the_cartoon_casts_shadows(gl_ctx):
     shaded = (shot(False) - shot(True)) > 40
     assert shaded.sum() > 100
     assert ((shot(False, "hidden") - shot(True, "hidden")) > 40).sum() < shaded.sum() / 10
+
+
+def test_a_rules_shader_draws_its_residues_cartoon(gl_ctx):
+    crambin = read_molecule(BUNDLED_MOLECULES / "1crn.pdb")
+    base = style("default", mode="cartoon")
+    from molstyle.style.model import ShaderInstance
+    ruled = dataclasses.replace(base, shaders={**base.shaders, "ink": ShaderInstance("ink", "toon", {})},
+                                rules=(Rule(select={"residue_number": [[1, 20]]}, atom="ink"),))
+    renderer = Renderer(gl_ctx, crambin, ruled, size=(64, 48))
+    try:
+        groups = {g.shader.instance: g for g in renderer._drawables.cartoon.groups}
+        assert set(groups) == {"obj", "ink"} and groups["ink"].shader.shader.name == "toon"
+    finally:
+        renderer.release()
+
+
+@pytest.mark.parametrize("geometry", ["mesh", "impostor"])
+def test_the_cartoon_is_the_same_with_either_atom_back_end(gl_ctx, geometry):
+    """The cartoon draws before the atoms in both back-ends; hemes in front of it show."""
+    hemoglobin = read_molecule(BUNDLED_MOLECULES / "4hhb.pdb")
+    the_style = load_style("default")
+    only_cartoon = dataclasses.replace(the_style, rules=the_style.rules + (
+        Rule(select={"ligand": True}, representation="hidden"),))
+    images = []
+    for chosen in (only_cartoon, the_style):
+        renderer = Renderer(gl_ctx, hemoglobin, chosen, size=(160, 120), geometry=geometry)
+        try:
+            images.append(renderer.render_image())
+        finally:
+            renderer.release()
+    reference = render(gl_ctx, hemoglobin, only_cartoon, size=(160, 120))[0]
+    assert np.array_equal(images[0], reference)
+    hemes = np.any(images[1] != images[0], axis=2)
+    assert 20 < hemes.sum() < 0.2 * foreground(images[0]).sum()
