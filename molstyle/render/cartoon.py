@@ -14,7 +14,7 @@ from typing import Dict, List
 import moderngl
 import numpy as np
 
-from molstyle.geometry.cartoon import CartoonMesh, CartoonShape, build_cartoon
+from molstyle.geometry.cartoon import ARROW, CartoonMesh, CartoonShape, build_cartoon
 from molstyle.geometry.colors import residue_colors
 from molstyle.providers.shaders import ResolvedShader
 from molstyle.render.instances import CARTOON, AtomStyling, srgb_to_linear
@@ -79,6 +79,8 @@ class CartoonDrawables:
         self.mesh: CartoonMesh = None
         self.vertices = None
         self.hull_radius = max(rep.tube_radius, rep.helix_width / 2)   # caps the hull's width
+        # how far the surface reaches from the trace atoms (an arrow's base is the widest)
+        self.reach = max(self.hull_radius, ARROW * rep.strand_width / 2) + 0.5
         built = build_mesh(molecule, styling, rep, frame)
         if built is None:
             return

@@ -259,7 +259,7 @@ class Renderer:
         self._drawables.cartoon = CartoonDrawables(self.ctx, self.programs, self.molecule, self._styling,
                                                    rep, self.frame_index, shaders)
         if self._drawables.cartoon.groups:   # the ribbons reach past the trace atoms
-            self._max_radius = max(self._max_radius, self._drawables.cartoon.hull_radius)
+            self._max_radius = max(self._max_radius, self._drawables.cartoon.reach)
         self._culling = SceneCulling(self.ctx, self._drawables)
         self.hull = HullPass(self.ctx, self.programs, self._drawables, self.molecule, rep, self.frame_index)
         self._geometry_key = key
