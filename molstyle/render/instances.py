@@ -81,8 +81,7 @@ def atom_colors(molecule: Molecule, rep: Representation) -> np.ndarray:
 
 
 def bounds(molecule: Molecule, radii: np.ndarray) -> Bounds:
-    """A sphere around every atom of every frame (hidden ones too), so the camera holds
-    still in playback and when a rule hides or shows atoms."""
+    """A sphere around every atom of every frame, so the camera holds still in playback."""
     frames = molecule.frames
     low = frames.min(axis=(0, 1)) - radii.max(initial=0.0)
     high = frames.max(axis=(0, 1)) + radii.max(initial=0.0)

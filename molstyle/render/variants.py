@@ -43,8 +43,9 @@ def effect_variants(name: str) -> Iterator[Variant]:
 
 # the renderer's own passes, whatever the style: shadows, hulls, the final copy
 RENDERER_VARIANTS = (*SHADOW_PROGRAMS, *IMPOSTOR_SHADOW_PROGRAMS, *HULL_PROGRAMS,
-                     *IMPOSTOR_HULL_PROGRAMS, MESH_SHADOW_PROGRAM, MESH_HULL_PROGRAM,
-                     (FULLSCREEN, "post/copy.frag", {}))
+                     *IMPOSTOR_HULL_PROGRAMS, (FULLSCREEN, "post/copy.frag", {}))
+# the cartoon's (render/cartoon.py): its shadow and hull passes
+CARTOON_VARIANTS = (MESH_SHADOW_PROGRAM, MESH_HULL_PROGRAM)
 
 
 def _all_variants() -> Iterator[Variant]:
@@ -54,3 +55,4 @@ def _all_variants() -> Iterator[Variant]:
         else:
             yield from effect_variants(shader.name)
     yield from RENDERER_VARIANTS
+    yield from CARTOON_VARIANTS

@@ -86,8 +86,14 @@ def _from_structure(structure: gemmi.Structure, source: str, fmt: str, frame_pol
         hetero=flat.het_flags[first] == ord("H"),
         warnings=warnings, bond_source="file+perceived" if len(conect) else "perceived",
     )
-    molecule.residues = _residues(molecule, flat.icodes[first], structure)
+    molecule.residues = _residues(molecule, _insertion_codes(flat, first), structure)
     return molecule
+
+
+def _insertion_codes(flat, first) -> np.ndarray:
+    """The first model's insertion codes as bytes (32 or 0: none)."""
+    icodes = getattr(flat, "icodes", None)
+    return np.zeros(int(first.sum()), np.uint8) if icodes is None else icodes[first]
 
 
 def _residues(molecule: Molecule, icodes, structure):
