@@ -28,6 +28,12 @@ class CartoonShape:
     strand_thickness: float = 0.5
 
 
+def shape_reach(shape: CartoonShape) -> float:
+    """How far the surface reaches from its trace atoms: an arrow's base is the widest."""
+    return max(shape.tube_radius, shape.helix_width / 2, ARROW * shape.strand_width / 2,
+               shape.helix_thickness / 2, shape.strand_thickness / 2)
+
+
 @dataclass(frozen=True)
 class CartoonMesh:
     positions: np.ndarray     # (V, 3) float32

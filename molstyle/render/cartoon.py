@@ -14,7 +14,7 @@ from typing import Dict, List
 import moderngl
 import numpy as np
 
-from molstyle.geometry.cartoon import ARROW, CartoonMesh, CartoonShape, build_cartoon
+from molstyle.geometry.cartoon import CartoonMesh, CartoonShape, build_cartoon, shape_reach
 from molstyle.geometry.colors import residue_colors
 from molstyle.providers.shaders import ResolvedShader
 from molstyle.render.instances import CARTOON, AtomStyling, srgb_to_linear
@@ -36,19 +36,12 @@ def cartoon_shape(rep: Representation) -> CartoonShape:
                         rep.strand_width, rep.strand_thickness)
 
 
-def cartoon_residues(molecule, styling: AtomStyling) -> np.ndarray:
-    """(R,) bool: residues drawn as cartoon (their trace atom's mode is cartoon, visible)."""
-    residues = molecule.residues
-    trace = np.maximum(residues.trace, 0)
-    return (residues.trace >= 0) & styling.visible[trace] & (styling.mode[trace] == CARTOON)
-
-
 def build_mesh(molecule, styling: AtomStyling, rep: Representation, frame: int):
     """(mesh, vertex rows) or None where nothing is drawn as cartoon."""
     residues = molecule.residues
     if residues is None or styling.mode is None or not (styling.mode == CARTOON).any():
         return None
-    drawn = cartoon_residues(molecule, styling)
+    drawn = styling.cartoon_residues(molecule)
     if not drawn.any():
         return None
     mesh = build_cartoon(residues, molecule.positions(frame), drawn, cartoon_shape(rep))
@@ -79,8 +72,7 @@ class CartoonDrawables:
         self.mesh: CartoonMesh = None
         self.vertices = None
         self.hull_radius = max(rep.tube_radius, rep.helix_width / 2)   # caps the hull's width
-        # how far the surface reaches from the trace atoms (an arrow's base is the widest)
-        self.reach = max(self.hull_radius, ARROW * rep.strand_width / 2) + 0.5
+        self.reach = shape_reach(cartoon_shape(rep))   # from the trace atoms
         built = build_mesh(molecule, styling, rep, frame)
         if built is None:
             return

@@ -108,6 +108,25 @@ class AtomStyling:
             return self.visible
         return self.visible & (self.mode <= LICORICE)
 
+    def cartoon_residues(self, molecule: Molecule) -> np.ndarray:
+        """(R,) bool: residues drawn as cartoon (their trace atom visible, in cartoon mode)."""
+        residues = molecule.residues
+        if residues is None or self.mode is None:
+            return np.zeros(0 if residues is None else residues.n_residues, bool)
+        trace = np.maximum(residues.trace, 0)
+        return (residues.trace >= 0) & self.visible[trace] & (self.mode[trace] == CARTOON)
+
+    def framed(self, molecule: Molecule, reach: float) -> Tuple[np.ndarray, np.ndarray]:
+        """(radii, mask): what is drawn, for framing and depth ranges: the spheres, and
+        the cartoon's trace atoms with the cartoon's reach (not its residues' side chains)."""
+        mask, radii = self.spheres().copy(), self.radii.copy()
+        drawn = self.cartoon_residues(molecule)
+        if drawn.any():
+            trace = molecule.residues.trace[drawn]
+            mask[trace] = True
+            radii[trace] = np.maximum(radii[trace], reach)
+        return radii, mask
+
     def sticks(self) -> np.ndarray:
         """(N,) bool: atoms with a half-bond (spacefill spheres hide theirs)."""
         if self.mode is None:

@@ -139,11 +139,13 @@ class Renderer:
         return self._region
 
     def _drawn_positions(self) -> np.ndarray:
-        """This frame's positions of the drawn atoms (all where none is drawn): hidden
-        waters do not stretch the depth range or the post effects' region."""
+        """This frame's positions of what is drawn (all atoms where nothing is): the
+        spheres and the cartoon's trace atoms (instances.AtomStyling.framed), so hidden
+        waters and the side chains under a cartoon do not stretch the depth range or
+        the post effects' region."""
         positions = self.molecule.positions(self.frame_index)
-        visible = self._styling.visible
-        return positions[visible] if visible.any() else positions
+        drawn = self._framed_mask
+        return positions[drawn] if drawn.any() else positions
 
     def _scene_uniforms(self, camera: Camera):
         """Per-frame scene uniforms: plain values, and matrices/arrays as raw bytes."""
@@ -258,8 +260,10 @@ class Renderer:
         self._drawables = self._make_drawables(geometry, shaders, level)
         self._drawables.cartoon = CartoonDrawables(self.ctx, self.programs, self.molecule, self._styling,
                                                    rep, self.frame_index, shaders)
-        if self._drawables.cartoon.groups:   # the ribbons reach past the trace atoms
-            self._max_radius = max(self._max_radius, self._drawables.cartoon.reach)
+        cartoon = self._drawables.cartoon
+        if cartoon.groups:   # the ribbons reach past the trace atoms
+            self._max_radius = max(self._max_radius, cartoon.reach)
+        self._framed_mask = self._styling.framed(self.molecule, cartoon.reach)[1]
         self._culling = SceneCulling(self.ctx, self._drawables)
         self.hull = HullPass(self.ctx, self.programs, self._drawables, self.molecule, rep, self.frame_index)
         self._geometry_key = key

@@ -102,3 +102,13 @@ def test_a_misspelt_representation_is_one_clear_message(tmp_path):
     from molstyle.errors import MolstyleError
     with pytest.raises(MolstyleError, match=r'bad.json:1:\d+: rules\[0\]\.representation: .*did you mean "cartoon"'):
         load_style_text('{"rules": [{"select": {}, "representation": "cartton"}]}', "bad.json")
+
+
+def test_what_is_framed_is_the_spheres_and_the_cartoons_trace(hemoglobin):
+    _, styling, _ = geometry_of(hemoglobin, PROTEIN_STYLE)
+    radii, mask = styling.framed(hemoglobin, 2.0)
+    trace = hemoglobin.residues.trace[hemoglobin.residues.kind == 1]
+    assert mask[trace].all() and np.allclose(radii[trace], 2.0)
+    side_chains = select(hemoglobin, {"protein": True}) & ~np.isin(np.arange(hemoglobin.n_atoms), trace)
+    assert not mask[side_chains].any() and not mask[select(hemoglobin, {"water": True})].any()
+    assert mask[select(hemoglobin, {"ligand": True})].all()
