@@ -28,6 +28,12 @@ class CartoonShape:
     strand_thickness: float = 0.5
 
 
+def shape_of(rep) -> CartoonShape:
+    """The cartoon's sizes from a style's representation (style.model.Representation)."""
+    return CartoonShape(rep.tube_radius, rep.helix_width, rep.helix_thickness,
+                        rep.strand_width, rep.strand_thickness)
+
+
 def shape_reach(shape: CartoonShape) -> float:
     """How far the surface reaches from its trace atoms: an arrow's base is the widest."""
     return max(shape.tube_radius, shape.helix_width / 2, ARROW * shape.strand_width / 2,

@@ -14,7 +14,7 @@ from typing import Dict, List
 import moderngl
 import numpy as np
 
-from molstyle.geometry.cartoon import CartoonMesh, CartoonShape, build_cartoon, shape_reach
+from molstyle.geometry.cartoon import CartoonMesh, build_cartoon, shape_of, shape_reach
 from molstyle.geometry.colors import residue_colors
 from molstyle.providers.shaders import ResolvedShader
 from molstyle.render.instances import CARTOON, AtomStyling, srgb_to_linear
@@ -31,11 +31,6 @@ _LAYOUTS = {"scene": ("3f 3f 3f", "a_position", "a_normal", "a_color"),
             "hull": ("3f 3f 12x", "a_position", "a_normal")}
 
 
-def cartoon_shape(rep: Representation) -> CartoonShape:
-    return CartoonShape(rep.tube_radius, rep.helix_width, rep.helix_thickness,
-                        rep.strand_width, rep.strand_thickness)
-
-
 def build_mesh(molecule, styling: AtomStyling, rep: Representation, frame: int):
     """(mesh, vertex rows) or None where nothing is drawn as cartoon."""
     residues = molecule.residues
@@ -44,7 +39,7 @@ def build_mesh(molecule, styling: AtomStyling, rep: Representation, frame: int):
     drawn = styling.cartoon_residues(molecule)
     if not drawn.any():
         return None
-    mesh = build_cartoon(residues, molecule.positions(frame), drawn, cartoon_shape(rep))
+    mesh = build_cartoon(residues, molecule.positions(frame), drawn, shape_of(rep))
     if len(mesh.triangles) == 0:
         return None
     colors = srgb_to_linear(residue_colors(residues, rep))
@@ -72,7 +67,7 @@ class CartoonDrawables:
         self.mesh: CartoonMesh = None
         self.vertices = None
         self.hull_radius = max(rep.tube_radius, rep.helix_width / 2)   # caps the hull's width
-        self.reach = shape_reach(cartoon_shape(rep))   # from the trace atoms
+        self.reach = shape_reach(shape_of(rep))   # from the trace atoms
         built = build_mesh(molecule, styling, rep, frame)
         if built is None:
             return
