@@ -40,6 +40,24 @@ def shape_reach(shape: CartoonShape) -> float:
                shape.helix_thickness / 2, shape.strand_thickness / 2)
 
 
+def residue_reach(residues: Residues, shape: CartoonShape) -> np.ndarray:
+    """(R,) how far the cartoon reaches from each residue's trace atom: the tube's
+    radius, half a ribbon's width, or an arrow's half-base (the residue before a
+    strand's last); for framing the cartoon as drawn, not its atoms."""
+    ss, element = residues.secondary, residues.element
+    reach = np.full(len(ss), shape.tube_radius)
+    reach[ss == HELIX] = max(shape.helix_width, shape.helix_thickness) / 2
+    reach[ss == STRAND] = max(shape.strand_width, shape.strand_thickness) / 2
+    strand_end = (ss == STRAND) & (np.r_[element[1:], -1] != element)
+    arrow_base = np.flatnonzero(strand_end[1:] & (element[:-1] == element[1:]))
+    reach[arrow_base] = ARROW * shape.strand_width / 2
+    # a ribbon eases to the tube over the interval beside it: half of that is the neighbour's
+    wider = reach.copy()
+    wider[1:] = np.maximum(wider[1:], reach[:-1])
+    wider[:-1] = np.maximum(wider[:-1], reach[1:])
+    return np.maximum(wider, shape.tube_radius)
+
+
 @dataclass(frozen=True)
 class CartoonMesh:
     positions: np.ndarray     # (V, 3) float32

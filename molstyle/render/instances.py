@@ -14,6 +14,7 @@ from typing import Dict, Optional, Sequence, Tuple
 
 import numpy as np
 
+from molstyle.geometry.cartoon import residue_reach, shape_of
 from molstyle.molecule import elements
 from molstyle.molecule.model import Molecule
 from molstyle.molecule.selection import select
@@ -116,15 +117,16 @@ class AtomStyling:
         trace = np.maximum(residues.trace, 0)
         return (residues.trace >= 0) & self.visible[trace] & (self.mode[trace] == CARTOON)
 
-    def framed(self, molecule: Molecule, reach: float) -> Tuple[np.ndarray, np.ndarray]:
+    def framed(self, molecule: Molecule, reach) -> Tuple[np.ndarray, np.ndarray]:
         """(radii, mask): what is drawn, for framing and depth ranges: the spheres, and
-        the cartoon's trace atoms with the cartoon's reach (not its residues' side chains)."""
+        the cartoon's trace atoms with its reach there ((R,) per residue, or one number;
+        not the side chains under the cartoon)."""
         mask, radii = self.spheres().copy(), self.radii.copy()
         drawn = self.cartoon_residues(molecule)
         if drawn.any():
             trace = molecule.residues.trace[drawn]
             mask[trace] = True
-            radii[trace] = np.maximum(radii[trace], reach)
+            radii[trace] = np.broadcast_to(reach, drawn.shape)[drawn]
         return radii, mask
 
     def sticks(self) -> np.ndarray:
@@ -132,6 +134,13 @@ class AtomStyling:
         if self.mode is None:
             return self.visible
         return self.visible & ((self.mode == BALL_AND_STICK) | (self.mode == LICORICE))
+
+
+def framed_atoms(molecule: Molecule, styling: AtomStyling, rep: Representation):
+    """(radii, mask) of what is drawn, the cartoon by its reach at each residue
+    (geometry/cartoon.py): what the camera frames and the depth range spans."""
+    reach = 0.0 if molecule.residues is None else residue_reach(molecule.residues, shape_of(rep))
+    return styling.framed(molecule, reach)
 
 
 def style_atoms(molecule: Molecule, rep: Representation, atom_shader: str, connector_shader: str,

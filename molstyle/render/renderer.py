@@ -18,7 +18,7 @@ from molstyle.render.culling import SceneCulling
 from molstyle.render.frame import Frame, SelectionRanges
 from molstyle.render.hull import HullPass
 from molstyle.render.impostors import ImpostorDrawables, choose_geometry
-from molstyle.render.instances import build_geometry, style_atoms
+from molstyle.render.instances import build_geometry, framed_atoms, style_atoms
 from molstyle.render.postchain import FULLSCREEN, PostChain
 from molstyle.render.profiler import PassTimer
 from molstyle.render.region import molecule_rect
@@ -263,7 +263,7 @@ class Renderer:
         cartoon = self._drawables.cartoon
         if cartoon.groups:   # the ribbons reach past the trace atoms
             self._max_radius = max(self._max_radius, cartoon.reach)
-        self._framed_mask = self._styling.framed(self.molecule, cartoon.reach)[1]
+        self._framed_mask = framed_atoms(self.molecule, self._styling, rep)[1]
         self._culling = SceneCulling(self.ctx, self._drawables)
         self.hull = HullPass(self.ctx, self.programs, self._drawables, self.molecule, rep, self.frame_index)
         self._geometry_key = key

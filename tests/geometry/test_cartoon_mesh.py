@@ -152,3 +152,20 @@ def test_nucleic_acids_run_through_their_phosphates():
     assert mesh.segments == 1 and (mesh.helices, mesh.strands) == (0, 0)
     far, positions = nucleotides(9.0)                                 # too far for a backbone step
     assert build_cartoon(far, positions, np.ones(6, bool)).segments == 0
+
+
+@pytest.mark.parametrize("angles", [(0, 0, 0), (30, 45, 0), (90, 0, 20), (10, 70, 33)])
+def test_residue_reach_frames_the_mesh_as_drawn(angles):
+    """Spheres of each residue's reach around the trace atoms span the mesh itself
+    within an ångström on every side, seen from any side (for framing the cartoon)."""
+    from molstyle.geometry.cartoon import residue_reach
+    from molstyle.providers.camera import rotation_matrix
+    crambin = read_molecule(BUNDLED_MOLECULES / "1crn.pdb")
+    residues, shape = crambin.residues, CartoonShape()
+    mesh = build_cartoon(residues, crambin.positions(0), everything(crambin), shape)
+    reach = residue_reach(residues, shape)[:, None]
+    turn = rotation_matrix(*angles)[:3, :3]
+    vertices, trace = mesh.positions @ turn.T, crambin.positions(0)[residues.trace] @ turn.T
+    assert np.abs((trace + reach).max(axis=0) - vertices.max(axis=0)).max() < 1.0
+    assert np.abs(vertices.min(axis=0) - (trace - reach).min(axis=0)).max() < 1.0
+    assert reach.max() == pytest.approx(ARROW * shape.strand_width / 2)
