@@ -14,10 +14,9 @@ from typing import Dict, List
 import moderngl
 import numpy as np
 
-from molstyle.geometry.cartoon import CartoonMesh, build_cartoon, shape_of, shape_reach
-from molstyle.geometry.colors import residue_colors
+from molstyle.geometry.cartoon import CartoonMesh, shape_of, shape_reach
 from molstyle.providers.shaders import ResolvedShader
-from molstyle.render.instances import CARTOON, AtomStyling, srgb_to_linear
+from molstyle.render.instances import AtomStyling
 from molstyle.render.programs import ProgramCache, set_uniforms
 from molstyle.render.scene import DEPTH_FRAGMENT, HULL_FRAGMENT, SCENE_FRAGMENT, scene_defines
 from molstyle.style.model import Representation
@@ -31,24 +30,6 @@ _LAYOUTS = {"scene": ("3f 3f 3f", "a_position", "a_normal", "a_color"),
             "hull": ("3f 3f 12x", "a_position", "a_normal")}
 
 
-def build_mesh(molecule, styling: AtomStyling, rep: Representation, frame: int):
-    """(mesh, vertex rows) or None where nothing is drawn as cartoon."""
-    residues = molecule.residues
-    if residues is None or styling.mode is None or not (styling.mode == CARTOON).any():
-        return None
-    drawn = styling.cartoon_residues(molecule)
-    if not drawn.any():
-        return None
-    mesh = build_cartoon(residues, molecule.positions(frame), drawn, shape_of(rep))
-    if len(mesh.triangles) == 0:
-        return None
-    colors = srgb_to_linear(residue_colors(residues, rep))
-    trace = np.maximum(residues.trace, 0)
-    ruled = styling.colored[trace] & (residues.trace >= 0)   # a rule's colour wins
-    colors[ruled] = styling.colors[trace[ruled]]
-    return mesh, mesh.interleaved(colors)
-
-
 @dataclass
 class CartoonGroup:
     shader: ResolvedShader
@@ -60,15 +41,15 @@ class CartoonGroup:
 class CartoonDrawables:
     """The cartoon's buffers and vertex arrays; empty (no groups) where none is drawn."""
 
-    def __init__(self, ctx: moderngl.Context, programs: ProgramCache, molecule, styling: AtomStyling,
-                 rep: Representation, frame: int, shaders: Dict[str, ResolvedShader]):
+    def __init__(self, ctx: moderngl.Context, programs: ProgramCache, built, molecule,
+                 styling: AtomStyling, rep: Representation, shaders: Dict[str, ResolvedShader]):
+        """`built`: (mesh, vertex rows) from instances.build_mesh (SceneGeometry.cartoon), or None."""
         self.ctx = ctx
         self.groups: List[CartoonGroup] = []
         self.mesh: CartoonMesh = None
         self.vertices = None
         self.hull_radius = max(rep.tube_radius, rep.helix_width / 2)   # caps the hull's width
         self.reach = shape_reach(shape_of(rep))   # from the trace atoms
-        built = build_mesh(molecule, styling, rep, frame)
         if built is None:
             return
         self.mesh, rows = built

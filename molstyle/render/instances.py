@@ -1,4 +1,5 @@
-"""Per-instance arrays for ball-and-stick: one sphere per atom, one cylinder per half-bond.
+"""Per-instance arrays for ball-and-stick: one sphere per atom, one cylinder per half-bond;
+and the cartoon's vertex rows (build_mesh, over geometry/cartoon.py).
 
 Pure numpy, built once per molecule and frame (never per draw), grouped by the
 shader instance that draws them so that different atom sets can use different
@@ -14,7 +15,8 @@ from typing import Dict, Optional, Sequence, Tuple
 
 import numpy as np
 
-from molstyle.geometry.cartoon import residue_reach, shape_of
+from molstyle.geometry.cartoon import build_cartoon, residue_reach, shape_of
+from molstyle.geometry.colors import residue_colors
 from molstyle.molecule import elements
 from molstyle.molecule.model import Molecule
 from molstyle.molecule.selection import select
@@ -196,6 +198,7 @@ class SceneGeometry:
     # seam mid-bond), else its half
     outlines: Dict[str, np.ndarray] = field(default_factory=dict)
     atom_radii: Optional[np.ndarray] = None   # (N,) every atom's sphere radius, hidden ones too
+    cartoon: Optional[tuple] = None           # build_mesh's (CartoonMesh, (V, 9) vertex rows)
 
 
 def build_geometry(molecule: Molecule, rep: Representation, atom_shader: str,
@@ -213,7 +216,8 @@ def build_geometry(molecule: Molecule, rep: Representation, atom_shader: str,
     bonds, outlines = {}, {}
     if rep.bond_radius > 0 and molecule.n_bonds:
         bonds, outlines = _bond_groups(positions, molecule.bonds, styling, rep)
-    return SceneGeometry(atoms, bonds, bounds(molecule, styling.radii), outlines, styling.radii)
+    return SceneGeometry(atoms, bonds, bounds(molecule, styling.radii), outlines, styling.radii,
+                         build_mesh(molecule, styling, rep, frame))
 
 
 def _bond_groups(positions, pairs, styling: AtomStyling, rep: Representation):
@@ -263,3 +267,21 @@ def half_bonds(positions: np.ndarray, pairs: np.ndarray, colors: np.ndarray,
     radius = np.full(len(starts), rep.bond_radius, np.float32)
     return BondInstances(starts.astype(np.float32), ends.astype(np.float32), radius,
                          half_colors.astype(np.float32))
+
+
+def build_mesh(molecule, styling: AtomStyling, rep: Representation, frame: int):
+    """(mesh, vertex rows) or None where nothing is drawn as cartoon."""
+    residues = molecule.residues
+    if residues is None or styling.mode is None or not (styling.mode == CARTOON).any():
+        return None
+    drawn = styling.cartoon_residues(molecule)
+    if not drawn.any():
+        return None
+    mesh = build_cartoon(residues, molecule.positions(frame), drawn, shape_of(rep))
+    if len(mesh.triangles) == 0:
+        return None
+    colors = srgb_to_linear(residue_colors(residues, rep))
+    trace = np.maximum(residues.trace, 0)
+    ruled = styling.colored[trace] & (residues.trace >= 0)   # a rule's colour wins
+    colors[ruled] = styling.colors[trace[ruled]]
+    return mesh, mesh.interleaved(colors)

@@ -258,8 +258,8 @@ class Renderer:
             self._culling.release()
             self.hull.release()
         self._drawables = self._make_drawables(geometry, shaders, level)
-        self._drawables.cartoon = CartoonDrawables(self.ctx, self.programs, self.molecule, self._styling,
-                                                   rep, self.frame_index, shaders)
+        self._drawables.cartoon = CartoonDrawables(self.ctx, self.programs, geometry.cartoon, self.molecule,
+                                                   self._styling, rep, shaders)
         cartoon = self._drawables.cartoon
         if cartoon.groups:   # the ribbons reach past the trace atoms
             self._max_radius = max(self._max_radius, cartoon.reach)

@@ -5,7 +5,7 @@ import pytest
 
 from molstyle.molecule import elements, read_molecule
 from molstyle.molecule.selection import select
-from molstyle.render.cartoon import build_mesh
+from molstyle.render.instances import build_mesh
 from molstyle.render.instances import build_geometry, style_atoms
 from molstyle.style.loader import load_style_text
 from tests.conftest import BUNDLED_MOLECULES
