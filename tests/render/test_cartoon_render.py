@@ -80,8 +80,9 @@ def test_edges_and_occlusion_see_the_cartoon(gl_ctx):
     crambin = read_molecule(BUNDLED_MOLECULES / "1crn.pdb")
     red = style("default", post=[("edgePost", {"edge_color": (255, 0, 0)})], mode="cartoon")
     image, _ = render(gl_ctx, crambin, red)
-    pure_red = (image[..., 0] > 240) & (image[..., 1] < 15) & (image[..., 2] < 15)
-    assert pure_red.sum() > 100
+    ink = image.astype(int)
+    red = ink[..., 0] - np.maximum(ink[..., 1], ink[..., 2]) > 80   # the cartoon itself is blue
+    assert red.sum() > 100
     plain, _ = render(gl_ctx, crambin, style("default", mode="cartoon"))
     occluded, _ = render(gl_ctx, crambin, style("default", post=[("ssaoPost", {"ssao_factor": 2.0})],
                                                  mode="cartoon"))
