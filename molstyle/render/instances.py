@@ -1,4 +1,5 @@
-"""Per-instance arrays for ball-and-stick: one sphere per atom, one cylinder per half-bond.
+"""Per-instance arrays for ball-and-stick: one sphere per atom, one cylinder per half-bond;
+and the cartoon's vertex rows (build_mesh, over geometry/cartoon.py).
 
 Pure numpy, built once per molecule and frame (never per draw), grouped by the
 shader instance that draws them so that different atom sets can use different
@@ -14,12 +15,16 @@ from typing import Dict, Optional, Sequence, Tuple
 
 import numpy as np
 
+from molstyle.geometry.cartoon import build_cartoon, residue_reach, shape_of
+from molstyle.geometry.colors import residue_colors
 from molstyle.molecule import elements
 from molstyle.molecule.model import Molecule
 from molstyle.molecule.selection import select
 from molstyle.providers import framing
 from molstyle.providers.camera import Bounds
-from molstyle.style.model import Representation, Rule
+from molstyle.style.model import MODES, Representation, Rule
+
+BALL_AND_STICK, SPACEFILL, LICORICE, CARTOON, HIDDEN = range(len(MODES))
 
 
 # The instance rows below as vertex attributes: (connector, colour) -> moderngl buffer
@@ -79,16 +84,22 @@ def atom_colors(molecule: Molecule, rep: Representation) -> np.ndarray:
     return srgb_to_linear(colors)
 
 
-def bounds(molecule: Molecule, radii: np.ndarray, visible: Optional[np.ndarray] = None) -> Bounds:
+def bounds(molecule: Molecule, radii: np.ndarray, visible: Optional[np.ndarray] = None,
+           cartoon=None) -> Bounds:
     """A sphere around every atom of every frame, so the camera holds still in playback;
-    the visible atoms to frame, and a crystal's default orientation."""
+    the visible atoms (and the cartoon's vertices, build_mesh) to frame, and a crystal's
+    default orientation."""
     frames = molecule.frames
     low = frames.min(axis=(0, 1)) - radii.max(initial=0.0)
     high = frames.max(axis=(0, 1)) + radii.max(initial=0.0)
     center = (low + high) / 2.0
     reach = np.linalg.norm(frames - center, axis=2).max(initial=0.0) + radii.max(initial=0.0)
-    mask = np.ones(molecule.n_atoms, bool) if visible is None or not visible.any() else visible
+    drawn = visible is not None and (visible.any() or cartoon is not None)
+    mask = visible if drawn else np.ones(molecule.n_atoms, bool)
     points, point_radii = framing.fit_points(frames, mask, radii)
+    if cartoon is not None:   # its vertices, as points of no radius (at most some 50k)
+        vertices = cartoon[0].positions[::max(1, len(cartoon[0].positions) // 50_000)].astype(np.float64)
+        points, point_radii = np.vstack([points, vertices]), np.r_[point_radii, np.zeros(len(vertices))]
     orientation = None if molecule.cell is None else framing.crystal_orientation(molecule.cell)
     return Bounds(center=center.astype(np.float64), radius=float(max(reach, 0.5)),
                   points=points, radii=point_radii, orientation=orientation)
@@ -102,7 +113,48 @@ class AtomStyling:
     bond_group: np.ndarray     # (N,) index into names: the instance drawing the half-bond at it
     colors: np.ndarray         # (N, 3) float32 linear
     radii: np.ndarray          # (N,) float32 sphere radii
-    visible: np.ndarray        # (N,) bool
+    visible: np.ndarray        # (N,) bool: drawn, as a sphere or in the cartoon
+    mode: Optional[np.ndarray] = None     # (N,) int8 index into MODES
+    colored: Optional[np.ndarray] = None  # (N,) bool: a rule gave the colour
+
+    def spheres(self) -> np.ndarray:
+        """(N,) bool: atoms drawn as spheres (the cartoon draws its own)."""
+        if self.mode is None:
+            return self.visible
+        return self.visible & (self.mode <= LICORICE)
+
+    def cartoon_residues(self, molecule: Molecule) -> np.ndarray:
+        """(R,) bool: residues drawn as cartoon (their trace atom visible, in cartoon mode)."""
+        residues = molecule.residues
+        if residues is None or self.mode is None:
+            return np.zeros(0 if residues is None else residues.n_residues, bool)
+        trace = np.maximum(residues.trace, 0)
+        return (residues.trace >= 0) & self.visible[trace] & (self.mode[trace] == CARTOON)
+
+    def framed(self, molecule: Molecule, reach) -> Tuple[np.ndarray, np.ndarray]:
+        """(radii, mask): what is drawn, for framing and depth ranges: the spheres, and
+        the cartoon's trace atoms with its reach there ((R,) per residue, or one number;
+        not the side chains under the cartoon)."""
+        mask, radii = self.spheres().copy(), self.radii.copy()
+        drawn = self.cartoon_residues(molecule)
+        if drawn.any():
+            trace = molecule.residues.trace[drawn]
+            mask[trace] = True
+            radii[trace] = np.broadcast_to(reach, drawn.shape)[drawn]
+        return radii, mask
+
+    def sticks(self) -> np.ndarray:
+        """(N,) bool: atoms with a half-bond (spacefill spheres hide theirs)."""
+        if self.mode is None:
+            return self.visible
+        return self.visible & ((self.mode == BALL_AND_STICK) | (self.mode == LICORICE))
+
+
+def framed_atoms(molecule: Molecule, styling: AtomStyling, rep: Representation):
+    """(radii, mask) of what is drawn, the cartoon by its reach at each residue
+    (geometry/cartoon.py): what the camera frames and the depth range spans."""
+    reach = 0.0 if molecule.residues is None else residue_reach(molecule.residues, shape_of(rep))
+    return styling.framed(molecule, reach)
 
 
 def style_atoms(molecule: Molecule, rep: Representation, atom_shader: str, connector_shader: str,
@@ -112,8 +164,10 @@ def style_atoms(molecule: Molecule, rep: Representation, atom_shader: str, conne
     atom_group = np.zeros(molecule.n_atoms, np.int32)
     bond_group = np.full(molecule.n_atoms, names.index(connector_shader), np.int32)
     colors = atom_colors(molecule, rep)
-    radii = atom_radii(molecule, rep)
+    scale = np.ones(molecule.n_atoms, np.float32)
     visible = np.ones(molecule.n_atoms, bool)
+    mode = np.full(molecule.n_atoms, MODES.index(rep.mode), np.int8)
+    colored = np.zeros(molecule.n_atoms, bool)
     for rule in rules:
         mask = select(molecule, rule.select)
         for instance, target in ((rule.atom, atom_group), (rule.connector, bond_group)):
@@ -123,11 +177,27 @@ def style_atoms(molecule: Molecule, rep: Representation, atom_shader: str, conne
                 target[mask] = names.index(instance)
         if rule.color is not None:
             colors[mask] = srgb_to_linear(rule.color)
+            colored |= mask
         if rule.radius_scale is not None:
-            radii[mask] *= np.float32(rule.radius_scale)
+            scale[mask] *= np.float32(rule.radius_scale)
         if rule.visible is not None:
             visible[mask] = rule.visible
-    return AtomStyling(tuple(names), atom_group, bond_group, colors, radii, visible)
+        if rule.representation is not None:
+            mode[mask] = MODES.index(rule.representation)
+    visible &= mode != HIDDEN
+    radii = mode_radii(molecule, rep, mode) * scale
+    return AtomStyling(tuple(names), atom_group, bond_group, colors, radii, visible, mode, colored)
+
+
+def mode_radii(molecule: Molecule, rep: Representation, mode: np.ndarray) -> np.ndarray:
+    """Sphere radii by each atom's mode: ball-and-stick as the representation says,
+    spacefill the van der Waals radius, licorice the bond radius."""
+    radii = atom_radii(molecule, rep)
+    spacefill = mode == SPACEFILL
+    if spacefill.any():
+        radii[spacefill] = np.asarray(elements.vdw_radii(molecule.numbers[spacefill]), np.float32)
+    radii[mode == LICORICE] = max(rep.bond_radius, 0.05)
+    return radii
 
 
 @dataclass(frozen=True)
@@ -140,6 +210,7 @@ class SceneGeometry:
     # seam mid-bond), else its half
     outlines: Dict[str, np.ndarray] = field(default_factory=dict)
     atom_radii: Optional[np.ndarray] = None   # (N,) every atom's sphere radius, hidden ones too
+    cartoon: Optional[tuple] = None           # build_mesh's (CartoonMesh, (V, 9) vertex rows)
 
 
 def build_geometry(molecule: Molecule, rep: Representation, atom_shader: str,
@@ -149,22 +220,27 @@ def build_geometry(molecule: Molecule, rep: Representation, atom_shader: str,
     styling = styling or style_atoms(molecule, rep, atom_shader, connector_shader, rules)
     positions = molecule.positions(frame).astype(np.float32)
     atoms = {}
+    spheres = styling.spheres()
     for index, name in enumerate(styling.names):
-        mask = (styling.atom_group == index) & styling.visible
+        mask = (styling.atom_group == index) & spheres
         if mask.any():
             atoms[name] = AtomInstances(positions[mask], styling.radii[mask], styling.colors[mask])
     bonds, outlines = {}, {}
     if rep.bond_radius > 0 and molecule.n_bonds:
         bonds, outlines = _bond_groups(positions, molecule.bonds, styling, rep)
-    return SceneGeometry(atoms, bonds, bounds(molecule, styling.radii, styling.visible), outlines,
-                         styling.radii)
+    cartoon = build_mesh(molecule, styling, rep, frame)
+    return SceneGeometry(atoms, bonds, bounds(molecule, styling.radii, styling.spheres(), cartoon),
+                         outlines, styling.radii, cartoon)
 
 
 def _bond_groups(positions, pairs, styling: AtomStyling, rep: Representation):
     """Half-bonds grouped by the instance at their atom; hull outlines per group."""
     halves = half_bonds(positions, pairs, styling.colors, rep)
     a, b = pairs[:, 0], pairs[:, 1]
-    shown = styling.visible[a] & styling.visible[b]
+    sticks = styling.sticks()
+    # a bond needs both atoms as spheres; each half shows where its atom has sticks
+    spheres = styling.spheres()
+    shown = spheres[a] & spheres[b] & sticks[a] & sticks[b]
     group_a, group_b = styling.bond_group[a], styling.bond_group[b]
     half_group = np.concatenate([group_a, group_b])
     half_shown = np.concatenate([shown, shown])
@@ -204,3 +280,21 @@ def half_bonds(positions: np.ndarray, pairs: np.ndarray, colors: np.ndarray,
     radius = np.full(len(starts), rep.bond_radius, np.float32)
     return BondInstances(starts.astype(np.float32), ends.astype(np.float32), radius,
                          half_colors.astype(np.float32))
+
+
+def build_mesh(molecule, styling: AtomStyling, rep: Representation, frame: int):
+    """(mesh, vertex rows) or None where nothing is drawn as cartoon."""
+    residues = molecule.residues
+    if residues is None or styling.mode is None or not (styling.mode == CARTOON).any():
+        return None
+    drawn = styling.cartoon_residues(molecule)
+    if not drawn.any():
+        return None
+    mesh = build_cartoon(residues, molecule.positions(frame), drawn, shape_of(rep))
+    if len(mesh.triangles) == 0:
+        return None
+    colors = srgb_to_linear(residue_colors(residues, rep))
+    trace = np.maximum(residues.trace, 0)
+    ruled = styling.colored[trace] & (residues.trace >= 0)   # a rule's colour wins
+    colors[ruled] = styling.colors[trace[ruled]]
+    return mesh, mesh.interleaved(colors)

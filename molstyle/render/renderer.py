@@ -15,12 +15,13 @@ from molstyle.providers.lights import MAX_LIGHTS, LightProvider
 from molstyle.providers.shaders import ShaderProvider
 from molstyle.render import meshes
 from molstyle.render.antialias import FXAA
+from molstyle.render.cartoon import CartoonDrawables
 from molstyle.render.culling import SceneCulling
 from molstyle.render.frame import Frame, SelectionRanges
 from molstyle.render.hull import HullPass
 from molstyle.render.impostors import ImpostorDrawables, choose_geometry
-from molstyle.render.instances import build_geometry, style_atoms
-from molstyle.render.postchain import PostChain
+from molstyle.render.instances import build_geometry, framed_atoms, style_atoms
+from molstyle.render.postchain import FULLSCREEN, PostChain
 from molstyle.render.profiler import PassTimer
 from molstyle.render.region import grown, molecule_rect
 from molstyle.render.programs import ProgramCache, context_programs
@@ -127,6 +128,8 @@ class Renderer:
         values, blocks = self._scene_uniforms(frame.camera)
         values["u_pixel_scale"] = frame.pixel_scale   # screen-space sizes (hatch strokes) per style pixel
         culled = self._culling.update(frame.camera, self.gbuffer.size) if self.culling else None
+        if self._drawables.cartoon is not None:   # first: the atoms' depth pre-pass tests against it
+            self._drawables.cartoon.draw_scene(values, blocks)
         self._drawables.draw_scene(frame, values, blocks, culled)
 
     # -- what the frame needs ---------------------------------------------------------
@@ -153,7 +156,7 @@ class Renderer:
         """The molecule's own front and back as view distances (for DoF)."""
         key = (camera.view.tobytes(), self.frame_index)
         if key != self._depth_range_key:
-            positions = self.molecule.positions(self.frame_index)
+            positions = self._drawn_positions()
             distance = -(positions @ camera.view[2, :3] + camera.view[2, 3])
             reach = self._max_radius
             self._depth_range = (float(distance.min() - reach), float(distance.max() + reach))
@@ -168,10 +171,19 @@ class Renderer:
         key = (camera.view.tobytes(), camera.projection.tobytes(), self.frame_index, self.gbuffer.size)
         if key != self._region_key:
             # 1.3: the hull outline is at most 0.3 of an atom's radius (render/hull.py)
-            self._region = molecule_rect(self.molecule.positions(self.frame_index),
+            self._region = molecule_rect(self._drawn_positions(),
                                          1.3 * self._max_radius + 0.01, camera, self.gbuffer.size)
             self._region_key = key
         return self._region
+
+    def _drawn_positions(self) -> np.ndarray:
+        """This frame's positions of what is drawn (all atoms where nothing is): the
+        spheres and the cartoon's trace atoms (instances.AtomStyling.framed), so hidden
+        waters and the side chains under a cartoon do not stretch the depth range or
+        the post effects' region."""
+        positions = self.molecule.positions(self.frame_index)
+        drawn = self._framed_mask
+        return positions[drawn] if drawn.any() else positions
 
     def _scene_uniforms(self, camera: Camera):
         """Per-frame scene uniforms: plain values, and matrices/arrays as raw bytes."""
@@ -287,6 +299,12 @@ class Renderer:
             self._culling.release()
             self.hull.release()
         self._drawables = self._make_drawables(geometry, shaders, level)
+        self._drawables.cartoon = CartoonDrawables(self.ctx, self.programs, geometry.cartoon, self.molecule,
+                                                   self._styling, rep, shaders)
+        cartoon = self._drawables.cartoon
+        if cartoon.groups:   # the ribbons reach past the trace atoms
+            self._max_radius = max(self._max_radius, cartoon.reach)
+        self._framed_mask = framed_atoms(self.molecule, self._styling, rep)[1]
         self._culling = SceneCulling(self.ctx, self._drawables)
         self.hull = HullPass(self.ctx, self.programs, self._drawables, self.molecule, rep, self.frame_index)
         self._geometry_key = key

@@ -5,6 +5,7 @@ shader or post effect is checked as GLSL ES 3.00 without being listed anywhere.
 """
 from typing import Dict, Iterator, Tuple
 
+from molstyle.render.cartoon import MESH_HULL_PROGRAM, MESH_SHADOW_PROGRAM, MESH_VERTEX
 from molstyle.render.effects import effect_passes
 from molstyle.render.impostors import (IMPOSTOR_FRAGMENT, IMPOSTOR_HULL_PROGRAMS, IMPOSTOR_SHADOW_PROGRAMS,
                                        SPHERE_IMPOSTOR_VERTEX, TESTED, impostor_program_variants)
@@ -30,6 +31,7 @@ def object_variants(glsl: str) -> Iterator[Variant]:
     """The scene programs of one object shader (its shading-function file)."""
     yield SPHERE_VERTEX, SCENE_FRAGMENT, {"SHADING": f'"{glsl}"'}
     yield CYLINDER_VERTEX, SCENE_FRAGMENT, {"SHADING": f'"{glsl}"', "CONNECTOR": True}
+    yield MESH_VERTEX, SCENE_FRAGMENT, {"SHADING": f'"{glsl}"'}
     yield from impostor_program_variants(glsl)
     # fewer shadow maps than samplers (scene.scene_defines): none, and one
     for maps in (0, 1):
@@ -51,6 +53,8 @@ RENDERER_VARIANTS = (*SHADOW_PROGRAMS, *IMPOSTOR_SHADOW_PROGRAMS, *HULL_PROGRAMS
                      (FULLSCREEN, "post/upscale_pack.frag", {}),
                      (FULLSCREEN, "post/accumulate.frag", {}),
                      (FULLSCREEN, "post/accumulate_present.frag", {}))
+# the cartoon's (render/cartoon.py): its shadow and hull passes
+CARTOON_VARIANTS = (MESH_SHADOW_PROGRAM, MESH_HULL_PROGRAM)
 
 
 def _all_variants() -> Iterator[Variant]:
@@ -60,3 +64,4 @@ def _all_variants() -> Iterator[Variant]:
         else:
             yield from effect_variants(shader.name)
     yield from RENDERER_VARIANTS
+    yield from CARTOON_VARIANTS

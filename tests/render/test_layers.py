@@ -18,7 +18,9 @@ PACKAGE = REPO / "molstyle"
 # the rank of each part of the package; a module may import its own rank or lower
 LAYERS = {"errors": 0, "resources": 0, "naming": 0,   # file-name patterns: plain strings
           "shading": 0,   # the effects' property declarations: plain data
-          "fileio": 1, "molecule": 1, "style": 2, "providers": 3, "render": 4,
+          "fileio": 1, "molecule": 1,
+          "geometry": 2,  # the cartoon's meshes from the residues (molecule)
+          "style": 2, "providers": 3, "render": 4,
           "views": 5,     # view documents: read the renderer's atom styling; batch, window, api use them
           "gallery": 5,
           "batch": 6,     # --fit frames with views/resolve.py
