@@ -66,6 +66,7 @@ class Frame:
     bounds: Bounds                        # the molecule's bounding sphere
     frame_index: int = 0                  # the molecule's frame (model) drawn
     render_scale: float = 1.0             # the G-buffer's size over the target's (adaptive resolution)
+    feature_radius: float = 0.5           # median radius of what is drawn (spheres, cartoon ribbons)
 
     @property
     def size(self) -> Tuple[int, int]:

@@ -117,7 +117,8 @@ class Renderer:
                      depth_range=self.depth_range(camera), region=self.screen_region(camera),
                      selections=self._selections, pixel_scale=self.pixel_ratio * self.render_scale,
                      timer=self.timer, lights=self.lights, bounds=self._drawables_bounds,
-                     frame_index=self.frame_index, render_scale=self.render_scale)
+                     frame_index=self.frame_index, render_scale=self.render_scale,
+                     feature_radius=self._feature_radius)
 
     def scene_pass(self, frame: Frame) -> None:
         self.gbuffer.use_id(self._chain.needs_id)
@@ -304,7 +305,11 @@ class Renderer:
         cartoon = self._drawables.cartoon
         if cartoon.groups:   # the ribbons reach past the trace atoms
             self._max_radius = max(self._max_radius, cartoon.reach)
-        self._framed_mask = framed_atoms(self.molecule, self._styling, rep)[1]
+        framed_radii, self._framed_mask = framed_atoms(self.molecule, self._styling, rep)
+        # the typical size of what is drawn (spheres; the cartoon by its ribbon or tube, not
+        # the atoms under it): edgePost's line density follows it
+        drawn = framed_radii[self._framed_mask]
+        self._feature_radius = float(np.median(drawn)) if len(drawn) else 0.5
         self._culling = SceneCulling(self.ctx, self._drawables)
         self.hull = HullPass(self.ctx, self.programs, self._drawables, self.molecule, rep, self.frame_index)
         self._geometry_key = key

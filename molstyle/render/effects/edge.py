@@ -6,8 +6,8 @@ background and against other atoms (depth jumps) and the junctions where a bond
 enters an atom (a change of kind in the window); other creases with `creases`.
 The stride is in pixels of a 768-pixel-high image and scales with the target,
 so a 2048-wide still has the lines of the 1024 one; a line is one pixel at
-least (a hairline), so a small image keeps its outlines. Lines also fade with the atoms'
-size on screen (`fade_below`): line density control for proteins.
+least (a hairline), so a small image keeps its outlines. Lines also fade with the drawn
+objects' size on screen (`fade_below`): line density control for proteins.
 """
 import numpy as np
 
@@ -32,16 +32,15 @@ def full_height(post) -> float:
     return post.size[1] / max(getattr(post.frame, "render_scale", 1.0), 1e-6)
 
 
-def atom_pixels(post) -> float:
-    """The median visible atom radius on screen, in pixels at full scale."""
-    selections = post.frame.selections
-    radii = selections.radii[selections.visible]
-    if len(radii) == 0:
+def feature_pixels(post) -> float:
+    """The median radius on screen of what is drawn, in pixels at full scale: the
+    spheres, and the cartoon by its ribbon or tube (not the atoms under it)."""
+    if not post.frame.selections.visible.any():
         return float("inf")
     camera = post.camera
     scale = camera.projection[1, 1] * full_height(post) / 2.0  # pixels per view unit at depth 1
     per_unit = scale if camera.orthographic else scale / max(camera.distance, 1e-6)
-    return float(np.median(radii)) * per_unit
+    return float(post.frame.feature_radius) * per_unit
 
 
 def line_opacity(properties, post) -> float:
@@ -49,7 +48,7 @@ def line_opacity(properties, post) -> float:
     fade = float(properties["fade_below"])
     if fade <= 0.0:
         return 1.0
-    t = np.clip((atom_pixels(post) - fade / 3.0) / (fade - fade / 3.0), 0.0, 1.0)
+    t = np.clip((feature_pixels(post) - fade / 3.0) / (fade - fade / 3.0), 0.0, 1.0)
     return float(t * t * (3.0 - 2.0 * t))
 
 
