@@ -16,7 +16,7 @@ class SSAOPost(PostEffect):
     summary = "ambient occlusion: darkens creases and contacts, blurred without crossing silhouettes"
     needs = frozenset({"depth", "normal"})
 
-    radius = Float(0.03, min=0.0, max=1.0, help="sample radius, a fraction of the screen height, divided by 1 + depth (0 front, 1 back of the molecule)")
+    radius = Float(0.04, min=0.0, max=1.0, help="sample radius, a fraction of the screen height, divided by 1 + depth (0 front, 1 back of the molecule)")
     ssao_factor = Float(1.0, min=0.0, max=8.0, help="exponent k in c * ao^k: 0 disables, higher is darker")
     intensity = Float(7.0, min=0.0, max=10.0, help="scales the mean occlusion before it is stored: 1 is DESIGN.md's plain mean, which alone barely shows on ball-and-stick")
     samples = Int(8, min=1, max=MAX_SAMPLES, help="kernel samples per pixel")

@@ -77,10 +77,12 @@ def test_normal_threshold_changes_the_lines(gl_ctx):
     assert counts[0] > 1.2 * counts[1], counts
 
 
-@pytest.mark.parametrize("size, most", [((320, 240), 0.15), ((1024, 768), 0.3)])
+@pytest.mark.parametrize("size, most", [((320, 240), 0.15), ((1024, 768), 0.35)])
 def test_a_protein_in_the_education_style_is_not_an_ink_mat(gl_ctx, size, most):
     # pinned to the bounding-sphere framing the bounds were set with: the tight fit of
-    # the outline draws 4HHB's atoms above fade_below at 1024x768 (full lines, 62 % dark)
+    # the outline draws 4HHB's atoms above fade_below at 1024x768 (full lines, 62 % dark).
+    # Since the cartoon: full lines on its ribbons at 1024x768 are 31 % dark (toon's dark
+    # band included; looked at: a clean outlined cartoon); a mat is 53 % and more
     molecule, education = read_molecule(BUNDLED_MOLECULES / "4hhb.pdb"), load_style("education")
     image = render_array(molecule, education, size=size, ctx=gl_ctx, view=sphere_view(molecule, education, size[0] / size[1]))
     pixels = image[foreground(image)].astype(int)
