@@ -26,7 +26,7 @@ class EdgePost(PostEffect):
     creases = Bool(False, help=(
         "also ink every normal jump over normal_threshold, such as where two atoms intersect in a "
         "space-filling model (false: silhouettes and atom-bond junctions only)"))
-    fade_below = Float(6.0, min=0.0, max=64.0, uniform=False, help=(
+    fade_below = Float(8.0, min=0.0, max=64.0, uniform=False, help=(
         "line density: where the median radius on screen of what is drawn (atoms; a cartoon's ribbons "
         "and tubes) is under this many pixels the lines fade, gone at a third of it, so a protein seen "
         "whole is not a mat of ink (0: full lines at any size)"))

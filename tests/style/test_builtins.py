@@ -79,7 +79,8 @@ def test_advertisement_has_ssao_dof_and_a_soft_shadow():
     assert [p.shader for p in posts] == ["ssaoPost", "dofPost"]
     # tuned for a studio look (issue 13): glossier, wider occlusion, a focus band
     # that keeps the subject at the image centre sharp (autofocus)
-    assert posts[0].properties["radius"] == 0.04 and posts[0].properties["ssao_factor"] == 1.0
+    # radius 0.053: the reach of 0.04 under the bounding-sphere fit, kept under the tight one
+    assert posts[0].properties["radius"] == 0.053 and posts[0].properties["ssao_factor"] == 1.0
     assert posts[1].properties["layers"] == (0.0, 0.15, 0.5, 0.75) and posts[1].properties["autofocus"]
     assert any(light.shadow == "soft" for light in style.lights)
 
