@@ -91,9 +91,10 @@ def main(argv=None) -> None:
     args = parser.parse_args(argv)
     args.out.mkdir(parents=True, exist_ok=True)
     ctx = headless_context()
-    methods = outline_methods(ctx, read_molecule(find_molecule(args.molecule)), (20.0, 30.0, 0.0), 1.3)
+    # zoom 1: the fit to the atoms' outline already fills the panel (a larger zoom cuts atoms off)
+    methods = outline_methods(ctx, read_molecule(find_molecule(args.molecule)), (20.0, 30.0, 0.0), 1.0)
     methods.save(args.out / "outlines.png", optimize=True)
-    steps = band_steps(ctx, read_molecule(find_molecule(args.steps_molecule)), (-90.0, 0.0, 0.0), 1.2)
+    steps = band_steps(ctx, read_molecule(find_molecule(args.steps_molecule)), (-90.0, 0.0, 0.0), 1.0)
     steps.save(args.out / "outlines_steps.png", optimize=True)
     print(f"wrote {args.out / 'outlines.png'} and {args.out / 'outlines_steps.png'}")
 

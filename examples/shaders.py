@@ -24,7 +24,9 @@ from molstyle.style.loader import load_style, load_style_text
 PANEL = (320, 240)
 LABEL_HEIGHT = 18
 SPACEFILL = {"atom_radius": "vdw", "atom_scale": 1.0, "bond_radius": 0.0}
-ROWS = (("caffeine.xyz", None, (0.0, 0.0, 0.0)), ("4hhb.pdb", SPACEFILL, (0.0, 30.0, 0.0)))
+# (molecule, representation, view angles, framing margin: the turned protein's cartoon
+# and van der Waals spheres reach past the fitted atom centres' outline; None: the style's)
+ROWS = (("caffeine.xyz", None, (0.0, 0.0, 0.0), None), ("4hhb.pdb", SPACEFILL, (0.0, 30.0, 0.0), 1.25))
 
 
 # X-Toon's figures light from the upper left, so that its bands show
@@ -84,9 +86,9 @@ def style_for(spec, representation):
     return load_style_text(json.dumps(doc))
 
 
-def panel(ctx, molecule, style, angles, text) -> Image.Image:
+def panel(ctx, molecule, style, angles, text, margin=None) -> Image.Image:
     renderer = Renderer(ctx, molecule, style, size=PANEL)
-    renderer.set_view(View(rotation=rotation_matrix(*angles)))
+    renderer.set_view(View(rotation=rotation_matrix(*angles), margin=margin))
     image = renderer.render_image()
     renderer.release()
     out = Image.new("RGB", (PANEL[0], PANEL[1] + LABEL_HEIGHT), "white")
@@ -101,13 +103,13 @@ def main() -> None:
     args = parser.parse_args()
     ctx = headless_context()
     sheet = Image.new("RGB", (PANEL[0] * len(COLUMNS), (PANEL[1] + LABEL_HEIGHT) * len(ROWS)), "white")
-    for row, (name, representation, angles) in enumerate(ROWS):
+    for row, (name, representation, angles, margin) in enumerate(ROWS):
         molecule = read_molecule(molecules_dir() / name)
         for column, (text, spec) in enumerate(COLUMNS):
             if isinstance(spec, tuple):   # (small molecule's, large one's)
                 spec = spec[row]
             image = panel(ctx, molecule, style_for(spec, representation), angles,
-                          text if row == 0 else name)
+                          text if row == 0 else name, margin)
             sheet.paste(image, (column * PANEL[0], row * (PANEL[1] + LABEL_HEIGHT)))
     target = Path(args.out) / "shaders.png"
     sheet.save(target)
