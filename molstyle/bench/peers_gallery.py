@@ -26,11 +26,17 @@ STYLE = "advertisement"
 # PyMOL, run as a script of its own: load, radii as ours, our rotation, ray trace
 PYMOL_SCRIPT = """
 import json, sys
+import numpy
 import pymol
 from pymol import cmd
 pymol.finish_launching(["pymol", "-cq"])
 job = json.loads(sys.argv[1])
+cmd.set("retain_order", 1)                # the file's atom order, as ours
 cmd.load(job["molecule"], "m")
+# our coordinates: PyMOL applies a PDB file's ORIGX matrix (4HHB's moves it 40 Å), we do not
+xyz = numpy.load(job["coordinates"])
+if len(xyz) == cmd.count_atoms("m"):
+    cmd.load_coords(xyz, "m")
 cmd.remove("resn HOH")
 cmd.hide("everything")
 cmd.show("sticks"); cmd.show("spheres")
@@ -95,11 +101,25 @@ def vtk_image(path, style, camera, size, folder):
     return np.asarray(Image.open(answer["images"][0]).convert("RGB")), worker.hello["vtk"]
 
 
-def pymol_image(path, style, camera, size, folder):
+def pymol_image(path, molecule, style, camera, size, folder):
     from PIL import Image
+    job = pymol_job(path, molecule, style, camera, size, folder)
+    done = subprocess.run([sys.executable, "-c", PYMOL_SCRIPT, json.dumps(job)], capture_output=True,
+                          text=True, timeout=900)
+    output = Path(job["output"])
+    if done.returncode != 0 or not output.exists():
+        raise RuntimeError(f"PyMOL failed: {done.stderr.strip()[-300:]}")
+    version = done.stdout.strip().splitlines()[-1] if done.stdout.strip() else "?"
+    return np.asarray(Image.open(output).convert("RGB").resize(tuple(size))), version
+
+
+def pymol_job(path, molecule, style, camera, size, folder) -> dict:
+    """What the PyMOL script needs: our camera, radii and atom positions (saved beside)."""
     output = Path(folder) / f"pymol-{path.stem}.png"
+    coordinates = Path(folder) / f"pymol-{path.stem}.npy"
+    np.save(coordinates, np.asarray(molecule.positions(0), np.float64))
     rotation = camera.view[:3, :3]
-    job = {"molecule": str(path), "atom_scale": style.representation.atom_scale,
+    return {"molecule": str(path), "coordinates": str(coordinates), "atom_scale": style.representation.atom_scale,
            "bond_radius": style.representation.bond_radius, "bgcolor": list(style.camera.bgcolor),
            "rotation": rotation.tolist(), "distance": float(camera.distance),
            # PyMOL turns about the centre in model space: the model point at our view centre
@@ -107,12 +127,6 @@ def pymol_image(path, style, camera, size, folder):
            "near": float(camera.near), "far": float(camera.far),
            "fov": float(2.0 * np.degrees(np.arctan(1.0 / camera.projection[1, 1]))),
            "size": list(size), "output": str(output)}
-    done = subprocess.run([sys.executable, "-c", PYMOL_SCRIPT, json.dumps(job)], capture_output=True,
-                          text=True, timeout=900)
-    if done.returncode != 0 or not output.exists():
-        raise RuntimeError(f"PyMOL failed: {done.stderr.strip()[-300:]}")
-    version = done.stdout.strip().splitlines()[-1] if done.stdout.strip() else "?"
-    return np.asarray(Image.open(output).convert("RGB").resize(tuple(size))), version
 
 
 def placeholder(size, text):
@@ -137,7 +151,8 @@ def row(ctx, name, size, folder):
     mine, camera = ours(ctx, molecule, style, size)
     panels, versions = [labelled(mine, f"molstyle ({STYLE})")], {}
     for label, available, make in (("VTK vtkMoleculeMapper + SSAO", vtk_available, vtk_image),
-                                   ("PyMOL ray tracer", pymol_available, pymol_image)):
+                                   ("PyMOL ray tracer", pymol_available,
+                                    lambda *job: pymol_image(job[0], molecule, *job[1:]))):
         if not available():
             print(f"peers_gallery: {label}: not installed", file=sys.stderr)
             panels.append(placeholder(size, f"{label}: not installed"))
