@@ -17,9 +17,25 @@ uniform highp sampler2D t_depth;
 uniform sampler2D t_normal;
 uniform vec2 u_depth_range;
 uniform vec2 u_direction;             // (1, 0) or (0, 1)
-uniform int u_blur_radius;            // texels of t_ao
+uniform int u_blur_radius;            // texels of t_ao: the Gaussian's reach
+uniform int u_noise_size;             // the SSAO noise tile, texels of t_ao
 
 out vec4 o_ao;
+
+// The Gaussian convolved with a box one noise tile wide (half weight at its ends):
+// every phase of the tile counts equally, so the tile's period cancels exactly
+// where no neighbour is rejected, which the Gaussian alone leaves at ~30 %.
+float tile_weight(int i, float sigma) {
+    int half_tile = u_noise_size / 2;
+    float w = 0.0;
+    for (int j = -MAX_RADIUS; j <= MAX_RADIUS; ++j) {
+        if (j < -half_tile) continue;
+        if (j > half_tile) break;
+        float d = float(i - j);
+        w += (abs(j) == half_tile ? 0.5 : 1.0) * exp(-d * d / (2.0 * sigma * sigma));
+    }
+    return w;
+}
 
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
@@ -38,16 +54,17 @@ void main() {
     ivec2 stride = ivec2(u_direction);
     float sum = 0.0;
     float weights = 0.0;
+    int reach = u_blur_radius + u_noise_size / 2;
     for (int i = -MAX_RADIUS; i <= MAX_RADIUS; ++i) {
-        if (i < -u_blur_radius) continue;
-        if (i > u_blur_radius) break;
+        if (i < -reach) continue;
+        if (i > reach) break;
         ivec2 at = clamp(pixel + stride * i, ivec2(0), last);
         ivec2 full = min(at * 2, full_last);
         vec4 other = texelFetch(t_normal, full, 0);
         if (other.a == 0.0) continue;
         if (dot(other.xyz * 2.0 - 1.0, n) < NORMAL_TOLERANCE) continue;
         if (abs(linear_depth(texelFetch(t_depth, full, 0).r) - z) > tolerance) continue;
-        float w = exp(-float(i * i) / (2.0 * sigma * sigma));
+        float w = tile_weight(i, sigma);
         sum += w * texelFetch(t_ao, at, 0).r;
         weights += w;
     }

@@ -49,7 +49,7 @@ def random_normals(size: int = NOISE_SIZE, seed: int = SEED) -> np.ndarray:
 class SSAOPass(EffectPass):
     glsl = ("post/ssao.frag", "post/blur_bilateral.frag", "post/ssao_blend.frag")
     internal_uniforms = frozenset({"u_kernel", "u_inverse_projection", "u_direction",
-                                   "u_blur_radius"})
+                                   "u_blur_radius", "u_noise_size"})
 
     def __init__(self):
         self._noise = None
@@ -92,10 +92,11 @@ class SSAOPass(EffectPass):
         across, across_fbo = post.scratch.get("ssao-blur", size, components=1)
         _, back_fbo = post.scratch.get("ssao", size, components=1)
         # inside the region, each pass covers what the next reads (+-radius, then the blend)
-        for direction, source, target, grow in (((1, 0), ao, across_fbo, full_radius + 6),
+        for direction, source, target, grow in (((1, 0), ao, across_fbo, full_radius + NOISE_SIZE + 6),
                                                 ((0, 1), across, back_fbo, 4)):
             post.draw(program, target, {"ao": source, "depth": post.depth, "normal": post.normal},
-                      {"u_direction": direction, "u_blur_radius": radius}, grow=grow)
+                      {"u_direction": direction, "u_blur_radius": radius,
+                       "u_noise_size": NOISE_SIZE}, grow=grow)
         return ao
 
     def _noise_texture(self, ctx):
