@@ -25,7 +25,8 @@ from typing import Tuple
 
 REPO = Path(__file__).resolve().parent.parent
 
-SSAO_TESTS = ("tests/shading/test_ssao.py", "tests/shading/test_ssao_properties.py")
+SSAO_TESTS = ("tests/shading/test_ssao.py", "tests/shading/test_ssao_properties.py",
+              "tests/shading/test_ssao_tile.py")
 TOON_TESTS = ("tests/shading/test_toon.py", "tests/shading/test_toon_properties.py")
 DOF_TESTS = ("tests/shading/test_dof.py", "tests/shading/test_dof_focus.py",
              "tests/shading/test_dof_transitions.py")
@@ -77,6 +78,8 @@ MUTANTS = (
            "        if (dot(other.xyz * 2.0 - 1.0, n) < NORMAL_TOLERANCE) continue;\n"
            "        if (abs(linear_depth(texelFetch(t_depth, full, 0).r) - z) > tolerance) continue;\n",
            "", SSAO_TESTS),
+    Mutant("ssao: blur does not cancel the noise tile (Gaussian alone)", BLUR,
+           "int half_tile = u_noise_size / 2;", "int half_tile = 0;", SSAO_TESTS),
     # -- toon ---------------------------------------------------------------------------
     Mutant("toon: no gamma in (a+b)^g", TOON,
            "pow(max(u_scale + u_bias, 1e-6), u_exponent)", "max(u_scale + u_bias, 1e-6)", TOON_TESTS),
