@@ -22,7 +22,7 @@ uniform int u_noise_size;             // the SSAO noise tile, texels of t_ao
 
 out vec4 o_ao;
 
-// The Gaussian convolved with a box one noise tile wide (half weight at its ends):
+// A Gaussian convolved with a box one noise tile wide (half weight at its ends):
 // every phase of the tile counts equally, so the tile's period cancels exactly
 // where no neighbour is rejected, which the Gaussian alone leaves at ~30 %.
 float tile_weight(int i, float sigma) {
@@ -35,6 +35,17 @@ float tile_weight(int i, float sigma) {
         w += (abs(j) == half_tile ? 0.5 : 1.0) * exp(-d * d / (2.0 * sigma * sigma));
     }
     return w;
+}
+
+// The variance of tile_weight's box, in texels squared.
+float tile_variance() {
+    int half_tile = u_noise_size / 2;
+    float v = 0.0;
+    for (int j = 1; j <= MAX_RADIUS; ++j) {
+        if (j > half_tile) break;
+        v += 2.0 * (j == half_tile ? 0.5 : 1.0) * float(j * j);
+    }
+    return v / float(max(u_noise_size, 1));
 }
 
 void main() {
@@ -50,7 +61,10 @@ void main() {
     vec3 n = centre_normal.xyz * 2.0 - 1.0;
     float z = linear_depth(texelFetch(t_depth, min(pixel * 2, full_last), 0).r);
     float tolerance = DEPTH_TOLERANCE * max(u_depth_range.y - u_depth_range.x, 1e-4);
+    // the spread (variance) of the declared Gaussian, shared with the tile's box:
+    // wider would spread the creases' darkness onto the lit surface around them
     float sigma = max(float(u_blur_radius) * 0.5, 0.5);
+    sigma = sqrt(max(sigma * sigma - tile_variance(), 0.0625));
     ivec2 stride = ivec2(u_direction);
     float sum = 0.0;
     float weights = 0.0;

@@ -27,10 +27,12 @@ def mean_darkening(gl_ctx, mol, properties, size=(320, 240), mask=None, pinned=T
 
 def test_default_ssao_darkens_space_filling_crambin_visibly(gl_ctx):
     # under the default (tight) framing: radius 0.03 of the screen reached fewer
-    # angstroms there and darkened by 7.5/255; 0.04 gives back the reach (10.4)
+    # angstroms there and darkened by 7.5/255; 0.04 gives back the reach (10.4; 9.9
+    # since the blur averages a whole noise tile, which spreads the narrow creases'
+    # darkness a little onto the lit spheres: test_ssao_tile.py)
     crambin = read_molecule(BUNDLED_MOLECULES / "1crn.pdb")
     dark = mean_darkening(gl_ctx, crambin, {}, pinned=False, atom_scale=1.0, bond_radius=0.0)
-    assert dark >= 10.0, f"SSAO darkens by {dark:.1f}/255 on average"
+    assert dark >= 9.5, f"SSAO darkens by {dark:.1f}/255 on average"
 
 
 def test_a_larger_radius_darkens_more(gl_ctx):

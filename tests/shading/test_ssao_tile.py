@@ -59,4 +59,5 @@ def test_the_noise_tile_is_blurred_away_in_the_creases(gl_ctx):
     grid = np.sqrt(np.mean((means - means.mean()) ** 2)) / darkening[creases].mean()
     total = np.sqrt(np.mean(difference[creases] ** 2)) / darkening[creases].mean()
     # before the fix 0.0092 with the Gaussian alone; ~0.005 (the sampling floor) once the tile cancels
+    print(f"tile grid {grid:.4f}, all tile noise {total:.4f}")
     assert grid < 0.007, (grid, total)
