@@ -78,8 +78,9 @@ MUTANTS = (
            "        if (dot(other.xyz * 2.0 - 1.0, n) < NORMAL_TOLERANCE) continue;\n"
            "        if (abs(linear_depth(texelFetch(t_depth, full, 0).r) - z) > tolerance) continue;\n",
            "", SSAO_TESTS),
-    Mutant("ssao: blur does not cancel the noise tile (Gaussian alone)", BLUR,
-           "int half_tile = u_noise_size / 2;", "int half_tile = 0;", SSAO_TESTS),
+    Mutant("ssao: blur does not cancel the noise tile (no box, Gaussian alone)", BLUR,
+           "w += (abs(j) == half_tile ? 0.5 : 1.0) * exp(", "w += (j == 0 ? 1.0 : 0.0) * exp(",
+           SSAO_TESTS),
     # -- toon ---------------------------------------------------------------------------
     Mutant("toon: no gamma in (a+b)^g", TOON,
            "pow(max(u_scale + u_bias, 1e-6), u_exponent)", "max(u_scale + u_bias, 1e-6)", TOON_TESTS),
