@@ -62,7 +62,8 @@ class SSAOPass(EffectPass):
         ao = post.color  # unused by the blend when ssao_factor is 0
         if properties["ssao_factor"] > 0.0:
             blur = round(properties["blur_size"] * post.pixel_scale)
-            ao = self._occlusion(post, properties, grow=2 * blur + 8)
+            # the first blur reads +-(blur + NOISE_SIZE) pixels around what it covers
+            ao = self._occlusion(post, properties, grow=2 * (blur + NOISE_SIZE) + 8)
             ao = self._blur(post, ao, blur)
         blend = post.program("post/ssao_blend.frag")
         post.draw(blend, post.output, {"color": post.color, "ao": ao, "normal": post.normal,
