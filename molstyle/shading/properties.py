@@ -134,12 +134,13 @@ class FloatList(Property):
 
 
 class Option(Property):
-    """One of a fixed set of words; the shader gets the word's index (an int uniform)."""
+    """One of a fixed set of words; a shader gets the word's index (an int uniform).
+    Stylesheet sections use it with uniform=False (style/sections.py: Choice)."""
 
     kind = "choice"
 
-    def __init__(self, default: str, choices: Sequence[str], *, help: str):
-        super().__init__(default, help=help)
+    def __init__(self, default: str, choices: Sequence[str], *, help: str, uniform: bool = True):
+        super().__init__(default, help=help, uniform=uniform)
         self.choices = tuple(choices)
 
     def range_text(self) -> str:

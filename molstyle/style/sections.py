@@ -8,7 +8,7 @@ Style are all derived from these declarations and the shader registry.
 from dataclasses import MISSING, fields
 from typing import Dict, Iterator, NamedTuple
 
-from molstyle.shading.properties import (Bool, Color, Float, FloatList, Int, Property,
+from molstyle.shading.properties import (Bool, Color, Float, FloatList, Int, Option, Property,
                                         Selection)
 from molstyle.shading.registry import registry
 from molstyle.style.model import (MODES, CameraSettings, LightSettings, Representation, Rule,
@@ -28,21 +28,9 @@ def _defaults(model) -> Dict[str, object]:
             for f in fields(model)}
 
 
-class Choice(Property):
-    """One of a fixed set of words."""
-
-    kind = "choice"
-
-    def __init__(self, default: str, choices, *, help: str):
-        super().__init__(default, help=help, uniform=False)
-        self.choices = tuple(choices)
-
-    def range_text(self) -> str:
-        return " | ".join(self.choices)
-
-    def json_schema(self) -> dict:
-        return {"type": "string", "enum": list(self.choices), "default": self.default,
-                "description": self.help}
+def Choice(default, choices, *, help: str) -> Option:
+    """One of a fixed set of words, read in Python only (no uniform)."""
+    return Option(default, choices, help=help, uniform=False)
 
 
 class Text(Property):

@@ -35,12 +35,7 @@ def open_window(path, sheet, tmp_path, **options):
 
 
 def pan(win, start, end):
-    on_button = registered(win, win.glfw.set_mouse_button_callback)
-    on_move = registered(win, win.glfw.set_cursor_pos_callback)
-    on_move(win.handle, *start)
-    on_button(win.handle, win.glfw.MOUSE_BUTTON_RIGHT, win.glfw.PRESS, 0)
-    on_move(win.handle, *end)
-    on_button(win.handle, win.glfw.MOUSE_BUTTON_RIGHT, win.glfw.RELEASE, 0)
+    drag(win, start, end, button=win.glfw.MOUSE_BUTTON_RIGHT)
 
 
 def test_v_saves_a_view_that_render_redraws_exactly(xvfb, comic, tmp_path, gl_ctx, monkeypatch):

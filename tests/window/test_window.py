@@ -73,14 +73,15 @@ def background(image) -> tuple:
     return tuple(int(v) for v in image[0, 0])
 
 
-def drag(win, start, end):
-    """A left-button drag through the handlers the window registered with glfw."""
+def drag(win, start, end, button=None):
+    """A drag (left button unless told) through the handlers the window registered with glfw."""
+    button = win.glfw.MOUSE_BUTTON_LEFT if button is None else button
     on_button = registered(win, win.glfw.set_mouse_button_callback)
     on_move = registered(win, win.glfw.set_cursor_pos_callback)
     on_move(win.handle, *start)
-    on_button(win.handle, win.glfw.MOUSE_BUTTON_LEFT, win.glfw.PRESS, 0)
+    on_button(win.handle, button, win.glfw.PRESS, 0)
     on_move(win.handle, *end)
-    on_button(win.handle, win.glfw.MOUSE_BUTTON_LEFT, win.glfw.RELEASE, 0)
+    on_button(win.handle, button, win.glfw.RELEASE, 0)
 
 
 def registered(win, setter):

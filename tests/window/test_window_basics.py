@@ -13,6 +13,7 @@ from molstyle.window.overlay import HELP_PAPER, LABEL_PAPER
 from molstyle.window.styles import StyleSet
 from tests.scenes import molecule
 from tests.window.conftest import SCREEN
+from tests.window.test_window import step_until, xdotool
 
 SIZE = (200, 150)
 # three atoms well apart, with PDB-style names so the label has every part
@@ -34,19 +35,6 @@ def window(xvfb, tmp_path):
                 err=io.StringIO(), screenshot_dir=tmp_path) as win:
         win.step()
         yield win
-
-
-def xdotool(*args):
-    import subprocess
-    subprocess.run(["xdotool", *map(str, args)], check=True, capture_output=True, timeout=10)
-
-
-def step_until(win, condition, steps=300):
-    for _ in range(steps):
-        win.step(0.01)
-        if condition():
-            return True
-    return False
 
 
 def projected(win, index):
