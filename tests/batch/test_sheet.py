@@ -7,7 +7,7 @@ import pytest
 from molstyle.batch import render_batch
 from molstyle.batch.files import temp_dir
 from molstyle.batch.sheet import PAGE, page_name, write_sheet
-from tests.batch.browser import browser_report, with_report
+from tests.browser import browser_report, with_report
 from tests.batch.conftest import SIZE, write_library
 
 MANY = 100_050     # 10^5 and a part page

@@ -3,8 +3,6 @@ import contextlib
 import io
 import json
 import re
-import shutil
-import subprocess
 from html.parser import HTMLParser
 
 import numpy as np
@@ -14,25 +12,11 @@ from PIL import Image
 from molstyle.cli.main import main
 from molstyle.gallery import default_molecule_files, image_names, load_columns, load_rows
 from molstyle.style.sources import builtin_names
+from tests.browser import browser_report
 
 STYLES = ["default", "education"]
 MOLECULES = ["caffeine.xyz", "water.xyz"]
 SIZE = (96, 72)
-
-# Injected before </body>: once the page has loaded, write what each <img> got into the DOM.
-REPORT_SCRIPT = """<script>
-window.addEventListener("load", function () {
-  var found = Array.prototype.map.call(document.images, function (img) {
-    return {src: img.getAttribute("src"), loaded: img.complete && img.naturalWidth > 0,
-            width: img.naturalWidth, height: img.naturalHeight};
-  });
-  var report = document.createElement("pre");
-  report.id = "image-report";
-  report.textContent = JSON.stringify(found);
-  document.body.appendChild(report);
-});
-</script>"""
-
 
 @pytest.fixture(scope="module")
 def gallery(tmp_path_factory):
@@ -98,34 +82,9 @@ def test_progress_goes_to_stderr(gallery):
     assert "caffeine.xyz / education" in err
 
 
-def _chromium():
-    path = shutil.which("chromium") or shutil.which("chromium-browser")
-    if path is None:
-        pytest.fail("chromium is not installed (apt-get install -y chromium); the gallery needs a browser test")
-    return path
-
-
-def _browser_report(html_file, profile):
-    command = [_chromium(), "--headless", "--no-sandbox", "--disable-gpu",
-               "--disable-background-networking", "--disable-component-update", "--disable-sync",
-               "--no-first-run", f"--user-data-dir={profile}", "--virtual-time-budget=10000",
-               "--dump-dom", html_file.as_uri()]
-    done = subprocess.run(command, capture_output=True, text=True, timeout=120)
-    match = re.search(r'<pre id="image-report">(.*?)</pre>', done.stdout, re.S)
-    assert match, f"no report in the dumped page (exit {done.returncode}): {done.stderr[-2000:]}"
-    return json.loads(match.group(1).replace("&quot;", '"').replace("&amp;", "&"))
-
-
-def _with_report(source, target, extra=""):
-    text = source.read_text(encoding="utf-8")
-    target.write_text(text.replace("</body>", extra + REPORT_SCRIPT + "\n</body>"), encoding="utf-8")
-    return target
-
-
 def test_the_page_opens_in_chromium_with_every_image_loaded(gallery, tmp_path):
     out, _, _ = gallery
-    checked = _with_report(out / "index.html", out / "index-checked.html")
-    report = _browser_report(checked, tmp_path / "profile")
+    report = browser_report(out / "index.html", tmp_path / "profile")["images"]
     assert len(report) == 4
     for image in report:
         assert image["loaded"], f"{image['src']} did not load"
@@ -135,9 +94,8 @@ def test_the_page_opens_in_chromium_with_every_image_loaded(gallery, tmp_path):
 def test_the_browser_check_sees_a_missing_image(gallery, tmp_path):
     # the same check on a page with one broken image must say so, or it proves nothing
     out, _, _ = gallery
-    broken = _with_report(out / "index.html", out / "index-broken.html",
-                          extra='<img src="no-such-image.png" alt="missing">')
-    report = _browser_report(broken, tmp_path / "profile")
+    report = browser_report(out / "index.html", tmp_path / "profile", suffix="-broken",
+                            extra_html='<img src="no-such-image.png" alt="missing">')["images"]
     assert [image["loaded"] for image in report] == [True] * 4 + [False]
 
 
