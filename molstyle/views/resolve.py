@@ -17,7 +17,8 @@ from molstyle.molecule.model import Molecule
 from molstyle.molecule.selection import select
 from molstyle.providers import framing
 from molstyle.providers.camera import View
-from molstyle.render.instances import style_atoms
+from molstyle.geometry.cartoon import build_cartoon, shape_of
+from molstyle.render.instances import framed_atoms, style_atoms
 from molstyle.style.model import Style
 from molstyle.style.rules import selection_schema
 from molstyle.molecule.selection import KEYS
@@ -60,13 +61,32 @@ def whole_rotation(view: View, molecule: Molecule) -> np.ndarray:
 
 
 def selected_atoms(molecule: Molecule, style: Style, selection, where: str = "--center-on"):
-    """(points, radii) of the visible atoms the selection picks, every frame; an error if none."""
+    """(points, radii) of what draws the visible atoms the selection picks, every frame:
+    their spheres, and for cartoon residues the cartoon (its trace atoms with the reach
+    there, and the mesh's vertices, as the camera's own framing has), not the side
+    chains under it; an error if none."""
     rep, mapping = style.representation, style.mapping
     styling = style_atoms(molecule, rep, mapping.atom, mapping.connector, style.rules)
-    mask = styling.visible if selection is None else select(molecule, selection) & styling.visible
-    if not mask.any():
+    picked = styling.visible if selection is None else select(molecule, selection) & styling.visible
+    if not picked.any():
         raise MolstyleError(f"{where} {json.dumps(selection)}: selects no visible atom of {molecule.source or molecule.name}")
-    return framing.fit_points(molecule.frames, mask, styling.radii)
+    radii, drawn = framed_atoms(molecule, styling, rep)
+    points, point_radii = framing.fit_points(molecule.frames, drawn & picked, radii)
+    vertices = _cartoon_vertices(molecule, styling, rep, picked)
+    return np.vstack([points, vertices]), np.r_[point_radii, np.zeros(len(vertices))]
+
+
+def _cartoon_vertices(molecule: Molecule, styling, rep, picked: np.ndarray) -> np.ndarray:
+    """(V, 3) vertices of the picked residues' cartoon in the first frame (at most some 50k):
+    ribbons and arrows reach past their trace atoms between them."""
+    residues = molecule.residues
+    if residues is None:
+        return np.zeros((0, 3))
+    drawn = styling.cartoon_residues(molecule) & picked[np.maximum(residues.trace, 0)]
+    if not drawn.any():
+        return np.zeros((0, 3))
+    positions = build_cartoon(residues, molecule.positions(0), drawn, shape_of(rep)).positions
+    return positions[::max(1, len(positions) // 50_000)].astype(np.float64)
 
 
 def centred(view: View, molecule: Molecule, style: Style, aspect: float, selection=None,
