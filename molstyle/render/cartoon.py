@@ -48,7 +48,10 @@ class CartoonDrawables:
         self.groups: List[CartoonGroup] = []
         self.mesh: CartoonMesh = None
         self.vertices = None
-        self.hull_radius = max(rep.tube_radius, rep.helix_width / 2)   # caps the hull's width
+        # caps the hull's width: a fraction of the tube's width (its thinnest part), not
+        # of a ribbon's, so where the cartoon is a few pixels across (9BHH in a
+        # thumbnail) the line does not bury the tubes
+        self.hull_radius = 2.0 * rep.tube_radius
         self.reach = shape_reach(shape_of(rep))   # from the trace atoms
         if built is None:
             return

@@ -133,7 +133,8 @@ def test_ligand_spotlight_keeps_its_subject_sharp(gl_ctx):
     sharp = render_array(molecule, without_dof(style), size=size, ctx=gl_ctx)
     # the heme pixels: glossy element colours, not the pale protein
     plain = render_array(molecule, without_dof(style), size=size, ctx=gl_ctx)
-    grey_protein = np.abs(plain.astype(int) - np.array([214, 218, 228])).max(axis=2) < 60
+    protein = next(rule.color for rule in style.rules if rule.color is not None and dict(rule.select) == {"protein": True})
+    grey_protein = np.abs(plain.astype(int) - np.array(protein)).max(axis=2) < 60
     mask = erode(foreground(sharp, style.camera.bgcolor) & ~grey_protein, 1)
     assert mask.sum() > 300, "no heme in view"
     ratio = laplacian_variance(blurred, mask) / laplacian_variance(sharp, mask)
