@@ -3,7 +3,7 @@
 A selection is an object whose keys all must hold (AND):
   element ["O", "N"] · residue ["HEM"] · chain ["A"] · atom_name ["CA"]
   residue_number [[1, 50], 72] · index [[0, 99], 120]   (inclusive ranges or single values)
-  hetero / water / protein / ligand  true|false   (ligand = hetero and not water)
+  hetero / water / protein / nucleic / ligand  true|false   (ligand = hetero and not water)
   not {selection} · any [{selection}, ...] · all [{selection}, ...]
 An empty object selects every atom. Fields a format lacks (a chain in an XYZ
 file) select nothing rather than failing, so one stylesheet serves every file.
@@ -16,6 +16,7 @@ import difflib
 import weakref
 from typing import Callable, Dict, Tuple
 
+import gemmi
 import numpy as np
 
 from molstyle.errors import MolstyleError
@@ -38,6 +39,8 @@ KEYS: Dict[str, tuple] = {
     "hetero": ("flag", "HETATM records (ligands, waters, ions)"),
     "water": ("flag", "water molecules (HOH, WAT, ...)"),
     "protein": ("flag", "standard amino-acid residues"),
+    "nucleic": ("flag", "DNA and RNA nucleotides: the residues gemmi tabulates as nucleic acids "
+                        "(DA, DT, A, U, modified ones such as PSU; not free ATP or AMP)"),
     "ligand": ("flag", "hetero atoms that are not water"),
     "not": ("selection", "atoms the inner selection does not select"),
     "any": ("selections", "atoms any of the inner selections selects"),
@@ -138,6 +141,18 @@ def _flag(compute: Callable) -> Callable:
     return lambda molecule, wanted: compute(molecule) == bool(wanted)
 
 
+def _nucleic(molecule) -> np.ndarray:
+    """Residues gemmi's table calls nucleic acids, DNA or RNA, modified ones such as PSU
+    (HETATM records in deposited files) too; free nucleotides (AMP, ATP) are not in it."""
+    names, index = _distinct(molecule, "residue_names")
+    return np.array([_is_nucleotide(name) for name in names.tolist()], bool)[index]
+
+
+def _is_nucleotide(name: str) -> bool:
+    info = gemmi.find_tabulated_residue(name) if name else None
+    return info is not None and info.is_nucleic_acid()
+
+
 def _ligand(molecule) -> np.ndarray:
     return _hetero(molecule) & ~_residue_in(molecule, WATER_NAMES)
 
@@ -152,6 +167,7 @@ _EVALUATORS: Dict[str, Callable] = {
     "hetero": _flag(_hetero),
     "water": _flag(lambda m: _residue_in(m, WATER_NAMES)),
     "protein": _flag(lambda m: _residue_in(m, AMINO_ACIDS) & ~_hetero(m)),
+    "nucleic": _flag(_nucleic),
     "ligand": _flag(_ligand),
     "not": lambda molecule, inner: ~select(molecule, inner),
     "any": lambda molecule, inner: np.logical_or.reduce(

@@ -4,7 +4,6 @@ and left a plain cartoon a loose frame."""
 import dataclasses
 
 import numpy as np
-import pytest
 
 from molstyle.molecule import read_molecule
 from molstyle.providers.camera import View, rotation_matrix
@@ -28,13 +27,14 @@ def fitted_image(molecule, style, angles):
     return render_array(molecule, style, size=SIZE, view=view)
 
 
-@pytest.mark.parametrize("angles", [(0, 30, 0), (0, 90, 0), (90, 0, 0)])
-def test_wide_ribbons_stay_inside_the_fitted_frame(gl_ctx, angles):
+def test_wide_ribbons_stay_inside_the_fitted_frame(gl_ctx):
     style = load_style("default")
     style = dataclasses.replace(style, representation=dataclasses.replace(
         style.representation, helix_width=6.0, strand_width=6.0, tube_radius=1.5, helix_thickness=2.0))
-    image = fitted_image(read_molecule(BUNDLED_MOLECULES / "1crn.pdb"), style, angles)
-    assert min(margins(image, style.camera.bgcolor)) >= 2, margins(image, style.camera.bgcolor)
+    crambin = read_molecule(BUNDLED_MOLECULES / "1crn.pdb")
+    for angles in [(0, 30, 0), (0, 90, 0), (90, 0, 0)]:   # fitting the atoms: 1 px right at (0, 30, 0)
+        found = margins(fitted_image(crambin, style, angles), style.camera.bgcolor)
+        assert min(found) >= 2, (angles, found)
 
 
 def test_the_fitted_cartoon_fills_the_frame(gl_ctx):
