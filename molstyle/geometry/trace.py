@@ -69,6 +69,9 @@ def build_trace(residues: Residues, positions: np.ndarray, drawn: np.ndarray) ->
     return Trace(index, points, normals, starts, ends)
 
 
+SHARP_TURN = -0.5   # cos 120 degrees
+
+
 def _face_normals(points, ss, starts, ends):
     """2·P_i − P_{i−1} − P_{i+1}: outward from a helix's axis, across a strand's pleat.
 
@@ -81,10 +84,15 @@ def _face_normals(points, ss, starts, ends):
     normals[ends - 1] = normals[np.maximum(ends - 2, starts)]
     normals /= np.maximum(np.linalg.norm(normals, axis=1, keepdims=True), 1e-6)
     agree = np.ones(len(points))
-    agree[1:] = np.sign(np.einsum("ij,ij->i", normals[1:], normals[:-1])) + (
-        np.einsum("ij,ij->i", normals[1:], normals[:-1]) == 0)
+    turn = np.einsum("ij,ij->i", normals[1:], normals[:-1])
+    agree[1:] = np.sign(turn) + (turn == 0)
     helix = ss == HELIX
     agree[1:][helix[1:] | helix[:-1]] = 1.0
+    # a turn past 120 degrees (an ideal helix turns 100; a kink or a helix's end can turn
+    # near 180) is taken the short way: the ribbon's section is symmetric, so -N draws
+    # the same, and the spline's blend of two near-opposite normals would spin the
+    # frame within one interval and pinch the ribbon to a twisted neck
+    agree[1:][turn < SHARP_TURN] = -1.0
     agree[starts] = 1.0
     return normals * np.cumprod(agree)[:, None]
 

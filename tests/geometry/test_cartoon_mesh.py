@@ -169,3 +169,21 @@ def test_residue_reach_frames_the_mesh_as_drawn(angles):
     assert np.abs((trace + reach).max(axis=0) - vertices.max(axis=0)).max() < 1.0
     assert np.abs(vertices.min(axis=0) - (trace - reach).min(axis=0)).max() < 1.0
     assert reach.max() == pytest.approx(ARROW * shape.strand_width / 2)
+
+
+@pytest.mark.parametrize("name", ["1crn.pdb", "4hhb.pdb", "9bhh.cif.gz"])
+def test_ribbons_turn_smoothly_without_pinched_necks(name):
+    # where two neighbouring residues' face normals are near opposite (a helix's kink or
+    # end: 4HHB has 12 such places, 9BHH dozens) the blend between them spun the ribbon
+    # up to 176 degrees within one sample step, a twisted neck that reads as a break
+    molecule = read_molecule(BUNDLED_MOLECULES / name)
+    residues = molecule.residues
+    trace = build_trace(residues, molecule.positions(0), residues.trace >= 0)
+    path = spline(trace, 6)
+    flat = np.isin(residues.secondary[trace.residue[path.point]], [HELIX, STRAND]) & \
+        np.isin(residues.secondary[trace.residue[path.point + 1]], [HELIX, STRAND])
+    step = np.ones(len(path.position) - 1, bool)
+    step[path.ends[:-1] - 1] = False                         # not across a chain's break
+    step &= flat[1:] & flat[:-1]                             # on ribbons and arrows
+    turn = np.einsum("ij,ij->i", path.normal[1:], path.normal[:-1])[step]
+    assert np.degrees(np.arccos(np.clip(turn.min(), -1, 1))) < 45
