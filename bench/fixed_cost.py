@@ -7,6 +7,8 @@ frame; a frame is render_frame() + ctx.finish() on the wall clock):
   frame         as the renderer draws it
   all-maps      the scene programs built with every shadow map's code, as
                 before they left out the maps the style cannot cast
+  all-lights    the scene programs looping over up to MAX_LIGHTS lights, as
+                before the style's light count was compiled in (LIGHT_COUNT)
   region-clear  the G-buffer cleared only inside the molecule's rectangle (this
                 frame's and the last one's), not the screen
   no-prepass    impostors in one pass, no depth pre-pass and no depth copy
@@ -36,7 +38,7 @@ from molstyle.render.scene import (CYLINDER_VERTEX, SCENE_FRAGMENT, SPHERE_VERTE
                                    scene_defines, vertex_array)
 from molstyle.style.loader import load_style  # noqa: E402
 
-VARIANTS = ("frame", "all-maps", "region-clear", "no-prepass", "no-scene")
+VARIANTS = ("frame", "all-maps", "all-lights", "region-clear", "no-prepass", "no-scene")
 
 
 def region_clear(renderer: Renderer) -> None:
@@ -81,8 +83,21 @@ def all_shadow_maps(renderer: Renderer) -> None:
             draw.vao = vertex_array(renderer.ctx, program, mesh, group.instances, group.connector, draw.colour)
 
 
+class AllLightsRenderer(Renderer):
+    """Scene programs without LIGHT_COUNT (scene.scene_defines' light_count None)."""
+
+    def _make_drawables(self, geometry, shaders, level):
+        drawables = super()._make_drawables(geometry, shaders, level)
+        cls = type(drawables)
+        drawables.release()
+        maps = drawables.shadow_maps
+        if cls.geometry == "impostor":
+            return cls(self.ctx, self.programs, geometry, shaders, maps)
+        return cls(self.ctx, self.programs, geometry, shaders, level, maps)
+
+
 def make(ctx, molecule, style, size, variant: str) -> Renderer:
-    renderer = Renderer(ctx, molecule, style, size=size)
+    renderer = (AllLightsRenderer if variant == "all-lights" else Renderer)(ctx, molecule, style, size=size)
     if variant == "all-maps":
         all_shadow_maps(renderer)
     elif variant == "region-clear":
@@ -128,7 +143,7 @@ def main(argv=None):
         median = statistics.median(times[name])
         ratio = statistics.median([a / b for a, b in zip(times[name], times["frame"])])
         print(f"  {name:12s} {median:6.2f} ms/frame {1000.0 / median:6.1f} FPS  x{ratio:.2f} of the frame, same rounds")
-    passes = pass_times(ctx, molecule, style, size, frames=8)
+    passes = pass_times(ctx, molecule, {args.style: style}, size, frames=8)[args.style]
     print("  GPU per pass (frame): " + ", ".join(f"{k} {v:.2f}" for k, v in passes.items()))
 
 

@@ -84,9 +84,10 @@ class ImpostorDrawables(Drawables):
     shadow_programs = IMPOSTOR_SHADOW_PROGRAMS
 
     def __init__(self, ctx: moderngl.Context, programs: ProgramCache, geometry: SceneGeometry,
-                 shaders: Dict[str, ResolvedShader], shadow_maps: Optional[int] = None):
+                 shaders: Dict[str, ResolvedShader], shadow_maps: Optional[int] = None,
+                 light_count: Optional[int] = None):
         self.ctx = ctx
-        self.shadow_maps = shadow_maps             # scene.scene_defines
+        self.shadow_maps, self.light_count = shadow_maps, light_count   # scene.scene_defines
         self.sphere = Mesh(ctx, *quad())
         self.cylinder = Mesh(ctx, *quad())   # laid along the bond by geometry/cylinder_impostor.vert
         self.groups = []
@@ -102,7 +103,7 @@ class ImpostorDrawables(Drawables):
         group = self._group(self.ctx, shader, connector, data, outline)
         if group is None:
             return
-        defines = scene_defines(shader, connector, self.shadow_maps)
+        defines = scene_defines(shader, connector, self.shadow_maps, self.light_count)
         self._add_draw(group, "single", programs.get(vertex, IMPOSTOR_FRAGMENT, defines))
         # the depth pre-pass reads no colour (its programs have no a_color)
         self._add_draw(group, "depth", programs.get(vertex, IMPOSTOR_DEPTH_FRAGMENT,

@@ -222,7 +222,8 @@ class Renderer:
         by_name = dict(shaders.objects)   # the mapping's instances and the rules'
         # the grouping changes with the rules and with which shader draws each group
         key = (style.representation, style.rules, style.mapping.atom, style.mapping.connector,
-               tuple((name, r.shader.name) for name, r in by_name.items()), shadow_map_count(style.lights))
+               tuple((name, r.shader.name) for name, r in by_name.items()), shadow_map_count(style.lights),
+               len(self.lights))
         if key != self._geometry_key:
             self._build_geometry(by_name, key)
         else:
@@ -321,10 +322,10 @@ class Renderer:
 
     def _make_drawables(self, geometry, shaders, level):
         # the scene programs leave out the shadow maps the style cannot cast
-        maps = shadow_map_count(self.style.lights)
+        maps, lights = shadow_map_count(self.style.lights), len(self.lights)
         if self.geometry_mode() == "impostor":
-            return ImpostorDrawables(self.ctx, self.programs, geometry, shaders, maps)
-        return SceneDrawables(self.ctx, self.programs, geometry, shaders, level, maps)
+            return ImpostorDrawables(self.ctx, self.programs, geometry, shaders, maps, lights)
+        return SceneDrawables(self.ctx, self.programs, geometry, shaders, level, maps, lights)
 
     # -- output -----------------------------------------------------------------------
 

@@ -36,15 +36,18 @@ SHADOW_PROGRAMS = (("geometry/sphere_depth.vert", DEPTH_FRAGMENT, {}),
                    ("geometry/cylinder_depth.vert", DEPTH_FRAGMENT, {}))
 
 
-def scene_defines(shader: ResolvedShader, connector: bool, shadow_maps: Optional[int] = None
-                  ) -> Dict[str, object]:
+def scene_defines(shader: ResolvedShader, connector: bool, shadow_maps: Optional[int] = None,
+                  light_count: Optional[int] = None) -> Dict[str, object]:
     """`shadow_maps`: how many shadow maps the style can cast (shadows.shadow_map_count);
-    None: as many as there are samplers."""
+    None: as many as there are samplers. `light_count`: the style's lights (the
+    loops over them constant, common/lights.glsl); None: up to MAX_LIGHTS."""
     defines = {"SHADING": f'"{shader.shader.glsl}"'}
     if connector:
         defines["CONNECTOR"] = True
     if shadow_maps is not None:
         defines["SHADOW_MAPS"] = int(shadow_maps)
+    if light_count is not None:
+        defines["LIGHT_COUNT"] = max(1, int(light_count))
     return defines
 
 
@@ -99,8 +102,15 @@ def draw_instances(vao, program, count: int, values, blocks) -> None:
     set_uniforms(program, values)
     for name, data in blocks.items():
         if name in program:
-            program[name].write(data)
+            write_block(program[name], data)
     vao.render(moderngl.TRIANGLES, instances=count)
+
+
+def write_block(uniform, data: bytes) -> None:
+    """Raw bytes into a uniform; an array the program declares shorter (LIGHT_COUNT
+    lights of the renderer's MAX_LIGHTS) takes its first elements."""
+    size = uniform.array_length * uniform.dimension * 4   # float, int: 4 bytes a component
+    uniform.write(data[:size] if len(data) > size else data)
 
 
 class Drawables:
@@ -163,9 +173,10 @@ class SceneDrawables(Drawables):
     geometry = "mesh"
 
     def __init__(self, ctx: moderngl.Context, programs: ProgramCache, geometry: SceneGeometry,
-                 shaders: Dict[str, ResolvedShader], sphere_level: int, shadow_maps: Optional[int] = None):
+                 shaders: Dict[str, ResolvedShader], sphere_level: int, shadow_maps: Optional[int] = None,
+                 light_count: Optional[int] = None):
         self.ctx = ctx
-        self.shadow_maps = shadow_maps
+        self.shadow_maps, self.light_count = shadow_maps, light_count
         self.sphere = Mesh(ctx, *meshes.icosphere(sphere_level))
         self.cylinder = Mesh(ctx, *meshes.cylinder(meshes.CYLINDER_SEGMENTS[sphere_level]))
         self.sphere_level = sphere_level
@@ -181,4 +192,5 @@ class SceneDrawables(Drawables):
         group = self._group(self.ctx, shader, connector, data, outline)
         if group is not None:
             self._add_draw(group, "single", programs.get(vertex, SCENE_FRAGMENT,
-                                                         scene_defines(shader, connector, self.shadow_maps)))
+                                                         scene_defines(shader, connector, self.shadow_maps,
+                                                                       self.light_count)))

@@ -37,6 +37,11 @@ def object_variants(glsl: str) -> Iterator[Variant]:
     for maps in (0, 1):
         yield SPHERE_VERTEX, SCENE_FRAGMENT, {"SHADING": f'"{glsl}"', "SHADOW_MAPS": maps}
         yield SPHERE_IMPOSTOR_VERTEX, IMPOSTOR_FRAGMENT, {"SHADING": f'"{glsl}"', "SHADOW_MAPS": maps, **TESTED}
+    # the style's light count compiled in (scene.scene_defines): one light, and two
+    for lights in (1, 2):
+        yield SPHERE_IMPOSTOR_VERTEX, IMPOSTOR_FRAGMENT, {"SHADING": f'"{glsl}"', "SHADOW_MAPS": 0,
+                                                          "LIGHT_COUNT": lights, **TESTED}
+        yield CYLINDER_VERTEX, SCENE_FRAGMENT, {"SHADING": f'"{glsl}"', "CONNECTOR": True, "LIGHT_COUNT": lights}
 
 
 def effect_variants(name: str) -> Iterator[Variant]:
