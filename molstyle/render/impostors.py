@@ -93,6 +93,7 @@ class ImpostorDrawables(Drawables):
         self.groups = []
         self.use_prepass = None                    # None: by prepass_pays(); True / False: forced
         self._targets: Dict[int, "PrepassTargets"] = {}
+        self.proxy_area = 0.0                      # the quads' area, square angstrom (overdraw)
         for name, atoms in geometry.atoms.items():
             self._add(programs, shaders[name], False, atoms.interleaved(), SPHERE_IMPOSTOR_VERTEX)
         for name, bonds in geometry.bonds.items():
@@ -103,6 +104,7 @@ class ImpostorDrawables(Drawables):
         group = self._group(self.ctx, shader, connector, data, outline)
         if group is None:
             return
+        self.proxy_area += proxy_area(data, connector)
         defines = scene_defines(shader, connector, self.shadow_maps, self.light_count)
         self._add_draw(group, "single", programs.get(vertex, IMPOSTOR_FRAGMENT, defines))
         # the depth pre-pass reads no colour (its programs have no a_color)
@@ -124,7 +126,7 @@ class ImpostorDrawables(Drawables):
         """
         gbuffer = frame.gbuffer
         prepass = self.use_prepass if self.use_prepass is not None else prepass_pays(
-            gbuffer.size, sum(group.count for group in self.groups))
+            gbuffer.size, sum(group.count for group in self.groups), self.overdraw(frame))
         if not prepass:
             self._draw_groups("single", values, blocks, culled)
             return
@@ -144,6 +146,15 @@ class ImpostorDrawables(Drawables):
         finally:
             gbuffer.fbo.depth_mask = True
             self.ctx.depth_func = "<"
+
+    def overdraw(self, frame) -> float:
+        """About how many quads cover each pixel of the molecule's rectangle (all
+        quads at the scale of the molecule's centre)."""
+        width, height = frame.gbuffer.size
+        pixels_per_unit = height / max(frame.camera.viewport_height, 1e-9)
+        region = frame.region
+        area = width * height if region is None else max(region[2] * region[3], 1)
+        return self.proxy_area * pixels_per_unit ** 2 / area
 
     def _prepass_targets(self, gbuffer) -> "PrepassTargets":
         key = id(gbuffer)   # PrepassTargets holds the G-buffer: its id is not reused
@@ -167,10 +178,24 @@ class ImpostorDrawables(Drawables):
 # and saves fill. 4HHB (15k quads) gains at every scale; 9BHH (280k quads) gains
 # 2.3x at 1024x768 and loses 1.7x at a quarter of it, where vertices dominate.
 PREPASS_PIXELS_PER_QUAD = 1.0
+# Measured (bench/fixed_cost.py, no-prepass against the frame): on water, whose quads
+# hardly overlap, the pre-pass and its depth copy cost 1.2x of the one-pass frame;
+# it pays where quads cover pixels several times over (hidden atoms behind the front).
+PREPASS_MIN_OVERDRAW = 1.45
 
 
-def prepass_pays(size, quads: int) -> bool:
-    return size[0] * size[1] >= PREPASS_PIXELS_PER_QUAD * quads
+def prepass_pays(size, quads: int, overdraw: float = float("inf")) -> bool:
+    return size[0] * size[1] >= PREPASS_PIXELS_PER_QUAD * quads and overdraw >= PREPASS_MIN_OVERDRAW
+
+
+def proxy_area(rows: np.ndarray, connector: bool) -> float:
+    """The area of the group's quads (instance rows, instances.INSTANCE_LAYOUTS): an
+    atom's square of side 2r; a half-bond's rectangle, 2r across its length plus r."""
+    if connector:
+        radii = rows[:, 6].astype(float)
+        lengths = np.linalg.norm(rows[:, 3:6] - rows[:, 0:3], axis=1)
+        return float(np.sum(2.0 * radii * (lengths + radii)))
+    return float(np.sum((2.0 * rows[:, 3].astype(float)) ** 2))
 
 
 class PrepassTargets:
