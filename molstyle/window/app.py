@@ -162,7 +162,8 @@ class Window:
         if not refine:
             self.accumulation.reset()
         full = scale >= 1.0 and self.accumulate
-        if not (refine and self.accumulation.done and self._texture is not None):
+        rendered = not (refine and self.accumulation.done and self._texture is not None)
+        if rendered:
             # (a finished mean is presented again as it is, under the FPS meter)
             first = self.accumulation.count == 0
             self.renderer.jitter = jitter(self.accumulation.count) if full else (0.0, 0.0)
@@ -172,7 +173,8 @@ class Window:
             self._texture = self.accumulation.add(self.renderer.unfiltered, shown) if full else shown
         self.renderer.present(self._texture, self.ctx.screen)
         if self.show_fps:
-            self.overlay.draw(self.renderer, self.ctx.screen, self.fb_size, self.fps.fps, self.pixel_ratio)
+            self.overlay.draw(self.renderer, self.ctx.screen, self.fb_size, self.fps.fps, self.pixel_ratio,
+                              self.fps.last_ms if self.fps.resting(start) else None)
         error = self.styles.error_line()
         if error:
             self.banner.draw(self.renderer, self.ctx.screen, self.fb_size, error, self.pixel_ratio)
@@ -182,7 +184,8 @@ class Window:
             self.editor.draw()   # the panel over everything else
         pixels = self._read_screen() if capture else None
         self.glfw.swap_buffers(self.handle)
-        self.fps.frame(start, self.clock())
+        if rendered:   # a frame presented again is no render (fpsmeter.py)
+            self.fps.frame(start, self.clock())
         self.adaptive.frame_done(scale, self.clock() - start, self.clock())
         self.dirty = False
         return pixels
@@ -384,9 +387,12 @@ class Window:
         if orthographic is None:
             orthographic = self.renderer.style.camera.orthographic
         fps = self.fps.fps
+        rest = self.fps.last_ms if self.fps.resting(self.clock()) else None
         errors = [s.error for s in self.styles.styles if s.error][:1]
         tail = [f"STYLE ERROR: {_shorten(e, MAX_ERROR_IN_TITLE)}" for e in errors]
         head = (name, style, "orthographic" if orthographic else "perspective")
+        if rest is not None:
+            return head, f"at rest ({rest:.0f} ms a frame)", tuple(tail)
         return head, (f"{fps:.0f} fps" if fps is not None else "- fps"), tuple(tail)
 
     def _update_title(self) -> None:

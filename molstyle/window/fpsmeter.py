@@ -1,4 +1,9 @@
-"""Frames per second: counted from the frames drawn, shown in the title and (F) on screen.
+"""Frames per second of real renders, shown in the title and (F) on screen.
+
+Only frames that rendered count: a window at rest presents its finished frame
+again under the meter (and the accumulated mean, once done), which costs a copy
+and says nothing about the style's speed. With no render for a while the meter
+shows the last render's time instead ("at rest" in the title).
 
 The on-screen meter is text drawn by numpy into a small texture with a 3x5 pixel
 font, put in the window's top-left corner by the renderer's own present pass, so
@@ -16,6 +21,7 @@ GLYPHS = {  # 3x5, rows top first
     "6": "111100111101111", "7": "111001001001001", "8": "111101111101111",
     "9": "111101111001111", "f": "011100110100100", "p": "111101111100100",
     "s": "011100010001110", ".": "000000000000010", " ": "000000000000000",
+    "m": "000111111101101",
 }
 SCALE = 3             # screen pixels per font pixel at pixel ratio 1
 MARGIN = 8
@@ -23,20 +29,33 @@ INK, PAPER = (255, 255, 255), (32, 32, 32)
 
 
 class FpsCounter:
-    """Frames per second over the last `span` seconds, from each frame's draw time.
-
-    The draw time (render + present + swap) excludes idle time, so an idle
-    window that redraws only on change still reports what it can sustain.
+    """Frames per second over the last `span` seconds, from each rendered frame's
+    draw time (render + present + swap; the window calls `frame` only for frames
+    that rendered). Idle time is left out, so a window that redraws only on
+    change still reports what it can sustain.
     """
 
     def __init__(self, span: float = 1.0):
         self.span = span
         self._frames = deque()
+        self.counted = 0          # frames counted so far (tests)
 
     def frame(self, start: float, end: float) -> None:
         self._frames.append((start, end))
+        self.counted += 1
         while len(self._frames) > 1 and self._frames[0][1] < end - self.span:
             self._frames.popleft()
+
+    def resting(self, now: float) -> bool:
+        """No render for `span` seconds: the view rests on its last frame."""
+        return bool(self._frames) and now - self._frames[-1][1] > self.span
+
+    @property
+    def last_ms(self) -> Optional[float]:
+        if not self._frames:
+            return None
+        start, end = self._frames[-1]
+        return (end - start) * 1000.0
 
     @property
     def fps(self) -> Optional[float]:
@@ -60,7 +79,10 @@ def text_image(text: str, scale: int) -> np.ndarray:
     return image
 
 
-def fps_text(fps: Optional[float]) -> str:
+def fps_text(fps: Optional[float], rest_ms: Optional[float] = None) -> str:
+    """"  42 fps" while rendering; at rest (`rest_ms`: the last render's time) "   24 ms"."""
+    if rest_ms is not None:
+        return f"{min(int(round(rest_ms)), 99999):>5} ms"
     number = "" if fps is None else str(min(int(round(fps)), 9999))
     return f"{number:>4} fps"   # fixed width, so the texture keeps its size
 
@@ -75,9 +97,9 @@ class FpsOverlay:
         self._text = ""
 
     def draw(self, renderer, screen: moderngl.Framebuffer, fb_size: Tuple[int, int],
-             fps: Optional[float], pixel_ratio: float) -> None:
+             fps: Optional[float], pixel_ratio: float, rest_ms: Optional[float] = None) -> None:
         scale = max(1, int(round(SCALE * pixel_ratio)))
-        text = fps_text(fps)
+        text = fps_text(fps, rest_ms)
         if scale != self._scale:
             self.release()
             height, width = text_image(text, scale).shape[:2]
