@@ -9,6 +9,9 @@ frame; a frame is render_frame() + ctx.finish() on the wall clock):
                 before they left out the maps the style cannot cast
   all-lights    the scene programs looping over up to MAX_LIGHTS lights, as
                 before the style's light count was compiled in (LIGHT_COUNT)
+  rim-code      the scene programs with the rim light's code where its width is 0
+                (no NO_RIM), as before
+  before        both of the above
   region-clear  the G-buffer cleared only inside the molecule's rectangle (this
                 frame's and the last one's), not the screen
   no-prepass    impostors in one pass, no depth pre-pass and no depth copy
@@ -38,7 +41,7 @@ from molstyle.render.scene import (CYLINDER_VERTEX, SCENE_FRAGMENT, SPHERE_VERTE
                                    scene_defines, vertex_array)
 from molstyle.style.loader import load_style  # noqa: E402
 
-VARIANTS = ("frame", "all-maps", "all-lights", "region-clear", "no-prepass", "no-scene")
+VARIANTS = ("frame", "all-maps", "all-lights", "rim-code", "before", "region-clear", "no-prepass", "no-scene")
 
 
 def region_clear(renderer: Renderer) -> None:
@@ -69,7 +72,7 @@ def all_shadow_maps(renderer: Renderer) -> None:
         for kind, draw in group.draws.items():
             if kind == "depth":
                 continue
-            defines = scene_defines(group.shader, group.connector)
+            defines = scene_defines(group.shader, group.connector, None, drawables.light_count)
             if impostor:
                 vertex = CYLINDER_IMPOSTOR_VERTEX if group.connector else SPHERE_IMPOSTOR_VERTEX
                 program = renderer.programs.get(vertex, IMPOSTOR_FRAGMENT,
@@ -83,21 +86,32 @@ def all_shadow_maps(renderer: Renderer) -> None:
             draw.vao = vertex_array(renderer.ctx, program, mesh, group.instances, group.connector, draw.colour)
 
 
-class AllLightsRenderer(Renderer):
-    """Scene programs without LIGHT_COUNT (scene.scene_defines' light_count None)."""
+def built_without(defines_left_out):
+    """A context manager: renderers built inside it compile their scene programs
+    without the given defines (as before those were added)."""
+    import contextlib
+    from molstyle.render import impostors, scene
 
-    def _make_drawables(self, geometry, shaders, level):
-        drawables = super()._make_drawables(geometry, shaders, level)
-        cls = type(drawables)
-        drawables.release()
-        maps = drawables.shadow_maps
-        if cls.geometry == "impostor":
-            return cls(self.ctx, self.programs, geometry, shaders, maps)
-        return cls(self.ctx, self.programs, geometry, shaders, level, maps)
+    @contextlib.contextmanager
+    def patched():
+        original = scene.scene_defines
+
+        def defines(*args, **kwargs):
+            return {k: v for k, v in original(*args, **kwargs).items() if k not in defines_left_out}
+        scene.scene_defines = impostors.scene_defines = defines
+        try:
+            yield
+        finally:
+            scene.scene_defines = impostors.scene_defines = original
+    return patched()
+
+
+LEFT_OUT = {"all-lights": ("LIGHT_COUNT",), "rim-code": ("NO_RIM",), "before": ("LIGHT_COUNT", "NO_RIM")}
 
 
 def make(ctx, molecule, style, size, variant: str) -> Renderer:
-    renderer = (AllLightsRenderer if variant == "all-lights" else Renderer)(ctx, molecule, style, size=size)
+    with built_without(LEFT_OUT.get(variant, ())):
+        renderer = Renderer(ctx, molecule, style, size=size)
     if variant == "all-maps":
         all_shadow_maps(renderer)
     elif variant == "region-clear":

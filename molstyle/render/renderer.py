@@ -25,7 +25,7 @@ from molstyle.render.postchain import FULLSCREEN, PostChain
 from molstyle.render.profiler import PassTimer
 from molstyle.render.region import grown, molecule_rect
 from molstyle.render.programs import ProgramCache, context_programs
-from molstyle.render.scene import SceneDrawables
+from molstyle.render.scene import SceneDrawables, has_rim
 from molstyle.render.shadows import ShadowPass, shadow_map_count
 from molstyle.render.targets import GBuffer
 from molstyle.render.upscale import Presenter
@@ -221,8 +221,9 @@ class Renderer:
         shaders = ShaderProvider().resolve(style)
         by_name = dict(shaders.objects)   # the mapping's instances and the rules'
         # the grouping changes with the rules and with which shader draws each group
+        # (and with what the programs compile in: a rim light or none, the shadow maps, the lights)
         key = (style.representation, style.rules, style.mapping.atom, style.mapping.connector,
-               tuple((name, r.shader.name) for name, r in by_name.items()), shadow_map_count(style.lights),
+               tuple((name, r.shader.name, has_rim(r)) for name, r in by_name.items()), shadow_map_count(style.lights),
                len(self.lights))
         if key != self._geometry_key:
             self._build_geometry(by_name, key)

@@ -42,6 +42,8 @@ def scene_defines(shader: ResolvedShader, connector: bool, shadow_maps: Optional
     None: as many as there are samplers. `light_count`: the style's lights (the
     loops over them constant, common/lights.glsl); None: up to MAX_LIGHTS."""
     defines = {"SHADING": f'"{shader.shader.glsl}"'}
+    if not has_rim(shader):
+        defines["NO_RIM"] = True     # no rim light: its code left out (common/rim.glsl)
     if connector:
         defines["CONNECTOR"] = True
     if shadow_maps is not None:
@@ -49,6 +51,11 @@ def scene_defines(shader: ResolvedShader, connector: bool, shadow_maps: Optional
     if light_count is not None:
         defines["LIGHT_COUNT"] = max(1, int(light_count))
     return defines
+
+
+def has_rim(shader: ResolvedShader) -> bool:
+    """The instance draws a rim light (shading/rim.py: width above 0)."""
+    return float(shader.properties.get("rim_width", 0.0) or 0.0) > 0.0
 
 
 class Mesh:

@@ -37,6 +37,9 @@ def object_variants(glsl: str) -> Iterator[Variant]:
     for maps in (0, 1):
         yield SPHERE_VERTEX, SCENE_FRAGMENT, {"SHADING": f'"{glsl}"', "SHADOW_MAPS": maps}
         yield SPHERE_IMPOSTOR_VERTEX, IMPOSTOR_FRAGMENT, {"SHADING": f'"{glsl}"', "SHADOW_MAPS": maps, **TESTED}
+    # no rim light (scene.scene_defines): its code left out
+    yield SPHERE_IMPOSTOR_VERTEX, IMPOSTOR_FRAGMENT, {"SHADING": f'"{glsl}"', "NO_RIM": True, **TESTED}
+    yield CYLINDER_VERTEX, SCENE_FRAGMENT, {"SHADING": f'"{glsl}"', "CONNECTOR": True, "NO_RIM": True}
     # the style's light count compiled in (scene.scene_defines): one light, and two
     for lights in (1, 2):
         yield SPHERE_IMPOSTOR_VERTEX, IMPOSTOR_FRAGMENT, {"SHADING": f'"{glsl}"', "SHADOW_MAPS": 0,

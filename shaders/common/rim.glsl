@@ -29,6 +29,9 @@ float rim_position(Surface s) {
 }
 
 vec3 add_rim(Surface s, vec3 color) {
+#ifdef NO_RIM
+    return color;   // width 0 (render/scene.py: scene_defines): llvmpipe would run it all, masked
+#endif
     float edge = rim_position(s);   // derivatives taken by every fragment of the quad
     if (u_rim_width <= 0.0) return color;
     float t = clamp((edge - (1.0 - u_rim_width)) / u_rim_width, 0.0, 1.0);
