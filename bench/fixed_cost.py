@@ -11,7 +11,9 @@ frame; a frame is render_frame() + ctx.finish() on the wall clock):
                 before the style's light count was compiled in (LIGHT_COUNT)
   rim-code      the scene programs with the rim light's code where its width is 0
                 (no NO_RIM), as before
-  before        both of the above
+  cartoon-full  the cartoon's programs with the code of every shadow map, up to
+                MAX_LIGHTS lights and the rim, as before it compiled in the style's
+  before        the scene as before this work: all-lights, rim-code and cartoon-full
   region-clear  the G-buffer cleared only inside the molecule's rectangle (this
                 frame's and the last one's), not the screen
   no-prepass    impostors in one pass, no depth pre-pass and no depth copy
@@ -41,7 +43,7 @@ from molstyle.render.scene import (CYLINDER_VERTEX, SCENE_FRAGMENT, SPHERE_VERTE
                                    scene_defines, vertex_array)
 from molstyle.style.loader import load_style  # noqa: E402
 
-VARIANTS = ("frame", "all-maps", "all-lights", "rim-code", "before", "region-clear", "no-prepass", "no-scene")
+VARIANTS = ("frame", "all-maps", "all-lights", "rim-code", "cartoon-full", "before", "region-clear", "no-prepass", "no-scene")
 
 
 def region_clear(renderer: Renderer) -> None:
@@ -86,31 +88,49 @@ def all_shadow_maps(renderer: Renderer) -> None:
             draw.vao = vertex_array(renderer.ctx, program, mesh, group.instances, group.connector, draw.colour)
 
 
-def built_without(defines_left_out):
-    """A context manager: renderers built inside it compile their scene programs
-    without the given defines (as before those were added)."""
+SCENE_PARTS = ("scene", "impostors", "cartoon")   # the render modules that build scene programs
+
+
+def built_without(defines_left_out, parts=SCENE_PARTS):
+    """A context manager: renderers built inside it compile the scene programs of
+    `parts` (render modules: spheres and bonds, impostors, the cartoon) without the
+    given defines (as before those were added). `defines_left_out` may instead map
+    each part to its own defines."""
     import contextlib
-    from molstyle.render import impostors, scene
+    import importlib
+    if not isinstance(defines_left_out, dict):
+        defines_left_out = {part: tuple(defines_left_out) for part in parts}
 
     @contextlib.contextmanager
     def patched():
+        from molstyle.render import scene
         original = scene.scene_defines
 
-        def defines(*args, **kwargs):
-            return {k: v for k, v in original(*args, **kwargs).items() if k not in defines_left_out}
-        scene.scene_defines = impostors.scene_defines = defines
+        def without(left_out):
+            def defines(*args, **kwargs):
+                return {k: v for k, v in original(*args, **kwargs).items() if k not in left_out}
+            return defines
+        modules = {part: importlib.import_module(f"molstyle.render.{part}") for part in defines_left_out}
+        for part, module in modules.items():
+            module.scene_defines = without(defines_left_out[part])
         try:
             yield
         finally:
-            scene.scene_defines = impostors.scene_defines = original
+            for module in modules.values():
+                module.scene_defines = original
     return patched()
 
 
-LEFT_OUT = {"all-lights": ("LIGHT_COUNT",), "rim-code": ("NO_RIM",), "before": ("LIGHT_COUNT", "NO_RIM")}
+# variant -> defines left out, per part (as the code was before them)
+LEFT_OUT = {"all-lights": {part: ("LIGHT_COUNT",) for part in SCENE_PARTS},
+            "rim-code": {part: ("NO_RIM",) for part in SCENE_PARTS},
+            "cartoon-full": {"cartoon": ("LIGHT_COUNT", "SHADOW_MAPS", "NO_RIM")},
+            "before": {"scene": ("LIGHT_COUNT", "NO_RIM"), "impostors": ("LIGHT_COUNT", "NO_RIM"),
+                       "cartoon": ("LIGHT_COUNT", "SHADOW_MAPS", "NO_RIM")}}
 
 
 def make(ctx, molecule, style, size, variant: str) -> Renderer:
-    with built_without(LEFT_OUT.get(variant, ())):
+    with built_without(LEFT_OUT.get(variant, {})):
         renderer = Renderer(ctx, molecule, style, size=size)
     if variant == "all-maps":
         all_shadow_maps(renderer)

@@ -9,7 +9,7 @@ so every pass that sees atoms sees the cartoon. The atoms' back-ends
 (scene.Drawables) carry it as `drawables.cartoon`.
 """
 from dataclasses import dataclass, field
-from typing import Dict, List
+from typing import Dict, List, Optional
 
 import moderngl
 import numpy as np
@@ -18,7 +18,8 @@ from molstyle.geometry.cartoon import CartoonMesh, shape_of, shape_reach
 from molstyle.providers.shaders import ResolvedShader
 from molstyle.render.instances import AtomStyling
 from molstyle.render.programs import ProgramCache, set_uniforms
-from molstyle.render.scene import DEPTH_FRAGMENT, HULL_FRAGMENT, SCENE_FRAGMENT, object_group, scene_defines
+from molstyle.render.scene import (DEPTH_FRAGMENT, HULL_FRAGMENT, SCENE_FRAGMENT, object_group, scene_defines,
+                                   write_block)
 from molstyle.style.model import Representation
 
 MESH_VERTEX = "geometry/mesh.vert"
@@ -42,9 +43,12 @@ class CartoonDrawables:
     """The cartoon's buffers and vertex arrays; empty (no groups) where none is drawn."""
 
     def __init__(self, ctx: moderngl.Context, programs: ProgramCache, built, molecule,
-                 styling: AtomStyling, rep: Representation, shaders: Dict[str, ResolvedShader]):
-        """`built`: (mesh, vertex rows) from instances.build_mesh (SceneGeometry.cartoon), or None."""
+                 styling: AtomStyling, rep: Representation, shaders: Dict[str, ResolvedShader],
+                 shadow_maps: Optional[int] = None, light_count: Optional[int] = None):
+        """`built`: (mesh, vertex rows) from instances.build_mesh (SceneGeometry.cartoon), or None.
+        `shadow_maps`, `light_count`: compiled into the programs (scene.scene_defines)."""
         self.ctx = ctx
+        self.shadow_maps, self.light_count = shadow_maps, light_count
         self.groups: List[CartoonGroup] = []
         self.mesh: CartoonMesh = None
         self.vertices = None
@@ -64,7 +68,8 @@ class CartoonDrawables:
 
     def _add(self, programs, shader, triangles) -> None:
         group = CartoonGroup(shader, self.ctx.buffer(triangles.astype("i4").tobytes()))
-        group.programs = {"scene": programs.get(MESH_VERTEX, SCENE_FRAGMENT, scene_defines(shader, False)),
+        group.programs = {"scene": programs.get(MESH_VERTEX, SCENE_FRAGMENT, scene_defines(shader, False, self.shadow_maps,
+                                                                             self.light_count)),
                           "depth": programs.get(*MESH_SHADOW_PROGRAM)}
         if "hull_size" in shader.shader.properties():
             group.programs["hull"] = programs.get(*MESH_HULL_PROGRAM)
@@ -81,7 +86,7 @@ class CartoonDrawables:
                                    "u_object_group": object_group(group.shader.instance)})
             for name, data in blocks.items():
                 if name in program:
-                    program[name].write(data)
+                    write_block(program[name], data)
             group.vaos["scene"].render(moderngl.TRIANGLES)
 
     def draw_depth(self, view: bytes, projection: bytes) -> None:

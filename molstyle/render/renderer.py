@@ -303,7 +303,8 @@ class Renderer:
             self.hull.release()
         self._drawables = self._make_drawables(geometry, shaders, level)
         self._drawables.cartoon = CartoonDrawables(self.ctx, self.programs, geometry.cartoon, self.molecule,
-                                                   self._styling, rep, shaders)
+                                                   self._styling, rep, shaders, shadow_map_count(self.style.lights),
+                                                   len(self.lights))
         cartoon = self._drawables.cartoon
         if cartoon.groups:   # the ribbons reach past the trace atoms
             self._max_radius = max(self._max_radius, cartoon.reach)

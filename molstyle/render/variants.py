@@ -45,6 +45,7 @@ def object_variants(glsl: str) -> Iterator[Variant]:
         yield SPHERE_IMPOSTOR_VERTEX, IMPOSTOR_FRAGMENT, {"SHADING": f'"{glsl}"', "SHADOW_MAPS": 0,
                                                           "LIGHT_COUNT": lights, **TESTED}
         yield CYLINDER_VERTEX, SCENE_FRAGMENT, {"SHADING": f'"{glsl}"', "CONNECTOR": True, "LIGHT_COUNT": lights}
+        yield MESH_VERTEX, SCENE_FRAGMENT, {"SHADING": f'"{glsl}"', "SHADOW_MAPS": 0, "LIGHT_COUNT": lights}
 
 
 def effect_variants(name: str) -> Iterator[Variant]:

@@ -8,7 +8,7 @@ import dataclasses
 import numpy as np
 import pytest
 
-from bench.fixed_cost import built_without
+from bench.fixed_cost import LEFT_OUT, built_without
 from molstyle.molecule import read_molecule
 from molstyle.render.renderer import Renderer
 from molstyle.style.loader import load_style
@@ -42,31 +42,37 @@ def image(ctx, molecule, style, geometry, left_out=()):
 
 def scene_keys(renderer):
     drawn = {draw.program for group in renderer._drawables.groups for draw in group.draws.values()}
+    drawn |= {group.programs["scene"] for group in renderer._drawables.cartoon.groups}
     return [key for key, program in renderer.programs._programs.items()
             if key[1] in SCENE_FRAGMENTS and program in drawn]
 
 
 @pytest.mark.parametrize("name", ["default", "education", "advertisement"])
-@pytest.mark.parametrize("geometry", ["impostor", "mesh"])
-def test_same_pixels_as_the_programs_without_them(gl_ctx, name, geometry):
-    molecule = read_molecule(BUNDLED_MOLECULES / "caffeine.xyz")
+@pytest.mark.parametrize("geometry, file", [("impostor", "caffeine.xyz"), ("mesh", "caffeine.xyz"),
+                                            ("impostor", "1crn.pdb")])
+def test_same_pixels_as_the_programs_without_them(gl_ctx, name, geometry, file):
+    """1CRN: the cartoon's programs (which also leave out the shadow maps no light casts)."""
+    molecule = read_molecule(BUNDLED_MOLECULES / file)
     style = load_style(name)
     three = dataclasses.replace(style, lights=(light((-6, 7, 10)), light((8, -2, 5), intensity=0.4),
                                                light((0, 0, 10), intensity=0.2)))
     for variant in (style, three, with_rim(style, 0.4)):
         ours = image(gl_ctx, molecule, variant, geometry)
-        assert np.array_equal(ours, image(gl_ctx, molecule, variant, geometry, ("LIGHT_COUNT", "NO_RIM")))
+        assert np.array_equal(ours, image(gl_ctx, molecule, variant, geometry, LEFT_OUT["before"]))
 
 
-def test_programs_are_built_for_the_lights_and_the_rim(gl_ctx):
-    molecule = read_molecule(BUNDLED_MOLECULES / "water.xyz")
+@pytest.mark.parametrize("file", ["water.xyz", "1crn.pdb"])
+def test_programs_are_built_for_the_lights_and_the_rim(gl_ctx, file):
+    """Spheres and bonds (water), the cartoon (1CRN's protein in `default`)."""
+    molecule = read_molecule(BUNDLED_MOLECULES / file)
     style = load_style("default")
     three = dataclasses.replace(style, lights=(light((1, 0, 1)), light((0, 1, 1)), light((0, 0, 1))))
     for variant, lights, rim in ((style, 2, False), (three, 3, False), (with_rim(style, 0.3), 2, True)):
         renderer = Renderer(gl_ctx, molecule, variant, size=SIZE)
         try:
             keys = scene_keys(renderer)
-            assert keys and all(("LIGHT_COUNT", lights) in key[2] for key in keys)
+            assert any((key[0] == "geometry/mesh.vert") == (file == "1crn.pdb") for key in keys)
+            assert keys and all(("LIGHT_COUNT", lights) in key[2] and ("SHADOW_MAPS", 0) in key[2] for key in keys)
             assert all((("NO_RIM", True) in key[2]) != rim for key in keys)
         finally:
             renderer.release()
