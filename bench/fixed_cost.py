@@ -14,6 +14,8 @@ frame; a frame is render_frame() + ctx.finish() on the wall clock):
   cartoon-full  the cartoon's programs with the code of every shadow map, up to
                 MAX_LIGHTS lights and the rim, as before it compiled in the style's
   before        the scene as before this work: all-lights, rim-code and cartoon-full
+  main          before, and the depth pre-pass chosen by the quad count alone (as
+                main at d43145f: every molecule with fewer quads than pixels)
   region-clear  the G-buffer cleared only inside the molecule's rectangle (this
                 frame's and the last one's), not the screen
   no-prepass    impostors in one pass, no depth pre-pass and no depth copy
@@ -37,13 +39,14 @@ from molstyle.providers.camera import View, rotation_matrix  # noqa: E402
 from molstyle.render.context import headless_context, renderer_name  # noqa: E402
 from molstyle.render.impostors import (CYLINDER_IMPOSTOR_VERTEX, IMPOSTOR_FRAGMENT,  # noqa: E402
                                        SPHERE_IMPOSTOR_VERTEX, TESTED)
+from molstyle.render.impostors import prepass_pays  # noqa: E402
 from molstyle.render.region import grown  # noqa: E402
 from molstyle.render.renderer import Renderer  # noqa: E402
 from molstyle.render.scene import (CYLINDER_VERTEX, SCENE_FRAGMENT, SPHERE_VERTEX,  # noqa: E402
                                    scene_defines, vertex_array)
 from molstyle.style.loader import load_style  # noqa: E402
 
-VARIANTS = ("frame", "all-maps", "all-lights", "rim-code", "cartoon-full", "before", "region-clear", "no-prepass", "no-scene")
+VARIANTS = ("frame", "all-maps", "all-lights", "rim-code", "cartoon-full", "before", "main", "region-clear", "no-prepass", "no-scene")
 
 
 def region_clear(renderer: Renderer) -> None:
@@ -130,8 +133,12 @@ LEFT_OUT = {"all-lights": {part: ("LIGHT_COUNT",) for part in SCENE_PARTS},
 
 
 def make(ctx, molecule, style, size, variant: str) -> Renderer:
-    with built_without(LEFT_OUT.get(variant, {})):
+    with built_without(LEFT_OUT["before" if variant == "main" else variant] if variant in (*LEFT_OUT, "main")
+                       else {}):
         renderer = Renderer(ctx, molecule, style, size=size)
+    drawables = renderer._drawables
+    if variant == "main" and hasattr(drawables, "use_prepass"):
+        drawables.use_prepass = prepass_pays(size, sum(group.count for group in drawables.groups))
     if variant == "all-maps":
         all_shadow_maps(renderer)
     elif variant == "region-clear":
