@@ -3,7 +3,8 @@ effects, and the jitter of progressive accumulation (render/accumulate.py).
 
 FXAA needs the colour only: one pass from the chain's result into the G-buffer's
 other colour target (the chain is done with both), inside the rectangle where
-the molecule and the effects drew (the rest is copied: flat background). The front
+the molecule and the effects drew (the rest is copied: flat background), and
+there only on edges: the input is copied first and flat pixels discard. The front
 ends turn it on (`molview render`, the window); the Renderer's default is off,
 so effect tests measure the effects' own pixels.
 """
@@ -29,8 +30,9 @@ class FXAA:
             self._vao = self.ctx.vertex_array(program, [])
         output = gbuffer.other(texture)
         target = gbuffer.target_for(output)
+        # the input first: the flat pixels FXAA leaves alone discard (shaders/post/fxaa.frag)
+        self.ctx.copy_framebuffer(target, gbuffer.target_for(texture))
         if region is not None:
-            self.ctx.copy_framebuffer(target, gbuffer.target_for(texture))
             target.scissor = tuple(int(v) for v in region)
         target.use()
         texture.use(location=0)

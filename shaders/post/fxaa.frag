@@ -39,8 +39,11 @@ void main() {
     float low = min(min(min(n, s), min(e, w)), m);
     float range = high - low;
     if (range < max(EDGE_THRESHOLD_MIN, high * EDGE_THRESHOLD)) {
-        o_color = center;
-        return;
+        // flat: the target already holds this pixel (render/antialias.py copies the
+        // input first). A discard, not a write: llvmpipe skips the rest of a block
+        // whose fragments all discarded, where it would run a masked write's edge
+        // search for every pixel
+        discard;
     }
     float ne = luma_near(pixel, ivec2(1, 1));
     float sw = luma_near(pixel, ivec2(-1, -1));
