@@ -3,7 +3,7 @@
     python bench/memory.py [--atoms 1000000] [--geometry impostor] [--style default] [--frames 3]
 
 The molecule (1crn tiled, as bench/scaling.py) is read first; then one Renderer
-is built and draws one frame, measured two ways:
+is built and draws two frames (the view turning), measured two ways:
   tracemalloc   Python and numpy allocations the renderer still holds after the
                 frame (current) and at most while building (peak)
   RSS delta     the process's resident memory after minus before: with llvmpipe
@@ -44,8 +44,10 @@ def measure(ctx, molecule, style, size, geometry: str, frames: int) -> dict:
     before = rss_bytes()
     tracemalloc.start()
     renderer = Renderer(ctx, molecule, style, size=size, geometry=geometry)
-    renderer.render_frame()
-    ctx.finish()
+    for i in range(2):   # the second frame is a steady one (culling decided, buffers settled)
+        renderer.set_view(framed(renderer, View(rotation=rotation_matrix(0, 1.0 * i, 0))))
+        renderer.render_frame()
+        ctx.finish()
     gc.collect()
     current, peak = tracemalloc.get_traced_memory()
     tracemalloc.stop()

@@ -204,6 +204,13 @@ class CulledGroup:
         self.count = 0
         self.kept = np.zeros(0, np.int64)           # indices into data of the drawn instances
 
+    def drop(self) -> None:
+        """Give the kept rows' storage back while the full group is drawn: with
+        llvmpipe a buffer is CPU memory, here a second copy of the instance rows."""
+        if self.count:
+            self.buffer.orphan(4)
+            self.count = 0
+
     def cull(self, view, projection, orthographic, size) -> None:
         shape = bond_proxies if self.group.connector else sphere_proxies
         keep = drawn_at_all(shape(self.data, view, orthographic, self.impostor), projection,
@@ -279,6 +286,12 @@ class SceneCulling:
         group = self.groups[i]
         if kind != "shade":            # the shading pass follows the pre-pass's choice
             self._skipped = not self._pays()
+            if self._skipped and self._culled_key is not None:
+                # culling stopped paying: the compacted copies (1M atoms: about 100
+                # bytes an atom) go until a test runs again
+                for culled in self.groups:
+                    culled.drop()
+                self._culled_key = None
         if self._skipped:
             return group.group.draws[kind].vao, len(group.data)
         self._cull()
