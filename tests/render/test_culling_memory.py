@@ -3,6 +3,7 @@ of the instance rows are given back: with llvmpipe every buffer is CPU memory, a
 at 1M atoms that copy is about 100 bytes an atom (bench/memory.py)."""
 import numpy as np
 
+from molstyle.bench.sampler import framed
 from molstyle.molecule import read_molecule
 from molstyle.providers.camera import View, rotation_matrix
 from molstyle.render.renderer import Renderer
@@ -16,7 +17,8 @@ def test_the_copies_go_when_culling_stops_paying(gl_ctx):
     try:
         images = []
         for degrees in (0, 3, 6):
-            renderer.set_view(View(rotation=rotation_matrix(0, degrees, 0)))
+            # one framing, as the window keeps it: the projection stays, the view turns
+            renderer.set_view(framed(renderer, View(rotation=rotation_matrix(0, degrees, 0))))
             images.append(renderer.render_image())
         culling = renderer._culling
         assert culling.drawn()[0] == culling.drawn()[1], "the full groups are drawn"
