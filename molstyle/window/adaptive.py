@@ -16,7 +16,10 @@ from typing import Optional
 
 BUDGET_S = 1.0 / 30.0        # interactive frame budget
 SETTLE_S = 0.25              # still this long: the full-quality frame
-MIN_SCALE, MAX_SCALE = 0.25, 1.0
+# Not below half: at a quarter the picture is a mosaic (issue 15), and there a
+# frame's fixed cost (vertex work, the full-size present) is most of it anyway:
+# 4HHB `default` drew in 44 ms at 0.25 and 45 ms at 0.05 (llvmpipe, one run).
+MIN_SCALE, MAX_SCALE = 0.5, 1.0
 FIRST_SCALE = 0.5            # the first moving frame, before anything is measured
 STEP = 1.0 / 8.0
 
