@@ -7,8 +7,11 @@ frame; a frame is render_frame() + ctx.finish() on the wall clock):
   frame         as the renderer draws it
   all-maps      the scene programs built with every shadow map's code, as
                 before they left out the maps the style cannot cast
-  all-lights    the scene programs looping over up to MAX_LIGHTS lights, as
-                before the style's light count was compiled in (LIGHT_COUNT)
+  all-lights    the scene programs looping over up to MAX_LIGHTS lights of either
+                kind, as before the style's lights were compiled in (LIGHT_COUNT,
+                DIRECTIONAL_LIGHTS)
+  point-code    the scene programs with the point lights' code where every light
+                is directional (no DIRECTIONAL_LIGHTS), as before
   rim-code      the scene programs with the rim light's code where its width is 0
                 (no NO_RIM), as before
   cartoon-full  the cartoon's programs with the code of every shadow map, up to
@@ -46,7 +49,7 @@ from molstyle.render.scene import (CYLINDER_VERTEX, SCENE_FRAGMENT, SPHERE_VERTE
                                    scene_defines, vertex_array)
 from molstyle.style.loader import load_style  # noqa: E402
 
-VARIANTS = ("frame", "all-maps", "all-lights", "rim-code", "cartoon-full", "before", "main", "region-clear", "no-prepass", "no-scene")
+VARIANTS = ("frame", "all-maps", "all-lights", "point-code", "rim-code", "cartoon-full", "before", "main", "region-clear", "no-prepass", "no-scene")
 
 
 def region_clear(renderer: Renderer) -> None:
@@ -77,7 +80,7 @@ def all_shadow_maps(renderer: Renderer) -> None:
         for kind, draw in group.draws.items():
             if kind == "depth":
                 continue
-            defines = scene_defines(group.shader, group.connector, None, drawables.light_count)
+            defines = scene_defines(group.shader, group.connector, None, drawables.lights)
             if impostor:
                 vertex = CYLINDER_IMPOSTOR_VERTEX if group.connector else SPHERE_IMPOSTOR_VERTEX
                 program = renderer.programs.get(vertex, IMPOSTOR_FRAGMENT,
@@ -125,11 +128,13 @@ def built_without(defines_left_out, parts=SCENE_PARTS):
 
 
 # variant -> defines left out, per part (as the code was before them)
-LEFT_OUT = {"all-lights": {part: ("LIGHT_COUNT",) for part in SCENE_PARTS},
+LEFT_OUT = {"all-lights": {part: ("LIGHT_COUNT", "DIRECTIONAL_LIGHTS") for part in SCENE_PARTS},
             "rim-code": {part: ("NO_RIM",) for part in SCENE_PARTS},
-            "cartoon-full": {"cartoon": ("LIGHT_COUNT", "SHADOW_MAPS", "NO_RIM")},
-            "before": {"scene": ("LIGHT_COUNT", "NO_RIM"), "impostors": ("LIGHT_COUNT", "NO_RIM"),
-                       "cartoon": ("LIGHT_COUNT", "SHADOW_MAPS", "NO_RIM")}}
+            "point-code": {part: ("DIRECTIONAL_LIGHTS",) for part in SCENE_PARTS},
+            "cartoon-full": {"cartoon": ("LIGHT_COUNT", "DIRECTIONAL_LIGHTS", "SHADOW_MAPS", "NO_RIM")},
+            "before": {"scene": ("LIGHT_COUNT", "DIRECTIONAL_LIGHTS", "NO_RIM"),
+                       "impostors": ("LIGHT_COUNT", "DIRECTIONAL_LIGHTS", "NO_RIM"),
+                       "cartoon": ("LIGHT_COUNT", "DIRECTIONAL_LIGHTS", "SHADOW_MAPS", "NO_RIM")}}
 
 
 def make(ctx, molecule, style, size, variant: str) -> Renderer:

@@ -9,7 +9,7 @@ so every pass that sees atoms sees the cartoon. The atoms' back-ends
 (scene.Drawables) carry it as `drawables.cartoon`.
 """
 from dataclasses import dataclass, field
-from typing import Dict, List, Optional
+from typing import Dict, List, Optional, Sequence
 
 import moderngl
 import numpy as np
@@ -44,11 +44,11 @@ class CartoonDrawables:
 
     def __init__(self, ctx: moderngl.Context, programs: ProgramCache, built, molecule,
                  styling: AtomStyling, rep: Representation, shaders: Dict[str, ResolvedShader],
-                 shadow_maps: Optional[int] = None, light_count: Optional[int] = None):
+                 shadow_maps: Optional[int] = None, lights: Optional[Sequence] = None):
         """`built`: (mesh, vertex rows) from instances.build_mesh (SceneGeometry.cartoon), or None.
-        `shadow_maps`, `light_count`: compiled into the programs (scene.scene_defines)."""
+        `shadow_maps`, `lights`: compiled into the programs (scene.scene_defines)."""
         self.ctx = ctx
-        self.shadow_maps, self.light_count = shadow_maps, light_count
+        self.shadow_maps, self.lights = shadow_maps, lights
         self.groups: List[CartoonGroup] = []
         self.mesh: CartoonMesh = None
         self.vertices = None
@@ -69,7 +69,7 @@ class CartoonDrawables:
     def _add(self, programs, shader, triangles) -> None:
         group = CartoonGroup(shader, self.ctx.buffer(triangles.astype("i4").tobytes()))
         group.programs = {"scene": programs.get(MESH_VERTEX, SCENE_FRAGMENT, scene_defines(shader, False, self.shadow_maps,
-                                                                             self.light_count)),
+                                                                             self.lights)),
                           "depth": programs.get(*MESH_SHADOW_PROGRAM)}
         if "hull_size" in shader.shader.properties():
             group.programs["hull"] = programs.get(*MESH_HULL_PROGRAM)

@@ -12,7 +12,7 @@ instance arrays (instances.SceneGeometry), so the scene pass, the hull and the
 shadow pass draw either (scene.Drawables); the proxies stand where the meshes do
 (`sphere`, `cylinder`), with the same `a_position` attribute.
 """
-from typing import Dict, Optional
+from typing import Dict, Optional, Sequence
 
 import moderngl
 import numpy as np
@@ -85,9 +85,9 @@ class ImpostorDrawables(Drawables):
 
     def __init__(self, ctx: moderngl.Context, programs: ProgramCache, geometry: SceneGeometry,
                  shaders: Dict[str, ResolvedShader], shadow_maps: Optional[int] = None,
-                 light_count: Optional[int] = None):
+                 lights: Optional[Sequence] = None):
         self.ctx = ctx
-        self.shadow_maps, self.light_count = shadow_maps, light_count   # scene.scene_defines
+        self.shadow_maps, self.lights = shadow_maps, lights   # scene.scene_defines
         self.sphere = Mesh(ctx, *quad())
         self.cylinder = Mesh(ctx, *quad())   # laid along the bond by geometry/cylinder_impostor.vert
         self.groups = []
@@ -105,7 +105,7 @@ class ImpostorDrawables(Drawables):
         if group is None:
             return
         self.proxy_area += proxy_area(data, connector)
-        defines = scene_defines(shader, connector, self.shadow_maps, self.light_count)
+        defines = scene_defines(shader, connector, self.shadow_maps, self.lights)
         self._add_draw(group, "single", programs.get(vertex, IMPOSTOR_FRAGMENT, defines))
         # the depth pre-pass reads no colour (its programs have no a_color)
         self._add_draw(group, "depth", programs.get(vertex, IMPOSTOR_DEPTH_FRAGMENT,

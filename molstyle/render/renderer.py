@@ -224,7 +224,7 @@ class Renderer:
         # (and with what the programs compile in: a rim light or none, the shadow maps, the lights)
         key = (style.representation, style.rules, style.mapping.atom, style.mapping.connector,
                tuple((name, r.shader.name, has_rim(r)) for name, r in by_name.items()), shadow_map_count(style.lights),
-               len(self.lights))
+               tuple(light.type for light in self.lights))
         if key != self._geometry_key:
             self._build_geometry(by_name, key)
         else:
@@ -304,7 +304,7 @@ class Renderer:
         self._drawables = self._make_drawables(geometry, shaders, level)
         self._drawables.cartoon = CartoonDrawables(self.ctx, self.programs, geometry.cartoon, self.molecule,
                                                    self._styling, rep, shaders, shadow_map_count(self.style.lights),
-                                                   len(self.lights))
+                                                   self.lights)
         cartoon = self._drawables.cartoon
         if cartoon.groups:   # the ribbons reach past the trace atoms
             self._max_radius = max(self._max_radius, cartoon.reach)
@@ -324,7 +324,7 @@ class Renderer:
 
     def _make_drawables(self, geometry, shaders, level):
         # the scene programs leave out the shadow maps the style cannot cast
-        maps, lights = shadow_map_count(self.style.lights), len(self.lights)
+        maps, lights = shadow_map_count(self.style.lights), self.lights
         if self.geometry_mode() == "impostor":
             return ImpostorDrawables(self.ctx, self.programs, geometry, shaders, maps, lights)
         return SceneDrawables(self.ctx, self.programs, geometry, shaders, level, maps, lights)

@@ -10,7 +10,7 @@ pre-pass, and "shade", the shading after it), their hull and shadow programs, an
 """
 import zlib
 from dataclasses import dataclass, field
-from typing import Dict, List, Optional
+from typing import Dict, List, Optional, Sequence
 
 import moderngl
 import numpy as np
@@ -37,10 +37,11 @@ SHADOW_PROGRAMS = (("geometry/sphere_depth.vert", DEPTH_FRAGMENT, {}),
 
 
 def scene_defines(shader: ResolvedShader, connector: bool, shadow_maps: Optional[int] = None,
-                  light_count: Optional[int] = None) -> Dict[str, object]:
+                  lights: Optional[Sequence] = None) -> Dict[str, object]:
     """`shadow_maps`: how many shadow maps the style can cast (shadows.shadow_map_count);
-    None: as many as there are samplers. `light_count`: the style's lights (the
-    loops over them constant, common/lights.glsl); None: up to MAX_LIGHTS."""
+    None: as many as there are samplers. `lights`: the style's placed lights (their
+    count makes the loops over them constant, and all directional leaves the point
+    lights' code out: common/lights.glsl); None: up to MAX_LIGHTS of either kind."""
     defines = {"SHADING": f'"{shader.shader.glsl}"'}
     if not has_rim(shader):
         defines["NO_RIM"] = True     # no rim light: its code left out (common/rim.glsl)
@@ -48,8 +49,10 @@ def scene_defines(shader: ResolvedShader, connector: bool, shadow_maps: Optional
         defines["CONNECTOR"] = True
     if shadow_maps is not None:
         defines["SHADOW_MAPS"] = int(shadow_maps)
-    if light_count is not None:
-        defines["LIGHT_COUNT"] = max(1, int(light_count))
+    if lights is not None:
+        defines["LIGHT_COUNT"] = max(1, len(lights))
+        if all(light.type == "directional" for light in lights):
+            defines["DIRECTIONAL_LIGHTS"] = True
     return defines
 
 
@@ -181,9 +184,9 @@ class SceneDrawables(Drawables):
 
     def __init__(self, ctx: moderngl.Context, programs: ProgramCache, geometry: SceneGeometry,
                  shaders: Dict[str, ResolvedShader], sphere_level: int, shadow_maps: Optional[int] = None,
-                 light_count: Optional[int] = None):
+                 lights: Optional[Sequence] = None):
         self.ctx = ctx
-        self.shadow_maps, self.light_count = shadow_maps, light_count
+        self.shadow_maps, self.lights = shadow_maps, lights
         self.sphere = Mesh(ctx, *meshes.icosphere(sphere_level))
         self.cylinder = Mesh(ctx, *meshes.cylinder(meshes.CYLINDER_SEGMENTS[sphere_level]))
         self.sphere_level = sphere_level
@@ -200,4 +203,4 @@ class SceneDrawables(Drawables):
         if group is not None:
             self._add_draw(group, "single", programs.get(vertex, SCENE_FRAGMENT,
                                                          scene_defines(shader, connector, self.shadow_maps,
-                                                                       self.light_count)))
+                                                                       self.lights)))

@@ -43,7 +43,7 @@ def object_variants(glsl: str) -> Iterator[Variant]:
     # the style's light count compiled in (scene.scene_defines): one light, and two
     for lights in (1, 2):
         yield SPHERE_IMPOSTOR_VERTEX, IMPOSTOR_FRAGMENT, {"SHADING": f'"{glsl}"', "SHADOW_MAPS": 0,
-                                                          "LIGHT_COUNT": lights, **TESTED}
+                                                          "LIGHT_COUNT": lights, "DIRECTIONAL_LIGHTS": True, **TESTED}
         yield CYLINDER_VERTEX, SCENE_FRAGMENT, {"SHADING": f'"{glsl}"', "CONNECTOR": True, "LIGHT_COUNT": lights}
         yield MESH_VERTEX, SCENE_FRAGMENT, {"SHADING": f'"{glsl}"', "SHADOW_MAPS": 0, "LIGHT_COUNT": lights}
 

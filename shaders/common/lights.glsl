@@ -13,7 +13,13 @@ uniform int u_light_count;
 uniform vec4 u_light_vector[MAX_LIGHTS];
 uniform vec3 u_light_color[MAX_LIGHTS];   // linear RGB times intensity
 
+// DIRECTIONAL_LIGHTS: every light is directional (render/scene.py), so the point
+// lights' normalize, which llvmpipe would run beside the other side, is left out.
 vec3 light_direction(int i, vec3 pos_view) {
     vec4 l = u_light_vector[i];
+#ifdef DIRECTIONAL_LIGHTS
+    return l.xyz;
+#else
     return l.w == 0.0 ? l.xyz : normalize(l.xyz - pos_view);
+#endif
 }

@@ -1,5 +1,6 @@
 """Scene programs compile in what the style fixes: the number of lights
-(LIGHT_COUNT, common/lights.glsl: constant light loops) and, where an object
+(LIGHT_COUNT, common/lights.glsl: constant light loops), whether all are
+directional (DIRECTIONAL_LIGHTS: no point-light code) and, where an object
 shader's rim width is 0, no rim-light code (NO_RIM, common/rim.glsl). llvmpipe
 runs a loop's uniform-indexed gathers and both sides of a branch, so this is
 what it costs less. The pixels are those of the programs without either."""
@@ -12,12 +13,16 @@ from bench.fixed_cost import LEFT_OUT, built_without
 from molstyle.molecule import read_molecule
 from molstyle.render.renderer import Renderer
 from molstyle.style.loader import load_style
-from molstyle.style.model import frozen_map
+from molstyle.style.model import LightSettings, frozen_map
 from tests.conftest import BUNDLED_MOLECULES
 from tests.scenes import light
 
 SIZE = (160, 120)
 SCENE_FRAGMENTS = ("scene.frag", "scene_impostor.frag")
+
+
+def point_light(position, **settings):
+    return LightSettings(type="point", position=tuple(position), **settings)
 
 
 def with_rim(style, width):
@@ -56,7 +61,8 @@ def test_same_pixels_as_the_programs_without_them(gl_ctx, name, geometry, file):
     style = load_style(name)
     three = dataclasses.replace(style, lights=(light((-6, 7, 10)), light((8, -2, 5), intensity=0.4),
                                                light((0, 0, 10), intensity=0.2)))
-    for variant in (style, three, with_rim(style, 0.4)):
+    point = dataclasses.replace(style, lights=(light((-6, 7, 10)), point_light((3, 4, 12))))
+    for variant in (style, three, point, with_rim(style, 0.4)):
         ours = image(gl_ctx, molecule, variant, geometry)
         assert np.array_equal(ours, image(gl_ctx, molecule, variant, geometry, LEFT_OUT["before"]))
 
@@ -67,13 +73,17 @@ def test_programs_are_built_for_the_lights_and_the_rim(gl_ctx, file):
     molecule = read_molecule(BUNDLED_MOLECULES / file)
     style = load_style("default")
     three = dataclasses.replace(style, lights=(light((1, 0, 1)), light((0, 1, 1)), light((0, 0, 1))))
-    for variant, lights, rim in ((style, 2, False), (three, 3, False), (with_rim(style, 0.3), 2, True)):
+    point = dataclasses.replace(style, lights=(light((1, 0, 1)), point_light((0, 3, 9))))
+    for variant, lights, rim in ((style, 2, False), (three, 3, False), (point, 2, False),
+                                 (with_rim(style, 0.3), 2, True)):
         renderer = Renderer(gl_ctx, molecule, variant, size=SIZE)
         try:
             keys = scene_keys(renderer)
             assert any((key[0] == "geometry/mesh.vert") == (file == "1crn.pdb") for key in keys)
             assert keys and all(("LIGHT_COUNT", lights) in key[2] and ("SHADOW_MAPS", 0) in key[2] for key in keys)
             assert all((("NO_RIM", True) in key[2]) != rim for key in keys)
+            directional = variant is not point
+            assert all((("DIRECTIONAL_LIGHTS", True) in key[2]) == directional for key in keys)
         finally:
             renderer.release()
 
