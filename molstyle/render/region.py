@@ -22,11 +22,16 @@ def molecule_rect(positions: np.ndarray, reach: float, camera: Camera,
     conservatively; None when that is (nearly) the whole screen or crosses the eye."""
     if len(positions) == 0:
         return None
-    view = positions @ camera.view[:3, :3].T + camera.view[:3, 3]
+    # in the positions' float32, by contiguous matrices: numpy multiplies float32 by a
+    # float64 or transposed matrix many times slower (1M atoms: 0.8 s a frame); the
+    # rectangle has `reach` to spare for the rounding
+    dtype = np.float32 if positions.dtype == np.float32 else float
+    view_matrix, projection = (np.asarray(m, dtype) for m in (camera.view, camera.projection))
+    view = positions @ np.ascontiguousarray(view_matrix[:3, :3].T) + view_matrix[:3, 3]
     distance = -view[:, 2]
     if not camera.orthographic and distance.min() - reach <= camera.near:
         return None
-    clip = view @ camera.projection[:3, :3].T + camera.projection[:3, 3]
+    clip = view @ np.ascontiguousarray(projection[:3, :3].T) + projection[:3, 3]
     w = 1.0 if camera.orthographic else np.maximum(distance, 1e-6)
     ndc = clip[:, :2] / (w if np.isscalar(w) else w[:, None])
     nearest = 1.0 if camera.orthographic else max(distance.min() - reach, camera.near)

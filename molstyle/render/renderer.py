@@ -184,7 +184,7 @@ class Renderer:
         the post effects' region."""
         positions = self.molecule.positions(self.frame_index)
         drawn = self._framed_mask
-        return positions[drawn] if drawn.any() else positions
+        return positions[drawn] if drawn.any() and not drawn.all() else positions   # no copy of all
 
     def _scene_uniforms(self, camera: Camera):
         """Per-frame scene uniforms: plain values, and matrices/arrays as raw bytes."""
