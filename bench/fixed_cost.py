@@ -7,6 +7,18 @@ frame; a frame is render_frame() + ctx.finish() on the wall clock):
   frame         as the renderer draws it
   all-maps      the scene programs built with every shadow map's code, as
                 before they left out the maps the style cannot cast
+  all-lights    the scene programs looping over up to MAX_LIGHTS lights of either
+                kind, as before the style's lights were compiled in (LIGHT_COUNT,
+                DIRECTIONAL_LIGHTS)
+  point-code    the scene programs with the point lights' code where every light
+                is directional (no DIRECTIONAL_LIGHTS), as before
+  rim-code      the scene programs with the rim light's code where its width is 0
+                (no NO_RIM), as before
+  cartoon-full  the cartoon's programs with the code of every shadow map, up to
+                MAX_LIGHTS lights and the rim, as before it compiled in the style's
+  before        the scene as before this work: all-lights, rim-code and cartoon-full
+  main          before, and the depth pre-pass chosen by the quad count alone (as
+                main at d43145f: every molecule with fewer quads than pixels)
   region-clear  the G-buffer cleared only inside the molecule's rectangle (this
                 frame's and the last one's), not the screen
   no-prepass    impostors in one pass, no depth pre-pass and no depth copy
@@ -30,13 +42,14 @@ from molstyle.providers.camera import View, rotation_matrix  # noqa: E402
 from molstyle.render.context import headless_context, renderer_name  # noqa: E402
 from molstyle.render.impostors import (CYLINDER_IMPOSTOR_VERTEX, IMPOSTOR_FRAGMENT,  # noqa: E402
                                        SPHERE_IMPOSTOR_VERTEX, TESTED)
+from molstyle.render.impostors import prepass_pays  # noqa: E402
 from molstyle.render.region import grown  # noqa: E402
 from molstyle.render.renderer import Renderer  # noqa: E402
 from molstyle.render.scene import (CYLINDER_VERTEX, SCENE_FRAGMENT, SPHERE_VERTEX,  # noqa: E402
                                    scene_defines, vertex_array)
 from molstyle.style.loader import load_style  # noqa: E402
 
-VARIANTS = ("frame", "all-maps", "region-clear", "no-prepass", "no-scene")
+VARIANTS = ("frame", "all-maps", "all-lights", "point-code", "rim-code", "cartoon-full", "before", "main", "region-clear", "no-prepass", "no-scene")
 
 
 def region_clear(renderer: Renderer) -> None:
@@ -67,7 +80,7 @@ def all_shadow_maps(renderer: Renderer) -> None:
         for kind, draw in group.draws.items():
             if kind == "depth":
                 continue
-            defines = scene_defines(group.shader, group.connector)
+            defines = scene_defines(group.shader, group.connector, None, drawables.lights)
             if impostor:
                 vertex = CYLINDER_IMPOSTOR_VERTEX if group.connector else SPHERE_IMPOSTOR_VERTEX
                 program = renderer.programs.get(vertex, IMPOSTOR_FRAGMENT,
@@ -81,8 +94,56 @@ def all_shadow_maps(renderer: Renderer) -> None:
             draw.vao = vertex_array(renderer.ctx, program, mesh, group.instances, group.connector, draw.colour)
 
 
+SCENE_PARTS = ("scene", "impostors", "cartoon")   # the render modules that build scene programs
+
+
+def built_without(defines_left_out, parts=SCENE_PARTS):
+    """A context manager: renderers built inside it compile the scene programs of
+    `parts` (render modules: spheres and bonds, impostors, the cartoon) without the
+    given defines (as before those were added). `defines_left_out` may instead map
+    each part to its own defines."""
+    import contextlib
+    import importlib
+    if not isinstance(defines_left_out, dict):
+        defines_left_out = {part: tuple(defines_left_out) for part in parts}
+
+    @contextlib.contextmanager
+    def patched():
+        from molstyle.render import scene
+        original = scene.scene_defines
+
+        def without(left_out):
+            def defines(*args, **kwargs):
+                return {k: v for k, v in original(*args, **kwargs).items() if k not in left_out}
+            return defines
+        modules = {part: importlib.import_module(f"molstyle.render.{part}") for part in defines_left_out}
+        for part, module in modules.items():
+            module.scene_defines = without(defines_left_out[part])
+        try:
+            yield
+        finally:
+            for module in modules.values():
+                module.scene_defines = original
+    return patched()
+
+
+# variant -> defines left out, per part (as the code was before them)
+LEFT_OUT = {"all-lights": {part: ("LIGHT_COUNT", "DIRECTIONAL_LIGHTS") for part in SCENE_PARTS},
+            "rim-code": {part: ("NO_RIM",) for part in SCENE_PARTS},
+            "point-code": {part: ("DIRECTIONAL_LIGHTS",) for part in SCENE_PARTS},
+            "cartoon-full": {"cartoon": ("LIGHT_COUNT", "DIRECTIONAL_LIGHTS", "SHADOW_MAPS", "NO_RIM")},
+            "before": {"scene": ("LIGHT_COUNT", "DIRECTIONAL_LIGHTS", "NO_RIM"),
+                       "impostors": ("LIGHT_COUNT", "DIRECTIONAL_LIGHTS", "NO_RIM"),
+                       "cartoon": ("LIGHT_COUNT", "DIRECTIONAL_LIGHTS", "SHADOW_MAPS", "NO_RIM")}}
+
+
 def make(ctx, molecule, style, size, variant: str) -> Renderer:
-    renderer = Renderer(ctx, molecule, style, size=size)
+    with built_without(LEFT_OUT["before" if variant == "main" else variant] if variant in (*LEFT_OUT, "main")
+                       else {}):
+        renderer = Renderer(ctx, molecule, style, size=size)
+    drawables = renderer._drawables
+    if variant == "main" and hasattr(drawables, "use_prepass"):
+        drawables.use_prepass = prepass_pays(size, sum(group.count for group in drawables.groups))
     if variant == "all-maps":
         all_shadow_maps(renderer)
     elif variant == "region-clear":
@@ -128,7 +189,7 @@ def main(argv=None):
         median = statistics.median(times[name])
         ratio = statistics.median([a / b for a, b in zip(times[name], times["frame"])])
         print(f"  {name:12s} {median:6.2f} ms/frame {1000.0 / median:6.1f} FPS  x{ratio:.2f} of the frame, same rounds")
-    passes = pass_times(ctx, molecule, style, size, frames=8)
+    passes = pass_times(ctx, molecule, {args.style: style}, size, frames=8)[args.style]
     print("  GPU per pass (frame): " + ", ".join(f"{k} {v:.2f}" for k, v in passes.items()))
 
 

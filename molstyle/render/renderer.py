@@ -25,7 +25,7 @@ from molstyle.render.postchain import FULLSCREEN, PostChain
 from molstyle.render.profiler import PassTimer
 from molstyle.render.region import grown, molecule_rect
 from molstyle.render.programs import ProgramCache, context_programs
-from molstyle.render.scene import SceneDrawables
+from molstyle.render.scene import SceneDrawables, has_rim
 from molstyle.render.shadows import ShadowPass, shadow_map_count
 from molstyle.render.targets import GBuffer
 from molstyle.render.upscale import Presenter
@@ -184,7 +184,7 @@ class Renderer:
         the post effects' region."""
         positions = self.molecule.positions(self.frame_index)
         drawn = self._framed_mask
-        return positions[drawn] if drawn.any() else positions
+        return positions[drawn] if drawn.any() and not drawn.all() else positions   # no copy of all
 
     def _scene_uniforms(self, camera: Camera):
         """Per-frame scene uniforms: plain values, and matrices/arrays as raw bytes."""
@@ -221,8 +221,10 @@ class Renderer:
         shaders = ShaderProvider().resolve(style)
         by_name = dict(shaders.objects)   # the mapping's instances and the rules'
         # the grouping changes with the rules and with which shader draws each group
+        # (and with what the programs compile in: a rim light or none, the shadow maps, the lights)
         key = (style.representation, style.rules, style.mapping.atom, style.mapping.connector,
-               tuple((name, r.shader.name) for name, r in by_name.items()), shadow_map_count(style.lights))
+               tuple((name, r.shader.name, has_rim(r)) for name, r in by_name.items()), shadow_map_count(style.lights),
+               tuple(light.type for light in self.lights))
         if key != self._geometry_key:
             self._build_geometry(by_name, key)
         else:
@@ -301,7 +303,8 @@ class Renderer:
             self.hull.release()
         self._drawables = self._make_drawables(geometry, shaders, level)
         self._drawables.cartoon = CartoonDrawables(self.ctx, self.programs, geometry.cartoon, self.molecule,
-                                                   self._styling, rep, shaders)
+                                                   self._styling, rep, shaders, shadow_map_count(self.style.lights),
+                                                   self.lights)
         cartoon = self._drawables.cartoon
         if cartoon.groups:   # the ribbons reach past the trace atoms
             self._max_radius = max(self._max_radius, cartoon.reach)
@@ -321,10 +324,10 @@ class Renderer:
 
     def _make_drawables(self, geometry, shaders, level):
         # the scene programs leave out the shadow maps the style cannot cast
-        maps = shadow_map_count(self.style.lights)
+        maps, lights = shadow_map_count(self.style.lights), self.lights
         if self.geometry_mode() == "impostor":
-            return ImpostorDrawables(self.ctx, self.programs, geometry, shaders, maps)
-        return SceneDrawables(self.ctx, self.programs, geometry, shaders, level, maps)
+            return ImpostorDrawables(self.ctx, self.programs, geometry, shaders, maps, lights)
+        return SceneDrawables(self.ctx, self.programs, geometry, shaders, level, maps, lights)
 
     # -- output -----------------------------------------------------------------------
 

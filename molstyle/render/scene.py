@@ -10,7 +10,7 @@ pre-pass, and "shade", the shading after it), their hull and shadow programs, an
 """
 import zlib
 from dataclasses import dataclass, field
-from typing import Dict, List, Optional
+from typing import Dict, List, Optional, Sequence
 
 import moderngl
 import numpy as np
@@ -36,16 +36,29 @@ SHADOW_PROGRAMS = (("geometry/sphere_depth.vert", DEPTH_FRAGMENT, {}),
                    ("geometry/cylinder_depth.vert", DEPTH_FRAGMENT, {}))
 
 
-def scene_defines(shader: ResolvedShader, connector: bool, shadow_maps: Optional[int] = None
-                  ) -> Dict[str, object]:
+def scene_defines(shader: ResolvedShader, connector: bool, shadow_maps: Optional[int] = None,
+                  lights: Optional[Sequence] = None) -> Dict[str, object]:
     """`shadow_maps`: how many shadow maps the style can cast (shadows.shadow_map_count);
-    None: as many as there are samplers."""
+    None: as many as there are samplers. `lights`: the style's placed lights (their
+    count makes the loops over them constant, and all directional leaves the point
+    lights' code out: common/lights.glsl); None: up to MAX_LIGHTS of either kind."""
     defines = {"SHADING": f'"{shader.shader.glsl}"'}
+    if not has_rim(shader):
+        defines["NO_RIM"] = True     # no rim light: its code left out (common/rim.glsl)
     if connector:
         defines["CONNECTOR"] = True
     if shadow_maps is not None:
         defines["SHADOW_MAPS"] = int(shadow_maps)
+    if lights is not None:
+        defines["LIGHT_COUNT"] = max(1, len(lights))
+        if all(light.type == "directional" for light in lights):
+            defines["DIRECTIONAL_LIGHTS"] = True
     return defines
+
+
+def has_rim(shader: ResolvedShader) -> bool:
+    """The instance draws a rim light (shading/rim.py: width above 0)."""
+    return float(shader.properties.get("rim_width", 0.0) or 0.0) > 0.0
 
 
 class Mesh:
@@ -99,8 +112,15 @@ def draw_instances(vao, program, count: int, values, blocks) -> None:
     set_uniforms(program, values)
     for name, data in blocks.items():
         if name in program:
-            program[name].write(data)
+            write_block(program[name], data)
     vao.render(moderngl.TRIANGLES, instances=count)
+
+
+def write_block(uniform, data: bytes) -> None:
+    """Raw bytes into a uniform; an array the program declares shorter (LIGHT_COUNT
+    lights of the renderer's MAX_LIGHTS) takes its first elements."""
+    size = uniform.array_length * uniform.dimension * 4   # float, int: 4 bytes a component
+    uniform.write(data[:size] if len(data) > size else data)
 
 
 class Drawables:
@@ -163,9 +183,10 @@ class SceneDrawables(Drawables):
     geometry = "mesh"
 
     def __init__(self, ctx: moderngl.Context, programs: ProgramCache, geometry: SceneGeometry,
-                 shaders: Dict[str, ResolvedShader], sphere_level: int, shadow_maps: Optional[int] = None):
+                 shaders: Dict[str, ResolvedShader], sphere_level: int, shadow_maps: Optional[int] = None,
+                 lights: Optional[Sequence] = None):
         self.ctx = ctx
-        self.shadow_maps = shadow_maps
+        self.shadow_maps, self.lights = shadow_maps, lights
         self.sphere = Mesh(ctx, *meshes.icosphere(sphere_level))
         self.cylinder = Mesh(ctx, *meshes.cylinder(meshes.CYLINDER_SEGMENTS[sphere_level]))
         self.sphere_level = sphere_level
@@ -181,4 +202,5 @@ class SceneDrawables(Drawables):
         group = self._group(self.ctx, shader, connector, data, outline)
         if group is not None:
             self._add_draw(group, "single", programs.get(vertex, SCENE_FRAGMENT,
-                                                         scene_defines(shader, connector, self.shadow_maps)))
+                                                         scene_defines(shader, connector, self.shadow_maps,
+                                                                       self.lights)))
