@@ -31,7 +31,8 @@ MAX_MAP_SIZE = 4096
 TEXEL_BUDGET = 4 * 2048 * 2048       # all maps together: 64 MiB of 32-bit depth
 FIRST_UNIT = 8                       # texture units of the maps, clear of the post passes'
 SOFT_RADIUS = 0.005                  # PCF disc radius, a fraction of the map side
-SLOPE_OFFSET = (2.0, 4.0)            # glPolygonOffset(factor, units) of the shadow pass
+SLOPE_OFFSET = (2.0, 4.0)            # glPolygonOffset(factor, units) of a hard shadow's pass
+PCF_REACH = 1.15                     # the farthest PCF tap, in SOFT_RADIUS (common/shadows.glsl)
 RECEIVER_BIAS = 1e-4                 # in map depth; the back-face map does the real work
 MARGIN = 1.02                        # the map reaches a little past the bounding sphere
 
@@ -83,6 +84,16 @@ def map_sizes(requested: Sequence[int], max_texture_size: int = MAX_MAP_SIZE) ->
     fair = int(math.isqrt(TEXEL_BUDGET // len(requested)))
     cap = min(MAX_MAP_SIZE, max_texture_size, fair)
     return [max(16, min(int(size), cap)) for size in requested]
+
+
+def slope_offset(kind: str, size: int) -> Tuple[float, float]:
+    """glPolygonOffset of a map: a soft shadow's taps compare a lit surface with the
+    map up to PCF_REACH * SOFT_RADIUS away, where a surface sloped to the light is
+    that many texels' slope nearer; thin ribbons (0.5 Å) shadowed their own lit
+    side in patches. The slope-scaled factor covers the farthest tap."""
+    if kind != "soft":
+        return SLOPE_OFFSET
+    return max(SLOPE_OFFSET[0], 1.0 + PCF_REACH * SOFT_RADIUS * size), SLOPE_OFFSET[1]
 
 
 @dataclass(frozen=True)
@@ -164,8 +175,8 @@ class ShadowPass:
         self.ctx.enable(moderngl.DEPTH_TEST | moderngl.CULL_FACE)
         self.ctx.disable(moderngl.BLEND)
         self.ctx.cull_face = "front"           # back faces only: see the module docstring
-        self.ctx.polygon_offset = SLOPE_OFFSET
         for caster, shadow_map in zip(self._casters, self.maps):
+            self.ctx.polygon_offset = slope_offset(caster.settings.shadow, shadow_map.size)
             shadow_map.fbo.use()
             shadow_map.fbo.clear(depth=1.0)
             view, projection = caster.matrices

@@ -50,7 +50,10 @@ float shadow_test(int map, vec3 coord) {
 #endif
 }
 
-float light_visibility(int i, vec3 pos_view) {
+// The unshadowed fraction of light i's PCF disc at a view-space position (1: no
+// shadow), and the light's shadow strength.
+float shadow_lit(int i, vec3 pos_view, out float strength) {
+    strength = 0.0;
 #if SHADOW_MAPS == 0
     return 1.0;   // no light casts: u_shadow_index is all 0
 #else
@@ -60,16 +63,29 @@ float light_visibility(int i, vec3 pos_view) {
     vec3 coord = p.xyz / p.w;
     if (any(lessThan(coord, vec3(0.0))) || any(greaterThan(coord, vec3(1.0)))) return 1.0;
     vec4 params = u_shadow_params[map];
+    strength = params.x;
     coord.z -= params.z;
+    if (params.y <= 0.0) return shadow_test(map, coord);
     float lit = 0.0;
-    if (params.y > 0.0) {
-        for (int k = 0; k < PCF_TAPS; ++k) {
-            lit += shadow_test(map, vec3(coord.xy + PCF_DISC[k] * params.y, coord.z));
-        }
-        lit /= float(PCF_TAPS);
-    } else {
-        lit = shadow_test(map, coord);
+    for (int k = 0; k < PCF_TAPS; ++k) {
+        lit += shadow_test(map, vec3(coord.xy + PCF_DISC[k] * params.y, coord.z));
     }
-    return 1.0 - params.x * (1.0 - lit);
+    return lit / float(PCF_TAPS);
 #endif
+}
+
+float light_visibility(int i, vec3 pos_view) {
+    float strength;
+    float lit = shadow_lit(i, pos_view, strength);
+    return 1.0 - strength * (1.0 - lit);
+}
+
+// The same for banded (toon) shading: in shadow or not, split where half the PCF
+// disc is lit. A fractional visibility would cut the penumbra's gradient into
+// extra bands whose contours follow the taps' stepped sum (mottled islands on
+// ribbons); the half-lit contour of the filtered map is one smooth edge instead.
+float light_visibility_banded(int i, vec3 pos_view) {
+    float strength;
+    float lit = shadow_lit(i, pos_view, strength);
+    return lit >= 0.5 ? 1.0 : 1.0 - strength;
 }

@@ -57,7 +57,7 @@ vec3 shade(Surface s) {
     for (int i = 0; i < MAX_LIGHTS; ++i) {
         if (i >= u_light_count) break;
         vec3 l = light_direction(i, s.position);
-        float band = toon_band(dot(s.normal, l), light_visibility(i, s.position));
+        float band = toon_band(dot(s.normal, l), light_visibility_banded(i, s.position));
         color += u_light_color[i] * s.base * band;
     }
     return rim <= u_outline_bias ? u_outline_color : color;
