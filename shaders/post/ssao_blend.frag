@@ -1,6 +1,7 @@
 #version 300 es
 // c = c_s * ao^k in linear light (decode sRGB, multiply, encode); background untouched.
-// The occlusion is half resolution (texel (x, y) stands for pixel (2x, 2y)): it is
+// The occlusion is half resolution (texel (x, y) stands for pixel (2x, 2y), and
+// holds (ao, view z) of that pixel: post/ssao.frag): it is
 // upsampled bilinearly where the four texels around the pixel lie at its depth,
 // and from the one nearest its depth where they do not (a silhouette), so no
 // occlusion crosses from one surface to another.
@@ -12,7 +13,7 @@ precision highp int;
 const float DEPTH_TOLERANCE = 0.03;   // of the molecule's depth extent, as in blur_bilateral.frag
 
 uniform sampler2D t_color;
-uniform sampler2D t_ao;
+uniform highp sampler2D t_ao;
 uniform sampler2D t_normal;
 uniform highp sampler2D t_depth;
 uniform vec2 u_depth_range;
@@ -22,8 +23,7 @@ out vec4 o_color;
 
 float upsampled_ao(ivec2 pixel) {
     ivec2 last = textureSize(t_ao, 0) - 1;
-    ivec2 full_last = textureSize(t_depth, 0) - 1;
-    float z = linear_depth(texelFetch(t_depth, pixel, 0).r);
+    float z = -linear_depth(texelFetch(t_depth, pixel, 0).r);
     float tolerance = DEPTH_TOLERANCE * max(u_depth_range.y - u_depth_range.x, 1e-4);
     vec2 at = vec2(pixel) * 0.5;              // texel (x, y) sits on pixel (2x, 2y)
     vec2 lower = floor(at);
@@ -36,8 +36,9 @@ float upsampled_ao(ivec2 pixel) {
         float w = w2.x * w2.y;
         if (w == 0.0) continue;
         ivec2 texel = min(ivec2(lower) + step, last);
-        float ao = texelFetch(t_ao, texel, 0).r;
-        float gap = abs(linear_depth(texelFetch(t_depth, min(texel * 2, full_last), 0).r) - z);
+        vec2 ao_z = texelFetch(t_ao, texel, 0).xy;
+        float ao = ao_z.x;
+        float gap = abs(ao_z.y - z);   // the background's z = 0 is never near
         smooth_here = smooth_here && gap <= tolerance;
         if (gap < nearest_gap) {
             nearest_gap = gap;

@@ -1,11 +1,13 @@
 """The passes of `ssaoPost` (declared in molstyle/shading/ssao.py): screen-space
 ambient occlusion with a bilateral blur (DESIGN.md §3).
 
-Three passes: occlusion from the depth and normal buffers (post/ssao.frag), a
-two-pass bilateral blur that stops at silhouettes (post/blur_bilateral.frag), and
-the blend `c = c_s * ao^k` in linear light (post/ssao_blend.frag). Occlusion and
-blur run at half resolution (a quarter of the fill; occlusion is smooth); the
-blend upsamples it depth-aware, so no occlusion crosses a silhouette.
+Four passes: the surface (view normal and z) at half resolution
+(post/ssao_geometry.frag), occlusion from it (post/ssao.frag), a two-pass
+bilateral blur that stops at silhouettes (post/blur_bilateral.frag), and the
+blend `c = c_s * ao^k` in linear light (post/ssao_blend.frag). All but the blend
+run at half resolution (a quarter of the fill; occlusion is smooth) on float
+texels that carry the surface along, so every tap is one read; the blend
+upsamples depth-aware, so no occlusion crosses a silhouette.
 
 The depth in `radius / (1 + depth)` is the linear depth normalised over the
 molecule's own depth extent (u_depth_range: 0 at its front, 1 at its back), so
@@ -21,6 +23,7 @@ from molstyle.render.targets import half_size
 from molstyle.shading.ssao import MAX_SAMPLES
 
 NOISE_SIZE = 4            # the tiled random-normal texture is NOISE_SIZE^2 texels
+MAX_BLUR_REACH = 32       # MAX_RADIUS in post/blur_bilateral.frag
 SEED = 1234               # fixed: the same image on every run and machine
 
 
@@ -36,6 +39,24 @@ def sample_kernel(count: int, seed: int = SEED) -> np.ndarray:
     return kernel
 
 
+def blur_weights(radius: int, noise_size: int = NOISE_SIZE) -> np.ndarray:
+    """(MAX_BLUR_REACH + 1,) float32: the blur's weight at |i| texels from the centre.
+
+    A Gaussian convolved with a box one noise tile wide (half weight at its ends),
+    so every phase of the tile counts equally; the Gaussian's variance is what the
+    declared radius gives less the box's, so the two together spread no wider
+    (wider would spread the creases' darkness onto the lit surface around them)."""
+    half = noise_size // 2
+    box = np.arange(-half, half + 1)
+    box_weight = np.where(np.abs(box) == half, 0.5, 1.0)
+    variance = float((box_weight * box ** 2).sum()) / max(noise_size, 1)
+    sigma = np.sqrt(max(max(radius * 0.5, 0.5) ** 2 - variance, 0.0625))
+    offsets = np.arange(MAX_BLUR_REACH + 1)[:, None] - box[None, :]
+    weights = (box_weight * np.exp(-offsets ** 2 / (2.0 * sigma ** 2))).sum(axis=1)
+    weights[min(radius + half, MAX_BLUR_REACH) + 1:] = 0.0
+    return weights.astype(np.float32)
+
+
 def random_normals(size: int = NOISE_SIZE, seed: int = SEED) -> np.ndarray:
     """(size, size, 3) float32 unit vectors in the screen plane: reflecting the kernel
     about them turns it per pixel and keeps every offset's length."""
@@ -47,13 +68,15 @@ def random_normals(size: int = NOISE_SIZE, seed: int = SEED) -> np.ndarray:
 
 @register_pass("ssaoPost")
 class SSAOPass(EffectPass):
-    glsl = ("post/ssao.frag", "post/blur_bilateral.frag", "post/ssao_blend.frag")
-    internal_uniforms = frozenset({"u_kernel", "u_inverse_projection", "u_direction",
-                                   "u_blur_radius", "u_noise_size"})
+    glsl = ("post/ssao_geometry.frag", "post/ssao.frag", "post/blur_bilateral.frag",
+            "post/ssao_blend.frag")
+    internal_uniforms = frozenset({"u_kernel", "u_full_size", "u_direction",
+                                   "u_reach", "u_weights"})
 
     def __init__(self):
         self._noise = None
         self._kernels = {}
+        self._weights = {}
 
     def reach(self, post, properties):
         return 2   # the blend darkens covered pixels only; 2 for the upsample's rounding
@@ -76,12 +99,16 @@ class SSAOPass(EffectPass):
         if samples not in self._kernels:
             self._kernels[samples] = sample_kernel(samples).tobytes()
         program["u_kernel"].write(self._kernels[samples])
-        inverse = np.linalg.inv(post.camera.projection)
-        texture, fbo = post.scratch.get("ssao", half_size(post.size), components=1)
-        post.draw(program, fbo, {"depth": post.depth, "normal": post.normal,
-                                 "noise": self._noise_texture(post.ctx)},
+        size = half_size(post.size)
+        surface, surface_fbo = post.scratch.get("ssao-surface", size, components=4, dtype="f4")
+        # the occlusion's samples reach radius * the screen height past what it covers
+        reach = float(properties["radius"]) * post.size[1] + 4
+        post.draw(post.program("post/ssao_geometry.frag"), surface_fbo,
+                  {"depth": post.depth, "normal": post.normal}, grow=grow + reach)
+        texture, fbo = post.scratch.get("ssao", size, components=4, dtype="f4")
+        post.draw(program, fbo, {"surface": surface, "noise": self._noise_texture(post.ctx)},
                   {**self.uniforms(properties), "u_samples": samples,
-                   "u_inverse_projection": tuple(inverse.T.astype("f4").ravel())}, grow=grow)
+                   "u_full_size": tuple(float(v) for v in post.size)}, grow=grow)
         return texture
 
     def _blur(self, post, ao, full_radius: int):
@@ -90,14 +117,17 @@ class SSAOPass(EffectPass):
             return ao
         program = post.program("post/blur_bilateral.frag")
         size = half_size(post.size)
-        across, across_fbo = post.scratch.get("ssao-blur", size, components=1)
-        _, back_fbo = post.scratch.get("ssao", size, components=1)
+        across, across_fbo = post.scratch.get("ssao-blur", size, components=4, dtype="f4")
+        _, back_fbo = post.scratch.get("ssao", size, components=4, dtype="f4")
+        if radius not in self._weights:
+            self._weights[radius] = blur_weights(radius).tobytes()
+        program["u_weights"].write(self._weights[radius])
+        reach = min(radius + NOISE_SIZE // 2, MAX_BLUR_REACH)
         # inside the region, each pass covers what the next reads (+-radius, then the blend)
         for direction, source, target, grow in (((1, 0), ao, across_fbo, full_radius + NOISE_SIZE + 6),
                                                 ((0, 1), across, back_fbo, 4)):
-            post.draw(program, target, {"ao": source, "depth": post.depth, "normal": post.normal},
-                      {"u_direction": direction, "u_blur_radius": radius,
-                       "u_noise_size": NOISE_SIZE}, grow=grow)
+            post.draw(program, target, {"ao": source},
+                      {"u_direction": direction, "u_reach": reach}, grow=grow)
         return ao
 
     def _noise_texture(self, ctx):
