@@ -35,6 +35,11 @@ SLOPE_OFFSET = (2.0, 4.0)            # glPolygonOffset(factor, units) of a hard 
 PCF_REACH = 1.15                     # the farthest PCF tap, in SOFT_RADIUS (common/shadows.glsl)
 RECEIVER_BIAS = 1e-4                 # in map depth; the back-face map does the real work
 MARGIN = 1.02                        # the map reaches a little past the bounding sphere
+# Texels of a map across the molecule's bounding sphere per pixel it spans on screen:
+# more are not seen (a soft shadow's PCF blurs over several anyway) and cost fill;
+# C60 at 1024x768 asked 1024 texels for a 700-pixel disc.
+TEXELS_PER_PIXEL = {"soft": 1.0, "hard": 2.0}
+MIN_MAP_SIZE = 256
 
 # Scene uniforms this module sets (beside the t_shadow<n> samplers).
 SHADOW_UNIFORMS = frozenset({"u_shadow_index", "u_shadow_matrix", "u_shadow_params"})
@@ -94,6 +99,25 @@ def slope_offset(kind: str, size: int) -> Tuple[float, float]:
     if kind != "soft":
         return SLOPE_OFFSET
     return max(SLOPE_OFFSET[0], 1.0 + PCF_REACH * SOFT_RADIUS * size), SLOPE_OFFSET[1]
+
+
+def screen_span(camera, radius: float, size: Tuple[int, int]) -> float:
+    """Pixels across the bounding sphere (of `radius` around the view centre) on screen,
+    at its centre's depth."""
+    scale = camera.projection[1, 1] * size[1] / 2.0
+    if not camera.orthographic:
+        scale /= max(camera.distance, camera.near)
+    return 2.0 * radius * scale
+
+
+def seen_size(settings: LightSettings, span: float, detail: float = 1.0) -> int:
+    """A light's map side: as asked (times `detail`), but no more texels across the
+    molecule than TEXELS_PER_PIXEL for each pixel it spans (rounded up to 64)."""
+    asked = max(1, int(settings.shadow_map_size * detail))
+    if not math.isfinite(span):
+        return asked
+    seen = math.ceil(span * TEXELS_PER_PIXEL.get(settings.shadow, 2.0) / 64.0) * 64
+    return min(asked, max(MIN_MAP_SIZE, seen))
 
 
 @dataclass(frozen=True)
@@ -168,7 +192,7 @@ class ShadowPass:
         center = (camera.view @ np.append(np.asarray(bounds.center, float), 1.0))[:3]
         self._casters, problems = casters(placed, center, bounds.radius)
         self._warn(problems)
-        self._fit_maps([c.settings for c in self._casters])
+        self._fit_maps([c.settings for c in self._casters], screen_span(camera, bounds.radius, frame.size))
         if not self._casters:
             return
         self._build_vaos(drawables)
@@ -207,9 +231,9 @@ class ShadowPass:
         blocks.update({"u_shadow_index": index.tobytes(), "u_shadow_matrix": matrices.tobytes(),
                        "u_shadow_params": params.tobytes()})
 
-    def _fit_maps(self, settings: Sequence[LightSettings]) -> None:
+    def _fit_maps(self, settings: Sequence[LightSettings], span: float = math.inf) -> None:
         max_size = int(self.ctx.info.get("GL_MAX_TEXTURE_SIZE", MAX_MAP_SIZE))
-        sizes = map_sizes([max(1, int(s.shadow_map_size * self.detail)) for s in settings], max_size)
+        sizes = map_sizes([seen_size(s, span, self.detail) for s in settings], max_size)
         if sizes != [m.size for m in self.maps]:
             self._release_maps()
             self.maps = [ShadowMap(self.ctx, size) for size in sizes]
