@@ -30,7 +30,8 @@ MAX_CASTERS = 4                      # samplers t_shadow0..3 in common/shadows.g
 MAX_MAP_SIZE = 4096
 TEXEL_BUDGET = 4 * 2048 * 2048       # all maps together: 64 MiB of 32-bit depth
 FIRST_UNIT = 8                       # texture units of the maps, clear of the post passes'
-SOFT_RADIUS = 0.005                  # PCF disc radius, a fraction of the map side
+SOFT_RADIUS = 0.005                  # PCF disc radius, a fraction of the map side, at most
+SOFT_ANGSTROM = 0.15                 # ... and no wider than this, unless 1.5 texels are wider
 SLOPE_OFFSET = (2.0, 4.0)            # glPolygonOffset(factor, units) of a hard shadow's pass
 PCF_REACH = 1.15                     # the farthest PCF tap, in SOFT_RADIUS (common/shadows.glsl)
 RECEIVER_BIAS = 1e-4                 # in map depth; the back-face map does the real work
@@ -91,14 +92,24 @@ def map_sizes(requested: Sequence[int], max_texture_size: int = MAX_MAP_SIZE) ->
     return [max(16, min(int(size), cap)) for size in requested]
 
 
-def slope_offset(kind: str, size: int) -> Tuple[float, float]:
+def soft_radius(kind: str, size: int, reach: float) -> float:
+    """The PCF disc radius in map uv (0: hard) for a map `size` texels across 2 * `reach` Å.
+
+    A fraction of the map alone grows with the molecule: on a protein-sized
+    bounding sphere it reached 0.5 Å, wider than a ball-and-stick atom, and washed
+    the shadow an atom casts on its neighbour out to a faint smudge. So the
+    penumbra is held to SOFT_ANGSTROM, but never under 1.5 texels (their steps)."""
+    if kind != "soft":
+        return 0.0
+    return min(SOFT_RADIUS, max(SOFT_ANGSTROM / (2.0 * reach), 1.5 / size))
+
+
+def slope_offset(radius_uv: float, size: int) -> Tuple[float, float]:
     """glPolygonOffset of a map: a soft shadow's taps compare a lit surface with the
-    map up to PCF_REACH * SOFT_RADIUS away, where a surface sloped to the light is
+    map up to PCF_REACH * its radius away, where a surface sloped to the light is
     that many texels' slope nearer; thin ribbons (0.5 Å) shadowed their own lit
     side in patches. The slope-scaled factor covers the farthest tap."""
-    if kind != "soft":
-        return SLOPE_OFFSET
-    return max(SLOPE_OFFSET[0], 1.0 + PCF_REACH * SOFT_RADIUS * size), SLOPE_OFFSET[1]
+    return max(SLOPE_OFFSET[0], 1.0 + PCF_REACH * radius_uv * size), SLOPE_OFFSET[1]
 
 
 def screen_span(camera, radius: float, size: Tuple[int, int]) -> float:
@@ -184,6 +195,7 @@ class ShadowPass:
         # fraction of each light's shadow_map_size drawn: the renderer lowers it with
         # its render scale while the view moves (a cheaper, blurrier shadow)
         self.detail = 1.0
+        self._reach = 1.0
 
     def render(self, frame) -> None:
         """Draws every casting light's map for this frame's camera (render/frame.py)."""
@@ -191,6 +203,7 @@ class ShadowPass:
         placed = LightProvider().in_view(frame.lights, camera.rotation, camera.center_view)
         center = (camera.view @ np.append(np.asarray(bounds.center, float), 1.0))[:3]
         self._casters, problems = casters(placed, center, bounds.radius)
+        self._reach = bounds.radius * MARGIN   # the maps' half-width (light_matrices)
         self._warn(problems)
         self._fit_maps([c.settings for c in self._casters], screen_span(camera, bounds.radius, frame.size))
         if not self._casters:
@@ -200,7 +213,7 @@ class ShadowPass:
         self.ctx.disable(moderngl.BLEND)
         self.ctx.cull_face = "front"           # back faces only: see the module docstring
         for caster, shadow_map in zip(self._casters, self.maps):
-            self.ctx.polygon_offset = slope_offset(caster.settings.shadow, shadow_map.size)
+            self.ctx.polygon_offset = slope_offset(self._soft(caster, shadow_map), shadow_map.size)
             shadow_map.fbo.use()
             shadow_map.fbo.clear(depth=1.0)
             view, projection = caster.matrices
@@ -223,13 +236,16 @@ class ShadowPass:
             index[caster.light] = slot + 1
             view, projection = caster.matrices
             matrices[slot] = (CLIP_TO_MAP @ projection @ view).T
-            soft = SOFT_RADIUS if caster.settings.shadow == "soft" else 0.0
-            params[slot] = (np.clip(caster.settings.strength, 0.0, 1.0), soft, RECEIVER_BIAS, 0.0)
+            params[slot] = (np.clip(caster.settings.strength, 0.0, 1.0), self._soft(caster, shadow_map),
+                            RECEIVER_BIAS, 0.0)
             shadow_map.texture.use(location=FIRST_UNIT + slot)
         for slot in range(MAX_CASTERS):
             values[f"t_shadow{slot}"] = FIRST_UNIT + slot
         blocks.update({"u_shadow_index": index.tobytes(), "u_shadow_matrix": matrices.tobytes(),
                        "u_shadow_params": params.tobytes()})
+
+    def _soft(self, caster: Caster, shadow_map: ShadowMap) -> float:
+        return soft_radius(caster.settings.shadow, shadow_map.size, self._reach)
 
     def _fit_maps(self, settings: Sequence[LightSettings], span: float = math.inf) -> None:
         max_size = int(self.ctx.info.get("GL_MAX_TEXTURE_SIZE", MAX_MAP_SIZE))
