@@ -72,14 +72,15 @@ MUTANTS = (
     Mutant("ssao: exponent k ignored", BLEND,
            "pow(max(ao, 0.0), u_ssao_factor)", "pow(max(ao, 0.0), 1.0)", SSAO_TESTS),
     Mutant("ssao: bilateral blur disabled", BLUR,
-           "o_ao = vec4(weights > 0.0 ? sum / weights : centre_ao);", "o_ao = vec4(centre_ao);",
+           "o_ao = vec4(weights > 0.0 ? sum / weights : centre.x, centre.yzw);", "o_ao = centre;",
            SSAO_TESTS),
     Mutant("ssao: blur not bilateral (no depth or normal test)", BLUR,
-           "        if (dot(other.xyz * 2.0 - 1.0, n) < NORMAL_TOLERANCE) continue;\n"
-           "        if (abs(linear_depth(texelFetch(t_depth, full, 0).r) - z) > tolerance) continue;\n",
+           "        if (dot(unpacked_normal(other.zw), n) < NORMAL_TOLERANCE) continue;\n"
+           "        if (abs(other.y - centre.y) > tolerance) continue;\n",
            "", SSAO_TESTS),
-    Mutant("ssao: blur does not cancel the noise tile (no box, Gaussian alone)", BLUR,
-           "w += (abs(j) == half_tile ? 0.5 : 1.0) * exp(", "w += (j == 0 ? 1.0 : 0.0) * exp(",
+    Mutant("ssao: blur does not cancel the noise tile (no box, Gaussian alone)",
+           "molstyle/render/effects/ssao.py",
+           "box_weight = np.where(np.abs(box) == half, 0.5, 1.0)", "box_weight = (box == 0) * 1.0",
            SSAO_TESTS),
     # -- toon ---------------------------------------------------------------------------
     Mutant("toon: no gamma in (a+b)^g", TOON,

@@ -24,6 +24,7 @@ from molstyle.shading.ssao import MAX_SAMPLES
 
 NOISE_SIZE = 4            # the tiled random-normal texture is NOISE_SIZE^2 texels
 MAX_BLUR_REACH = 32       # MAX_RADIUS in post/blur_bilateral.frag
+NEGLIGIBLE = 1e-3         # a blur weight below this share of the centre's is not read
 SEED = 1234               # fixed: the same image on every run and machine
 
 
@@ -55,6 +56,12 @@ def blur_weights(radius: int, noise_size: int = NOISE_SIZE) -> np.ndarray:
     weights = (box_weight * np.exp(-offsets ** 2 / (2.0 * sigma ** 2))).sum(axis=1)
     weights[min(radius + half, MAX_BLUR_REACH) + 1:] = 0.0
     return weights.astype(np.float32)
+
+
+def blur_reach(weights: np.ndarray) -> int:
+    """Taps either side worth reading: the default blur's narrow Gaussian leaves the
+    box's ends at 3e-4 of the centre, so reading them cost passes for nothing."""
+    return int(np.nonzero(weights >= NEGLIGIBLE * weights[0])[0].max())
 
 
 def random_normals(size: int = NOISE_SIZE, seed: int = SEED) -> np.ndarray:
@@ -118,17 +125,19 @@ class SSAOPass(EffectPass):
         program = post.program("post/blur_bilateral.frag")
         size = half_size(post.size)
         across, across_fbo = post.scratch.get("ssao-blur", size, components=4, dtype="f4")
-        _, back_fbo = post.scratch.get("ssao", size, components=4, dtype="f4")
+        # the blend reads (ao, z) only
+        blurred, blurred_fbo = post.scratch.get("ssao-blurred", size, components=2, dtype="f4")
         if radius not in self._weights:
-            self._weights[radius] = blur_weights(radius).tobytes()
-        program["u_weights"].write(self._weights[radius])
-        reach = min(radius + NOISE_SIZE // 2, MAX_BLUR_REACH)
+            weights = blur_weights(radius)
+            self._weights[radius] = (weights.tobytes(), blur_reach(weights))
+        data, reach = self._weights[radius]
+        program["u_weights"].write(data)
         # inside the region, each pass covers what the next reads (+-radius, then the blend)
         for direction, source, target, grow in (((1, 0), ao, across_fbo, full_radius + NOISE_SIZE + 6),
-                                                ((0, 1), across, back_fbo, 4)):
+                                                ((0, 1), across, blurred_fbo, 4)):
             post.draw(program, target, {"ao": source},
                       {"u_direction": direction, "u_reach": reach}, grow=grow)
-        return ao
+        return blurred
 
     def _noise_texture(self, ctx):
         if self._noise is None:
