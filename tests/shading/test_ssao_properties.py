@@ -126,7 +126,8 @@ def test_offsets_spread_over_the_disk_not_its_rim(gl_ctx):
     reach = scene.reach_px(positions[0])
     near = scene.darkening[(beyond > 1.5) & (beyond < 3.5)].mean()
     middle = scene.darkening[(beyond > 0.55 * reach) & (beyond < 0.7 * reach)].mean()
-    assert near > 8 and near > 1.5 * middle, (near, middle)
+    # spread (sqrt-stratified radii): 3.5; every offset on the rim: 1.65
+    assert near > 8 and near > 2.2 * middle, (near, middle)
 
 
 def test_the_halo_is_round_on_a_wide_image(gl_ctx):
