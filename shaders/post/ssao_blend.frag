@@ -21,33 +21,27 @@ uniform float u_ssao_factor;          // k
 
 out vec4 o_color;
 
+// Texel (x, y) sits on pixel (2x, 2y), so a pixel lies on a texel, halfway between
+// two or amid four: the bilinear weights are 1 or halves, i.e. the mean of the
+// four texels at lower + (0 or its odd offset), duplicates included. Straight-line
+// code: llvmpipe runs every branch of a loop over weights anyway.
 float upsampled_ao(ivec2 pixel) {
     ivec2 last = textureSize(t_ao, 0) - 1;
     float z = -linear_depth(texelFetch(t_depth, pixel, 0).r);
     float tolerance = DEPTH_TOLERANCE * max(u_depth_range.y - u_depth_range.x, 1e-4);
-    vec2 at = vec2(pixel) * 0.5;              // texel (x, y) sits on pixel (2x, 2y)
-    vec2 lower = floor(at);
-    vec2 f = at - lower;
-    float sum = 0.0, weights = 0.0, nearest = 1.0, nearest_gap = 1e30;
-    bool smooth_here = true;
-    for (int k = 0; k < 4; ++k) {
-        ivec2 step = ivec2(k & 1, k >> 1);
-        vec2 w2 = mix(1.0 - f, f, vec2(step));
-        float w = w2.x * w2.y;
-        if (w == 0.0) continue;
-        ivec2 texel = min(ivec2(lower) + step, last);
-        vec2 ao_z = texelFetch(t_ao, texel, 0).xy;
-        float ao = ao_z.x;
-        float gap = abs(ao_z.y - z);   // the background's z = 0 is never near
-        smooth_here = smooth_here && gap <= tolerance;
-        if (gap < nearest_gap) {
-            nearest_gap = gap;
-            nearest = ao;
-        }
-        sum += w * ao;
-        weights += w;
-    }
-    return smooth_here ? sum / weights : nearest;
+    ivec2 lower = pixel >> 1;
+    ivec2 odd = pixel & 1;
+    vec2 a = texelFetch(t_ao, min(lower, last), 0).xy;
+    vec2 b = texelFetch(t_ao, min(lower + ivec2(odd.x, 0), last), 0).xy;
+    vec2 c = texelFetch(t_ao, min(lower + ivec2(0, odd.y), last), 0).xy;
+    vec2 d = texelFetch(t_ao, min(lower + odd, last), 0).xy;
+    vec4 gaps = abs(vec4(a.y, b.y, c.y, d.y) - z);   // the background's z = 0 is never near
+    if (all(lessThanEqual(gaps, vec4(tolerance)))) return (a.x + b.x + c.x + d.x) * 0.25;
+    float nearest = a.x, gap = gaps.x;
+    if (gaps.y < gap) { nearest = b.x; gap = gaps.y; }
+    if (gaps.z < gap) { nearest = c.x; gap = gaps.z; }
+    if (gaps.w < gap) { nearest = d.x; }
+    return nearest;
 }
 
 void main() {
