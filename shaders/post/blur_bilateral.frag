@@ -9,17 +9,13 @@ precision highp float;
 precision highp int;
 
 #define MAX_RADIUS 32
-// BLUR_REACH: taps either side (render/effects/ssao.py: blur_reach), compiled in so
-// the loop unrolls into straight-line code; the default blur's is 2
-#ifndef BLUR_REACH
-#define BLUR_REACH 2
-#endif
 const float DEPTH_TOLERANCE = 0.03;   // of the molecule's depth extent
 const float NORMAL_TOLERANCE = 0.8;   // least cosine between the normals
 
 uniform highp sampler2D t_ao;
 uniform vec2 u_depth_range;
 uniform vec2 u_direction;             // (1, 0) or (0, 1)
+uniform int u_reach;                  // texels of t_ao either side of the centre
 // u_weights[|i|]: a Gaussian convolved with a box one noise tile wide (half weight
 // at its ends), so every phase of the tile counts equally and the tile's period
 // cancels exactly where no neighbour is rejected, which the Gaussian alone leaves
@@ -47,12 +43,12 @@ void main() {
     ivec2 stride = ivec2(u_direction);
     float sum = 0.0;
     float weights = 0.0;
-    for (int i = -BLUR_REACH; i <= BLUR_REACH; ++i) {
+    for (int i = -u_reach; i <= u_reach; ++i) {
         vec4 other = texelFetch(t_ao, clamp(pixel + stride * i, ivec2(0), last), 0);
-        // a neighbour off the surface (background, a crease, a depth step) counts 0
-        bool near = other.y != 0.0 && dot(unpacked_normal(other.zw), n) >= NORMAL_TOLERANCE
-                    && abs(other.y - centre.y) <= tolerance;
-        float w = near ? u_weights[abs(i)] : 0.0;
+        if (other.y == 0.0) continue;
+        if (dot(unpacked_normal(other.zw), n) < NORMAL_TOLERANCE) continue;
+        if (abs(other.y - centre.y) > tolerance) continue;
+        float w = u_weights[abs(i)];
         sum += w * other.x;
         weights += w;
     }

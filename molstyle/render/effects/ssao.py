@@ -78,7 +78,7 @@ class SSAOPass(EffectPass):
     glsl = ("post/ssao_geometry.frag", "post/ssao.frag", "post/blur_bilateral.frag",
             "post/ssao_blend.frag")
     internal_uniforms = frozenset({"u_kernel", "u_full_size", "u_direction",
-                                   "u_weights"})
+                                   "u_reach", "u_weights"})
 
     def __init__(self):
         self._noise = None
@@ -122,22 +122,21 @@ class SSAOPass(EffectPass):
         radius = (full_radius + 1) // 2 if full_radius > 0 else 0     # in half-resolution texels
         if radius <= 0:
             return ao
+        program = post.program("post/blur_bilateral.frag")
         size = half_size(post.size)
         across, across_fbo = post.scratch.get("ssao-blur", size, components=4, dtype="f4")
         # the blend reads (ao, z) only
         blurred, blurred_fbo = post.scratch.get("ssao-blurred", size, components=2, dtype="f4")
         if radius not in self._weights:
             weights = blur_weights(radius)
-            self._weights[radius] = (weights, blur_reach(weights))
-        weights, reach = self._weights[radius]
-        program = post.program("post/blur_bilateral.frag", {"BLUR_REACH": reach})
-        # the compiler keeps u_weights[0..BLUR_REACH] only
-        program["u_weights"].write(weights[:program["u_weights"].array_length].tobytes())
+            self._weights[radius] = (weights.tobytes(), blur_reach(weights))
+        data, reach = self._weights[radius]
+        program["u_weights"].write(data)
         # inside the region, each pass covers what the next reads (+-radius, then the blend)
         for direction, source, target, grow in (((1, 0), ao, across_fbo, full_radius + NOISE_SIZE + 6),
                                                 ((0, 1), across, blurred_fbo, 4)):
             post.draw(program, target, {"ao": source},
-                      {"u_direction": direction}, grow=grow)
+                      {"u_direction": direction, "u_reach": reach}, grow=grow)
         return blurred
 
     def _noise_texture(self, ctx):
