@@ -30,10 +30,17 @@ MAX_CASTERS = 4                      # samplers t_shadow0..3 in common/shadows.g
 MAX_MAP_SIZE = 4096
 TEXEL_BUDGET = 4 * 2048 * 2048       # all maps together: 64 MiB of 32-bit depth
 FIRST_UNIT = 8                       # texture units of the maps, clear of the post passes'
-SOFT_RADIUS = 0.005                  # PCF disc radius, a fraction of the map side
-SLOPE_OFFSET = (2.0, 4.0)            # glPolygonOffset(factor, units) of the shadow pass
+SOFT_RADIUS = 0.005                  # PCF disc radius, a fraction of the map side, at most
+SOFT_ANGSTROM = 0.15                 # ... and no wider than this, unless 1.5 texels are wider
+SLOPE_OFFSET = (2.0, 4.0)            # glPolygonOffset(factor, units) of a hard shadow's pass
+PCF_REACH = 1.15                     # the farthest PCF tap, in SOFT_RADIUS (common/shadows.glsl)
 RECEIVER_BIAS = 1e-4                 # in map depth; the back-face map does the real work
 MARGIN = 1.02                        # the map reaches a little past the bounding sphere
+# Texels of a map across the molecule's bounding sphere per pixel it spans on screen:
+# more are not seen (a soft shadow's PCF blurs over several anyway) and cost fill;
+# C60 at 1024x768 asked 1024 texels for a 700-pixel disc.
+TEXELS_PER_PIXEL = {"soft": 1.0, "hard": 2.0}
+MIN_MAP_SIZE = 256
 
 # Scene uniforms this module sets (beside the t_shadow<n> samplers).
 SHADOW_UNIFORMS = frozenset({"u_shadow_index", "u_shadow_matrix", "u_shadow_params"})
@@ -83,6 +90,45 @@ def map_sizes(requested: Sequence[int], max_texture_size: int = MAX_MAP_SIZE) ->
     fair = int(math.isqrt(TEXEL_BUDGET // len(requested)))
     cap = min(MAX_MAP_SIZE, max_texture_size, fair)
     return [max(16, min(int(size), cap)) for size in requested]
+
+
+def soft_radius(kind: str, size: int, reach: float) -> float:
+    """The PCF disc radius in map uv (0: hard) for a map `size` texels across 2 * `reach` Å.
+
+    A fraction of the map alone grows with the molecule: on a protein-sized
+    bounding sphere it reached 0.5 Å, wider than a ball-and-stick atom, and washed
+    the shadow an atom casts on its neighbour out to a faint smudge. So the
+    penumbra is held to SOFT_ANGSTROM, but never under 1.5 texels (their steps)."""
+    if kind != "soft":
+        return 0.0
+    return min(SOFT_RADIUS, max(SOFT_ANGSTROM / (2.0 * reach), 1.5 / size))
+
+
+def slope_offset(radius_uv: float, size: int) -> Tuple[float, float]:
+    """glPolygonOffset of a map: a soft shadow's taps compare a lit surface with the
+    map up to PCF_REACH * its radius away, where a surface sloped to the light is
+    that many texels' slope nearer; thin ribbons (0.5 Å) shadowed their own lit
+    side in patches. The slope-scaled factor covers the farthest tap."""
+    return max(SLOPE_OFFSET[0], 1.0 + PCF_REACH * radius_uv * size), SLOPE_OFFSET[1]
+
+
+def screen_span(camera, radius: float, size: Tuple[int, int]) -> float:
+    """Pixels across the bounding sphere (of `radius` around the view centre) on screen,
+    at its centre's depth."""
+    scale = camera.projection[1, 1] * size[1] / 2.0
+    if not camera.orthographic:
+        scale /= max(camera.distance, camera.near)
+    return 2.0 * radius * scale
+
+
+def seen_size(settings: LightSettings, span: float, detail: float = 1.0) -> int:
+    """A light's map side: as asked (times `detail`), but no more texels across the
+    molecule than TEXELS_PER_PIXEL for each pixel it spans (rounded up to 64)."""
+    asked = max(1, int(settings.shadow_map_size * detail))
+    if not math.isfinite(span):
+        return asked
+    seen = math.ceil(span * TEXELS_PER_PIXEL.get(settings.shadow, 2.0) / 64.0) * 64
+    return min(asked, max(MIN_MAP_SIZE, seen))
 
 
 @dataclass(frozen=True)
@@ -149,6 +195,7 @@ class ShadowPass:
         # fraction of each light's shadow_map_size drawn: the renderer lowers it with
         # its render scale while the view moves (a cheaper, blurrier shadow)
         self.detail = 1.0
+        self._reach = 1.0
 
     def render(self, frame) -> None:
         """Draws every casting light's map for this frame's camera (render/frame.py)."""
@@ -156,16 +203,17 @@ class ShadowPass:
         placed = LightProvider().in_view(frame.lights, camera.rotation, camera.center_view)
         center = (camera.view @ np.append(np.asarray(bounds.center, float), 1.0))[:3]
         self._casters, problems = casters(placed, center, bounds.radius)
+        self._reach = bounds.radius * MARGIN   # the maps' half-width (light_matrices)
         self._warn(problems)
-        self._fit_maps([c.settings for c in self._casters])
+        self._fit_maps([c.settings for c in self._casters], screen_span(camera, bounds.radius, frame.size))
         if not self._casters:
             return
         self._build_vaos(drawables)
         self.ctx.enable(moderngl.DEPTH_TEST | moderngl.CULL_FACE)
         self.ctx.disable(moderngl.BLEND)
         self.ctx.cull_face = "front"           # back faces only: see the module docstring
-        self.ctx.polygon_offset = SLOPE_OFFSET
         for caster, shadow_map in zip(self._casters, self.maps):
+            self.ctx.polygon_offset = slope_offset(self._soft(caster, shadow_map), shadow_map.size)
             shadow_map.fbo.use()
             shadow_map.fbo.clear(depth=1.0)
             view, projection = caster.matrices
@@ -188,17 +236,20 @@ class ShadowPass:
             index[caster.light] = slot + 1
             view, projection = caster.matrices
             matrices[slot] = (CLIP_TO_MAP @ projection @ view).T
-            soft = SOFT_RADIUS if caster.settings.shadow == "soft" else 0.0
-            params[slot] = (np.clip(caster.settings.strength, 0.0, 1.0), soft, RECEIVER_BIAS, 0.0)
+            params[slot] = (np.clip(caster.settings.strength, 0.0, 1.0), self._soft(caster, shadow_map),
+                            RECEIVER_BIAS, 0.0)
             shadow_map.texture.use(location=FIRST_UNIT + slot)
         for slot in range(MAX_CASTERS):
             values[f"t_shadow{slot}"] = FIRST_UNIT + slot
         blocks.update({"u_shadow_index": index.tobytes(), "u_shadow_matrix": matrices.tobytes(),
                        "u_shadow_params": params.tobytes()})
 
-    def _fit_maps(self, settings: Sequence[LightSettings]) -> None:
+    def _soft(self, caster: Caster, shadow_map: ShadowMap) -> float:
+        return soft_radius(caster.settings.shadow, shadow_map.size, self._reach)
+
+    def _fit_maps(self, settings: Sequence[LightSettings], span: float = math.inf) -> None:
         max_size = int(self.ctx.info.get("GL_MAX_TEXTURE_SIZE", MAX_MAP_SIZE))
-        sizes = map_sizes([max(1, int(s.shadow_map_size * self.detail)) for s in settings], max_size)
+        sizes = map_sizes([seen_size(s, span, self.detail) for s in settings], max_size)
         if sizes != [m.size for m in self.maps]:
             self._release_maps()
             self.maps = [ShadowMap(self.ctx, size) for size in sizes]
