@@ -14,6 +14,17 @@ extruded: no caps to show through where bonds overlap at an atom.
 
 The push is `hull_size` in clip space (DESIGN.md §3), capped at a fraction of a
 typical atom's radius so that small atoms on screen are not buried in ink.
+
+The hull's depth is not its own: every hull fragment stands on the plane facing
+the viewer `hull_gap` radii behind its object's centre (the atom's centre, the
+point of the bond's axis). The back faces' own depth ran from the centre at the
+line's outer edge to most of a radius behind it at the inner edge, so an object
+a little behind showed through the inner part of the line: a thin hairline with
+a sliver of the object between it and the silhouette, and touching atoms one
+behind the other lost the line between them. On one plane the whole width of
+the line covers what lies more than the gap behind, and nothing nearer: a line
+where one object passes in front of another, none where two intersect at about
+the same depth. Behind the centre plane, the hull stays behind its own front.
 """
 from dataclasses import dataclass
 from typing import List
@@ -29,8 +40,8 @@ from molstyle.render.scene import Drawables, Group, vertex_array
 from molstyle.style.model import Representation
 
 # Uniforms the hull pass sets (beside u_view, u_projection and the shader's outline_color).
-HULL_UNIFORMS = frozenset({"u_hull_size", "u_hull_aspect", "u_hull_limit", "u_outline_color",
-                           "u_view", "u_projection"})
+HULL_UNIFORMS = frozenset({"u_hull_size", "u_hull_aspect", "u_hull_limit", "u_hull_gap",
+                           "u_outline_color", "u_view", "u_projection"})
 
 
 def hull_size(group) -> float:
@@ -46,15 +57,20 @@ LIMIT_OF_ATOM_RADIUS = 0.3
 REFERENCE_SIZE = 0.02
 
 
+def hull_gap(group) -> float:
+    """How far behind its object's centre the hull stands, in the object's radii."""
+    return float(group.shader.properties.get("hull_gap", 0.25))
+
+
 def limit_fraction(size: float) -> float:
     """The cap on the line's width, as a fraction of the atom radius, for hull_size."""
     return min(1.0, LIMIT_OF_ATOM_RADIUS * (max(size, REFERENCE_SIZE) / REFERENCE_SIZE) ** 0.5)
 
 
-def hull_uniforms(camera: Camera, size: float, atom_radius: float) -> dict:
-    """hull_size as the vertex shaders use it: clip-space push, aspect, limit."""
+def hull_uniforms(camera: Camera, size: float, atom_radius: float, gap: float = 0.25) -> dict:
+    """hull_size as the vertex shaders use it: clip-space push, aspect, limit; the depth gap."""
     p = camera.projection
-    return {"u_hull_size": float(size),
+    return {"u_hull_size": float(size), "u_hull_gap": float(gap),
             "u_hull_aspect": (float(p[0, 0] / p[1, 1]), 1.0),
             # a world length L at view distance w spans L * p[1,1] in clip space (before / w)
             "u_hull_limit": float(limit_fraction(size) * atom_radius * p[1, 1])}
@@ -133,7 +149,7 @@ class HullPass:
         projection = np.asarray(camera.projection, "f4").T.tobytes()
         for group in active:
             set_uniforms(group.program, {
-                **hull_uniforms(camera, hull_size(group.source), group.atom_radius),
+                **hull_uniforms(camera, hull_size(group.source), group.atom_radius, hull_gap(group.source)),
                 "u_outline_color": group.source.shader.uniforms["u_outline_color"]})
             group.program["u_view"].write(view)
             group.program["u_projection"].write(projection)

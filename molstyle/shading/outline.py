@@ -12,9 +12,15 @@ class HullOutline:
         "hull outline width, in clip-space units (1 = half the image height; 0.02 is a thin line), "
         "the same at every zoom but never more than 0.3 of an atom's radius on screen at 0.02 (the cap grows as the square root of hull_size, to one radius at most); "
         "0 disables the hull pass. Bonds get one hull from atom to atom"))
+    hull_gap = Float(0.25, min=0.0, max=2.0, uniform=False, help=(
+        "how far behind an atom's or bond's centre, in its own radii, something must lie for its "
+        "outline to be drawn over it: a line wherever the object passes in front of another, "
+        "whatever their colours, and none where two merely intersect at nearly the same depth "
+        "(larger: only clearly separated layers get a line)"))
 
     @classmethod
     def unseen(cls, values):
         if values["hull_size"] <= 0:
-            return {"outline_color": "this instance draws no outline (its hull_size is 0)"}
+            quiet = "this instance draws no outline (its hull_size is 0)"
+            return {"outline_color": quiet, "hull_gap": quiet}
         return {}

@@ -31,6 +31,8 @@ in vec3 a_color;         // linear RGB
 #ifdef HULL
 uniform float u_hull_size;    // as in geometry/hull_cylinder.vert
 uniform float u_hull_limit;
+uniform float u_hull_gap;
+flat out float v_hull_gap;    // how far behind the centre or axis the hull stands (view units)
 #endif
 
 #ifdef FRONT_PLANE
@@ -64,6 +66,7 @@ void main() {
     float depth = -(start.z + end.z) * 0.5;
 #ifdef HULL
     radius += min(u_hull_size * (orthographic ? 1.0 : depth), u_hull_limit) / u_projection[1][1];
+    v_hull_gap = u_hull_gap * a_radius;   // of the radius before the push
 #endif
 #ifdef FRONT_PLANE
     depth = min(-start.z, -end.z) - radius * (1.0 + FRONT_GAP);

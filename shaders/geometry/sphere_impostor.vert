@@ -29,6 +29,8 @@ in vec3 a_color;         // linear RGB
 #ifdef HULL
 uniform float u_hull_size;    // as in geometry/hull_sphere.vert
 uniform float u_hull_limit;
+uniform float u_hull_gap;
+flat out float v_hull_gap;    // how far behind the centre or axis the hull stands (view units)
 #endif
 
 #ifdef FRONT_PLANE
@@ -50,6 +52,7 @@ void main() {
     // world units at the atom's distance w
     float w = orthographic ? 1.0 : -center.z;
     radius += min(u_hull_size * w, u_hull_limit) / u_projection[1][1];
+    v_hull_gap = u_hull_gap * a_radius;   // of the radius before the push
 #endif
     vec3 to_eye = orthographic ? vec3(0.0, 0.0, 1.0) : -center / max(length(center), 1e-20);
     float d = length(center);
