@@ -37,6 +37,7 @@ from molstyle.providers.camera import Camera
 from molstyle.render.instances import atom_radii, hull_bond_rows
 from molstyle.render.programs import ProgramCache, set_uniforms
 from molstyle.render.scene import Drawables, Group, vertex_array
+from molstyle.shading.outline import HullOutline
 from molstyle.style.model import Representation
 
 # Uniforms the hull pass sets (beside u_view, u_projection and the shader's outline_color).
@@ -59,7 +60,7 @@ REFERENCE_SIZE = 0.02
 
 def hull_gap(group) -> float:
     """How far behind its object's centre the hull stands, in the object's radii."""
-    return float(group.shader.properties.get("hull_gap", 0.25))
+    return float(group.shader.properties.get("hull_gap", HullOutline.hull_gap.default))
 
 
 def limit_fraction(size: float) -> float:
@@ -67,7 +68,8 @@ def limit_fraction(size: float) -> float:
     return min(1.0, LIMIT_OF_ATOM_RADIUS * (max(size, REFERENCE_SIZE) / REFERENCE_SIZE) ** 0.5)
 
 
-def hull_uniforms(camera: Camera, size: float, atom_radius: float, gap: float = 0.25) -> dict:
+def hull_uniforms(camera: Camera, size: float, atom_radius: float,
+                  gap: float = HullOutline.hull_gap.default) -> dict:
     """hull_size as the vertex shaders use it: clip-space push, aspect, limit; the depth gap."""
     p = camera.projection
     return {"u_hull_size": float(size), "u_hull_gap": float(gap),
