@@ -179,43 +179,26 @@ class HullPass:
         self._close_slits(frame.gbuffer, inks)
 
     def _close_slits(self, gbuffer, inks) -> None:
-        """Background threads between two lines of one ink take the ink, the farther
-        line's depth and a rim's normal (SLIT_PROGRAM), read from a copy of the
-        G-buffer's colour and depth, so later passes see them as outline."""
-        if self._slits is None or self._slits[2].size != gbuffer.size:
-            self._release_slits()
+        """Background threads between two lines of one ink take the ink (SLIT_PROGRAM):
+        from a copy of the colour, into the G-buffer's colour."""
+        if self._slits is None:
             program = self.programs.get(*SLIT_PROGRAM)
-            color, normal = (self.ctx.texture(gbuffer.size, 4, dtype="f1") for _ in range(2))
-            depth = self.ctx.depth_texture(gbuffer.size)
-            depth.compare_func = ""
-            for texture in (color, depth):
-                texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
-            # copies pair like with like: colour alone, and the normal with the depth
-            self._slits = (program, self.ctx.vertex_array(program, []), color, depth, normal,
-                           self.ctx.framebuffer(color_attachments=[color]),
-                           self.ctx.framebuffer(color_attachments=[normal], depth_attachment=depth))
-        program, vao, color, depth, _, color_copy, depth_copy = self._slits
-        self.ctx.disable(moderngl.CULL_FACE)
-        self.ctx.depth_func = "1"           # always: the pass writes the depth it chose
+            self._slits = (program, self.ctx.vertex_array(program, []))
+        program, vao = self._slits
+        self.ctx.disable(moderngl.DEPTH_TEST | moderngl.CULL_FACE)
         for ink in sorted(inks):
-            self.ctx.copy_framebuffer(color_copy, gbuffer.color_fbo)
-            self.ctx.copy_framebuffer(depth_copy, gbuffer.normal_fbo)
-            color.use(location=SLIT_UNITS[0])
-            depth.use(location=SLIT_UNITS[1])
+            self.ctx.copy_framebuffer(gbuffer.spare_fbo, gbuffer.color_fbo)
+            gbuffer.spare.use(location=SLIT_UNITS[0])
+            gbuffer.depth.use(location=SLIT_UNITS[1])
             set_uniforms(program, {"t_color": SLIT_UNITS[0], "t_depth": SLIT_UNITS[1], "u_outline_color": ink})
-            gbuffer.fbo.use()
+            gbuffer.color_fbo.use()
             vao.render(moderngl.TRIANGLES, vertices=3)
-        self.ctx.depth_func = "<"
-        self.ctx.enable(moderngl.CULL_FACE)
-
-    def _release_slits(self) -> None:
-        if self._slits is not None:
-            for obj in reversed(self._slits[1:]):     # the program is the shared cache's
-                obj.release()
-            self._slits = None
+        self.ctx.enable(moderngl.DEPTH_TEST | moderngl.CULL_FACE)
 
     def release(self) -> None:
-        self._release_slits()
+        if self._slits is not None:
+            self._slits[1].release()      # the program is the shared cache's
+            self._slits = None
         for group in self.groups:
             group.vao.release()
             if group.buffer is not None:
