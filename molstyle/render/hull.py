@@ -25,11 +25,6 @@ behind the other lost the line between them. On one plane the whole width of
 the line covers what lies more than the gap behind, and nothing nearer: a line
 where one object passes in front of another, none where two intersect at about
 the same depth. Behind the centre plane, the hull stays behind its own front.
-
-Where two lines lie almost edge to edge (one layer of a lattice seen through
-the gaps of the next), a one- or two-pixel thread of background is left between
-them, which reads as a white hairline: a last full-screen pass
-(shaders/hull_slits.frag) gives such threads the outline's ink.
 """
 from dataclasses import dataclass
 from typing import List
@@ -44,10 +39,6 @@ from molstyle.render.programs import ProgramCache, set_uniforms
 from molstyle.render.scene import Drawables, Group, vertex_array
 from molstyle.shading.outline import HullOutline
 from molstyle.style.model import Representation
-
-# closes background slits of up to 2 px between outlines (shaders/hull_slits.frag)
-SLIT_PROGRAM = ("post/fullscreen.vert", "hull_slits.frag", {})
-SLIT_UNITS = (13, 14)     # its colour copy and depth (shadow maps use 8-11, impostors' depth copy 12)
 
 # Uniforms the hull pass sets (beside u_view, u_projection and the shader's outline_color).
 HULL_UNIFORMS = frozenset({"u_hull_size", "u_hull_aspect", "u_hull_limit", "u_hull_gap",
@@ -110,8 +101,6 @@ class HullPass:
     def __init__(self, ctx: moderngl.Context, programs: ProgramCache, drawables: Drawables,
                  molecule: Molecule, rep: Representation, frame: int):
         self.ctx = ctx
-        self.programs = programs
-        self._slits = None                  # (program, vertex array), made on first use
         self.groups: List[HullGroup] = []
         self.cartoon = drawables.cartoon
         radii = atom_radii(molecule, rep)
@@ -174,31 +163,8 @@ class HullPass:
             program["u_projection"].write(projection)
             vao.render(moderngl.TRIANGLES)
         self.ctx.cull_face = "back"
-        inks = {tuple(g.source.shader.uniforms["u_outline_color"]) for g in active}
-        inks |= {tuple(g.shader.uniforms["u_outline_color"]) for g, _, _ in cartoon}
-        self._close_slits(frame.gbuffer, inks)
-
-    def _close_slits(self, gbuffer, inks) -> None:
-        """Background threads between two lines of one ink take the ink (SLIT_PROGRAM):
-        from a copy of the colour, into the G-buffer's colour."""
-        if self._slits is None:
-            program = self.programs.get(*SLIT_PROGRAM)
-            self._slits = (program, self.ctx.vertex_array(program, []))
-        program, vao = self._slits
-        self.ctx.disable(moderngl.DEPTH_TEST | moderngl.CULL_FACE)
-        for ink in sorted(inks):
-            self.ctx.copy_framebuffer(gbuffer.spare_fbo, gbuffer.color_fbo)
-            gbuffer.spare.use(location=SLIT_UNITS[0])
-            gbuffer.depth.use(location=SLIT_UNITS[1])
-            set_uniforms(program, {"t_color": SLIT_UNITS[0], "t_depth": SLIT_UNITS[1], "u_outline_color": ink})
-            gbuffer.color_fbo.use()
-            vao.render(moderngl.TRIANGLES, vertices=3)
-        self.ctx.enable(moderngl.DEPTH_TEST | moderngl.CULL_FACE)
 
     def release(self) -> None:
-        if self._slits is not None:
-            self._slits[1].release()      # the program is the shared cache's
-            self._slits = None
         for group in self.groups:
             group.vao.release()
             if group.buffer is not None:
