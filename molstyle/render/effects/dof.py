@@ -49,7 +49,10 @@ from molstyle.render.effects import EffectPass, register_pass
 from molstyle.render.effects.autofocus import SubjectCache
 from molstyle.render.targets import half_size
 
-LAYER_COUNT = 3  # near, far, behind: the render targets of post/dof_split.frag and dof_blur.frag
+LAYER_COUNT = 2  # near, far: the render targets of post/dof_split.frag and dof_blur.frag
+# premultiplied layers in 8 bits would lose the colour where the coverage is
+# small; half floats keep it (a uniform background comes back exactly)
+LAYER_DTYPE = "f2"
 REFERENCE_HEIGHT = 768.0   # blur_size is in pixels of an image this high
 SUBJECT_IN_BAND = 1.0 / 3.0   # where the subject's front sits in [TR1, TR2]
 
@@ -78,17 +81,16 @@ class DOFPass(EffectPass):
             post.ctx.copy_framebuffer(post.output, post.gbuffer.target_for(post.color))
             return
         layers = self._layer_uniforms(post, properties, self.subject)
-        near, far, behind = self._blurred(post, layers, radius)
+        near, far = self._blurred(post, layers, radius)
         compose = post.program("post/dof_compose.frag")
         post.draw(compose, post.output, {"color": post.color, "depth": post.depth, "normal": post.normal,
-                                         "near": near, "far": far, "behind": behind},
-                  layers)
+                                         "near": near, "far": far}, layers)
 
     def _blurred(self, post, layers: dict, radius: float):
-        """The three layers at half resolution, blurred: rgb colour, a coverage."""
+        """The two layers at half resolution, blurred: rgb colour premultiplied by a, the coverage."""
         size = half_size(post.size)
-        split, split_fbo = post.scratch.get_many("dof-layers", size, LAYER_COUNT)
-        across, across_fbo = post.scratch.get_many("dof-across", size, LAYER_COUNT)
+        split, split_fbo = post.scratch.get_many("dof-layers", size, LAYER_COUNT, dtype=LAYER_DTYPE)
+        across, across_fbo = post.scratch.get_many("dof-across", size, LAYER_COUNT, dtype=LAYER_DTYPE)
         # inside the output's region, each pass covers what the next one reads:
         # the y blur reads the x blur +-radius, which reads the split +-radius
         post.draw(post.program("post/dof_split.frag"), split_fbo,
@@ -98,7 +100,7 @@ class DOFPass(EffectPass):
         half_radius = radius * size[1] / post.size[1]
         for direction, source, target, grow in (((1.0, 0.0), split, across_fbo, radius + 6),
                                                 ((0.0, 1.0), across, split_fbo, 4)):
-            post.draw(blur, target, dict(zip(("near", "far", "behind"), source)),
+            post.draw(blur, target, dict(zip(("near", "far"), source)),
                       {"u_direction": direction, "u_blur_radius": half_radius}, grow=grow)
         return split
 
