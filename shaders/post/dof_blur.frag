@@ -1,42 +1,36 @@
 #version 300 es
-// One direction of the layered DoF blur, both layers at once (multiple render
-// targets, half resolution). The layers are premultiplied by their coverage
-// (post/dof_split.frag), so a plain Gaussian of RGBA is the coverage-weighted
-// blur, and the bilinear filter halves the taps: two neighbouring taps become
-// one fetch between them, placed by their Gaussian weights.
+// One direction of the layered DoF blur, both layers at once (half resolution,
+// packed: post/dof_pack.glsl). Each tap weighs by its layer coverage (a, from
+// post/dof_split.frag or the previous direction). Output per layer: rgb the
+// weighted mean colour, a the blurred coverage (weights over the Gaussian), so
+// the two directions give exactly the 2-D coverage-weighted blur.
 precision highp float;
 precision highp int;
+#include "post/dof_pack.glsl"
 
-#define MAX_TAPS 48
+#define MAX_TAPS 64
 
-uniform sampler2D t_near;
-uniform sampler2D t_far;
+uniform highp usampler2D t_layers;
 uniform vec2 u_direction;
-uniform float u_blur_radius;          // pixels of this target
+uniform int u_taps;                   // how many of the taps below
+uniform vec2 u_kernel[MAX_TAPS];      // per tap: its offset in texels, its Gaussian weight (they sum to 1)
 
-layout(location = 0) out vec4 o_near;
-layout(location = 1) out vec4 o_far;
+layout(location = 0) out uvec4 o_layers;
 
 void main() {
-    vec2 texel = 1.0 / vec2(textureSize(t_near, 0));
-    vec2 at = gl_FragCoord.xy * texel;
-    float taps = min(ceil(u_blur_radius), float(MAX_TAPS));
-    float stride = taps > 0.0 ? u_blur_radius / taps : 0.0;
-    float sigma = max(u_blur_radius * 0.5, 0.5);
-    float spread = 1.0 / (2.0 * sigma * sigma);
-    vec4 near = texture(t_near, at), far = texture(t_far, at);
-    float total = 1.0;
-    int count = int(taps);
-    for (int k = 1; k <= MAX_TAPS; k += 2) {
-        if (k > count) break;    // the same for every pixel: the loop really ends here
-        float a = float(k) * stride, b = float(k + 1) * stride;
-        float ga = exp(-a * a * spread), gb = k < count ? exp(-b * b * spread) : 0.0;
-        float g = ga + gb;
-        vec2 offset = u_direction * texel * ((a * ga + b * gb) / g);
-        near += g * (texture(t_near, at + offset) + texture(t_near, at - offset));
-        far += g * (texture(t_far, at + offset) + texture(t_far, at - offset));
-        total += 2.0 * g;
+    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    ivec2 last = textureSize(t_layers, 0) - 1;
+    ivec2 direction = ivec2(u_direction);
+    // per layer: rgb the weighted colour sum, a the weight sum
+    vec4 near = vec4(0.0), far = vec4(0.0);
+    for (int k = 0; k < MAX_TAPS; ++k) {
+        if (k >= u_taps) break;   // the same for every pixel: the loop really ends here
+        ivec2 at = clamp(pixel + direction * int(u_kernel[k].x), ivec2(0), last);
+        float g = u_kernel[k].y;
+        vec4 n, f;
+        unpack_layers(texelFetch(t_layers, at, 0), n, f);
+        near += g * n.a * vec4(n.rgb, 1.0);
+        far += g * f.a * vec4(f.rgb, 1.0);
     }
-    o_near = near / total;
-    o_far = far / total;
+    o_layers = pack_layers(mean_colour(near, 1.0), mean_colour(far, 1.0));
 }

@@ -1,44 +1,66 @@
 #version 300 es
 // Layered DoF composition (DESIGN.md §3): near / lerp / focus / lerp / far by the
-// pixel's normalised depth. The blurred layers are half resolution and
-// premultiplied by their coverage, so the bilinear filter is the
-// coverage-weighted upsample. With u_soft_edges the far layer is mixed in by the
+// pixel's normalised depth. With u_soft_edges the far layer is mixed in by the
 // pixel's far membership and the near layer laid over everything: opaque where a
 // near atom is (its own membership) and over its silhouette, where its blurred
 // coverage is a half, fading to nothing a blur radius beyond. So a blurred near
 // atom hides what lies behind it (no see-through, no sharp rim of an in-focus
-// atom at its edge), and across a layer border inside an atom the blur changes
-// smoothly with the blurred coverage (no seam).
+// atom at its edge). The blurred layers are half resolution: each is upsampled
+// bilinearly weighted by its coverage, so a texel that holds none of a layer
+// lends it no colour.
 precision highp float;
 precision highp int;
 #include "common/depth.glsl"
 #include "post/dof_layers.glsl"
+#include "post/dof_pack.glsl"
 
 uniform sampler2D t_color;            // the sharp image
 uniform highp sampler2D t_depth;
 uniform sampler2D t_normal;
-uniform sampler2D t_near;             // premultiplied near colour, a: its blurred coverage
-uniform sampler2D t_far;
+uniform highp usampler2D t_layers;    // near and far (post/dof_pack.glsl): rgb colour, a blurred coverage
 uniform bool u_soft_edges;
 
 out vec4 o_color;
 
-// rgb over a: the layer's colour (`otherwise` where it has no coverage).
-vec3 unpremultiplied(vec4 layer, vec3 otherwise) {
-    return layer.a > 1.0 / 1024.0 ? layer.rgb / layer.a : otherwise;
+// The 2x2 half-resolution texels around this pixel and their bilinear weights.
+ivec2 g_base[4];
+float g_bilinear[4];
+
+void neighbours(ivec2 pixel, ivec2 last) {
+    vec2 at = vec2(pixel) * 0.5 - 0.25;      // this pixel's centre in texel units
+    vec2 lower = floor(at);
+    vec2 f = at - lower;
+    ivec2 origin = ivec2(lower);
+    for (int k = 0; k < 4; ++k) {
+        ivec2 step = ivec2(k & 1, k >> 1);
+        g_base[k] = clamp(origin + step, ivec2(0), last);
+        vec2 w = mix(1.0 - f, f, vec2(step));
+        g_bilinear[k] = w.x * w.y;
+    }
+}
+
+// Both layers, each rgb the coverage-weighted colour, a the coverage.
+void upsample(out vec4 near, out vec4 far) {
+    vec4 n = vec4(0.0), f = vec4(0.0);
+    for (int k = 0; k < 4; ++k) {
+        vec4 a, b;
+        unpack_layers(texelFetch(t_layers, g_base[k], 0), a, b);
+        n += g_bilinear[k] * a.a * vec4(a.rgb, 1.0);
+        f += g_bilinear[k] * b.a * vec4(b.rgb, 1.0);
+    }
+    near = mean_colour(n, 1.0);
+    far = mean_colour(f, 1.0);
 }
 
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
-    // this pixel's centre on the half-resolution targets (texel j holds pixels 2j, 2j+1)
-    vec2 at = gl_FragCoord.xy * 0.5 / vec2(textureSize(t_near, 0));
+    neighbours(pixel, textureSize(t_layers, 0) - 1);
     vec4 sharp = texelFetch(t_color, pixel, 0);
-    vec4 near = texture(t_near, at);
-    vec4 far = u_soft_edges ? texture(t_far, at) : near;
+    vec4 near, far;
+    upsample(near, far);
     float t = layer_depth(t_depth, t_normal, pixel);
-    float to_far = far.a > 1.0 / 1024.0 ? far_weight(t) : 0.0;
-    vec3 base = mix(sharp.rgb, unpremultiplied(far, sharp.rgb), to_far);
+    vec3 base = mix(sharp.rgb, far.rgb, far.a > 0.0 ? far_weight(t) : 0.0);
     float to_near = near_weight(t);
     if (u_soft_edges) to_near = max(to_near, min(2.0 * near.a, 1.0));
-    o_color = vec4(mix(base, unpremultiplied(near, base), to_near), max(sharp.a, to_near));
+    o_color = vec4(mix(base, near.rgb, to_near), max(sharp.a, to_near));
 }

@@ -17,6 +17,9 @@ float ramp(float a, float b, float t) {
 // the same sphere (an edge, a crease, a bond) the two directions disagree: the
 // median radius.
 float atom_radius(sampler2D normal, ivec2 pixel, float distance) {
+#ifdef DOF_ONE_RADIUS   // every atom has the median radius: nothing to measure
+    return u_atom_radius;
+#else
     ivec2 last = textureSize(normal, 0) - 1;
     for (int step = 2; step >= 1; --step) {
         ivec2 dx = ivec2(step, 0), dy = ivec2(0, step);
@@ -31,6 +34,7 @@ float atom_radius(sampler2D normal, ivec2 pixel, float distance) {
         return clamp(2.0 * per_pixel / (gx + gy), 0.25 * u_atom_radius, 4.0 * u_atom_radius);
     }
     return u_atom_radius;
+#endif
 }
 
 // Linear depth normalised over u_depth_range: 0 front, just under 1 back (so that

@@ -1,26 +1,27 @@
 #version 300 es
-// Layered DoF, first pass: each texel of the half-resolution targets gathers its
+// Layered DoF, first pass: each texel of the half-resolution target gathers its
 // 2x2 full-resolution pixels once and splits them into the near and the far
-// layer (both all pixels for the plain method). Per layer premultiplied: rgb the
-// membership-weighted colour, a the mean membership (the coverage), so the
-// blur passes filter plain RGBA and never look at the depth again.
+// layer (both all pixels for the plain method). Per layer: rgb the
+// membership-weighted mean colour, a the mean membership (its coverage), so the
+// blur passes never look at the depth again. Both layers go into one texel
+// (post/dof_pack.glsl): every later pass reads the two with one fetch.
 precision highp float;
 precision highp int;
 #include "common/depth.glsl"
 #include "post/dof_layers.glsl"
+#include "post/dof_pack.glsl"
 
 uniform sampler2D t_color;
 uniform highp sampler2D t_depth;
 uniform sampler2D t_normal;
 uniform bool u_soft_edges;
 
-layout(location = 0) out vec4 o_near;
-layout(location = 1) out vec4 o_far;
+layout(location = 0) out uvec4 o_layers;
 
 void main() {
     ivec2 first = ivec2(gl_FragCoord.xy) * 2;
     ivec2 last = textureSize(t_color, 0) - 1;
-    vec4 near = vec4(0.0), far = vec4(0.0);
+    vec4 near = vec4(0.0), far = vec4(0.0);   // rgb: weighted colour sum, a: weight sum
     for (int k = 0; k < 4; ++k) {
         ivec2 at = min(first + ivec2(k & 1, k >> 1), last);
         vec4 c = vec4(texelFetch(t_color, at, 0).rgb, 1.0);
@@ -32,6 +33,5 @@ void main() {
         near += w.x * c;
         far += w.y * c;
     }
-    o_near = near * 0.25;
-    o_far = far * 0.25;
+    o_layers = pack_layers(mean_colour(near, 4.0), mean_colour(far, 4.0));
 }

@@ -43,18 +43,17 @@ grows until it fits, so every selected atom stays sharp.
 """
 from typing import Sequence, Tuple
 
+import moderngl
 import numpy as np
 
 from molstyle.render.effects import EffectPass, register_pass
 from molstyle.render.effects.autofocus import SubjectCache
 from molstyle.render.targets import half_size
 
-LAYER_COUNT = 2  # near, far: the render targets of post/dof_split.frag and dof_blur.frag
-# premultiplied layers in 8 bits would lose the colour where the coverage is
-# small; half floats keep it (a uniform background comes back exactly)
-LAYER_DTYPE = "f2"
+LAYER_COUNT = 2  # near, far: packed into one RGBA32UI texel (post/dof_pack.glsl)
 REFERENCE_HEIGHT = 768.0   # blur_size is in pixels of an image this high
 SUBJECT_IN_BAND = 1.0 / 3.0   # where the subject's front sits in [TR1, TR2]
+MAX_TAPS = 64                 # post/dof_blur.frag's u_kernel
 
 
 def blur_radius(properties, size) -> float:
@@ -65,7 +64,7 @@ def blur_radius(properties, size) -> float:
 @register_pass("dofPost")
 class DOFPass(EffectPass):
     glsl = ("post/dof_split.frag", "post/dof_blur.frag", "post/dof_compose.frag")
-    internal_uniforms = frozenset({"u_direction", "u_blur_radius", "u_atom_radius"})
+    internal_uniforms = frozenset({"u_direction", "u_taps", "u_kernel", "u_atom_radius"})
 
     def __init__(self):
         self.subject = SubjectCache()
@@ -81,27 +80,28 @@ class DOFPass(EffectPass):
             post.ctx.copy_framebuffer(post.output, post.gbuffer.target_for(post.color))
             return
         layers = self._layer_uniforms(post, properties, self.subject)
-        near, far = self._blurred(post, layers, radius)
-        compose = post.program("post/dof_compose.frag")
+        defines = layer_defines(post)
+        blurred = self._blurred(post, layers, radius, defines)
+        compose = post.program("post/dof_compose.frag", defines)
         post.draw(compose, post.output, {"color": post.color, "depth": post.depth, "normal": post.normal,
-                                         "near": near, "far": far}, layers)
+                                         "layers": blurred}, layers)
 
-    def _blurred(self, post, layers: dict, radius: float):
-        """The two layers at half resolution, blurred: rgb colour premultiplied by a, the coverage."""
+    def _blurred(self, post, layers: dict, radius: float, defines: dict):
+        """Both layers at half resolution, blurred, packed (post/dof_pack.glsl)."""
         size = half_size(post.size)
-        split, split_fbo = post.scratch.get_many("dof-layers", size, LAYER_COUNT, dtype=LAYER_DTYPE)
-        across, across_fbo = post.scratch.get_many("dof-across", size, LAYER_COUNT, dtype=LAYER_DTYPE)
+        split, split_fbo = layer_target(post, "dof-layers", size)
+        across, across_fbo = layer_target(post, "dof-across", size)
         # inside the output's region, each pass covers what the next one reads:
         # the y blur reads the x blur +-radius, which reads the split +-radius
-        post.draw(post.program("post/dof_split.frag"), split_fbo,
+        post.draw(post.program("post/dof_split.frag", defines), split_fbo,
                   {"color": post.color, "depth": post.depth, "normal": post.normal}, layers,
                   grow=2 * radius + 8)
         blur = post.program("post/dof_blur.frag")
-        half_radius = radius * size[1] / post.size[1]
+        kernel = blur_kernel(radius * size[1] / post.size[1])
         for direction, source, target, grow in (((1.0, 0.0), split, across_fbo, radius + 6),
                                                 ((0.0, 1.0), across, split_fbo, 4)):
-            post.draw(blur, target, dict(zip(("near", "far"), source)),
-                      {"u_direction": direction, "u_blur_radius": half_radius}, grow=grow)
+            post.draw(blur, target, {"layers": source},
+                      {"u_direction": direction, **kernel}, grow=grow)
         return split
 
     @staticmethod
@@ -111,6 +111,36 @@ class DOFPass(EffectPass):
                 "u_soft_edges": bool(properties["soft_edges"]),
                 "u_depth_range": layer_depth_range(post, properties, subject),
                 "u_atom_radius": float(np.median(radii)) if len(radii) else 0.0}
+
+
+def blur_kernel(radius: float) -> dict:
+    """The taps of one direction of the Gaussian of `radius` texels (sigma half of
+    it, cut at the radius), as u_taps and u_kernel: whole-texel offsets, weights
+    summing to 1. Past MAX_TAPS taps they spread out evenly over the radius."""
+    taps = min(int(np.ceil(radius)), (MAX_TAPS - 1) // 2)
+    stride = radius / taps if taps else 0.0
+    offsets = np.arange(-taps, taps + 1) * stride
+    sigma = max(radius * 0.5, 0.5)
+    weights = np.exp(-offsets ** 2 / (2.0 * sigma * sigma))
+    kernel = np.zeros((MAX_TAPS, 2), np.float32)
+    kernel[:len(offsets)] = np.stack([np.floor(offsets + 0.5), weights / weights.sum()], axis=1)
+    return {"u_taps": len(offsets), "u_kernel": [(float(o), float(w)) for o, w in kernel]}
+
+
+def layer_target(post, key: str, size):
+    """A half-resolution RGBA32UI target for the packed layers (integer textures
+    are read with texelFetch: nearest, never filtered)."""
+    texture, fbo = post.scratch.get(key, size, components=4, dtype="u4")
+    texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
+    return texture, fbo
+
+
+def layer_defines(post) -> dict:
+    """DOF_ONE_RADIUS where every visible atom has the same radius: the median is
+    each one's, and the shaders measure none (post/dof_layers.glsl)."""
+    radii = post.frame.selections.radii[post.frame.selections.visible]
+    one = len(radii) == 0 or float(radii.max() - radii.min()) <= 1e-4 * float(radii.max())
+    return {"DOF_ONE_RADIUS": True} if one else {}
 
 
 def layer_depth_range(post, properties, subject=None) -> Tuple[float, float]:
