@@ -12,7 +12,9 @@ input. Variants, round-robin in every round so the machine's drift hits all:
          post/dof_* shaders from git), when given;
   copy   the floor: one full-resolution copy of the input over the same region
          into the same output, what any full-resolution post effect pays.
-Prints the median milliseconds of each and the ratios to `new`.
+Prints the median milliseconds of each, the ratios of the medians to `new` and
+the median of the ratios within a round, and each variant's draws (timed in a
+second run of the same pass, a query per draw).
 """
 import argparse
 import dataclasses
@@ -169,8 +171,12 @@ def measure(ctx, path: Path, style, size, rounds: int, variants) -> dict:
                 ms = timed(ctx, query, dataclasses.replace(post, programs=programs), properties, region, effect)
                 if index:   # round 0: compiles, first allocations
                     times[name].append(ms)
-        return {name: {k: statistics.median(run.get(k, 0.0) for run in runs) for k in runs[-1]}
-                for name, runs in times.items()}
+        result = {name: {k: statistics.median(run.get(k, 0.0) for run in runs) for k in runs[-1]}
+                  for name, runs in times.items()}
+        for name, runs in times.items():   # the ratio within each round: the machine's drift cancels
+            result[name]["per-round ratio to new"] = statistics.median(
+                run["total"] / new_run["total"] for run, new_run in zip(runs, times["new"]))
+        return result
     finally:
         renderer.release()
 
@@ -197,7 +203,7 @@ def main(argv=None):
                   ", ".join(f"{k}/new {v / total['new']:.2f}" for k, v in total.items() if k != "new"),
                   flush=True)
             for name, parts in ms.items():
-                print(f"  {name} per draw: " + ", ".join(f"{k} {v:.2f}" for k, v in parts.items() if k != "total"))
+                print(f"  {name}: " + ", ".join(f"{k} {v:.2f}" for k, v in parts.items() if k != "total"))
 
 
 if __name__ == "__main__":
