@@ -27,10 +27,17 @@ void main() {
         if (k >= u_taps) break;   // the same for every pixel: the loop really ends here
         ivec2 at = clamp(pixel + direction * int(u_kernel[k].x), ivec2(0), last);
         float g = u_kernel[k].y;
-        vec4 n, f;
-        unpack_layers(texelFetch(t_layers, at, 0), n, f);
+        uvec4 texel = texelFetch(t_layers, at, 0);
+        // DOF_NO_NEAR / DOF_NO_FAR (effects/dof.py: layer_defines): no pixel is in
+        // that layer this frame, so its half of the work is left out
+#ifndef DOF_NO_NEAR
+        vec4 n = unpack_near(texel);
         near += g * n.a * vec4(n.rgb, 1.0);
+#endif
+#ifndef DOF_NO_FAR
+        vec4 f = unpack_far(texel);
         far += g * f.a * vec4(f.rgb, 1.0);
+#endif
     }
     o_layers = pack_layers(mean_colour(near, 1.0), mean_colour(far, 1.0));
 }

@@ -43,10 +43,15 @@ void neighbours(ivec2 pixel, ivec2 last) {
 void upsample(out vec4 near, out vec4 far) {
     vec4 n = vec4(0.0), f = vec4(0.0);
     for (int k = 0; k < 4; ++k) {
-        vec4 a, b;
-        unpack_layers(texelFetch(t_layers, g_base[k], 0), a, b);
+        uvec4 texel = texelFetch(t_layers, g_base[k], 0);
+#ifndef DOF_NO_NEAR   // (effects/dof.py: layer_defines) no pixel in the layer: left out
+        vec4 a = unpack_near(texel);
         n += g_bilinear[k] * a.a * vec4(a.rgb, 1.0);
+#endif
+#ifndef DOF_NO_FAR
+        vec4 b = unpack_far(texel);
         f += g_bilinear[k] * b.a * vec4(b.rgb, 1.0);
+#endif
     }
     near = mean_colour(n, 1.0);
     far = mean_colour(f, 1.0);

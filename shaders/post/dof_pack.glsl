@@ -12,7 +12,5 @@ uvec4 pack_layers(vec4 near, vec4 far) {
     return uvec4(packUnorm2x16(near.rg), packUnorm2x16(near.ba), packUnorm2x16(far.rg), packUnorm2x16(far.ba));
 }
 
-void unpack_layers(uvec4 texel, out vec4 near, out vec4 far) {
-    near = vec4(unpackUnorm2x16(texel.x), unpackUnorm2x16(texel.y));
-    far = vec4(unpackUnorm2x16(texel.z), unpackUnorm2x16(texel.w));
-}
+vec4 unpack_near(uvec4 texel) { return vec4(unpackUnorm2x16(texel.x), unpackUnorm2x16(texel.y)); }
+vec4 unpack_far(uvec4 texel) { return vec4(unpackUnorm2x16(texel.z), unpackUnorm2x16(texel.w)); }

@@ -80,7 +80,7 @@ class DOFPass(EffectPass):
             post.ctx.copy_framebuffer(post.output, post.gbuffer.target_for(post.color))
             return
         layers = self._layer_uniforms(post, properties, self.subject)
-        defines = layer_defines(post)
+        defines = layer_defines(post, layers)
         blurred = self._blurred(post, layers, radius, defines)
         compose = post.program("post/dof_compose.frag", defines)
         post.draw(compose, post.output, {"color": post.color, "depth": post.depth, "normal": post.normal,
@@ -96,7 +96,7 @@ class DOFPass(EffectPass):
         post.draw(post.program("post/dof_split.frag", defines), split_fbo,
                   {"color": post.color, "depth": post.depth, "normal": post.normal}, layers,
                   grow=2 * radius + 8)
-        blur = post.program("post/dof_blur.frag")
+        blur = post.program("post/dof_blur.frag", defines)
         kernel = blur_kernel(radius * size[1] / post.size[1])
         for direction, source, target, grow in (((1.0, 0.0), split, across_fbo, radius + 6),
                                                 ((0.0, 1.0), across, split_fbo, 4)):
@@ -135,12 +135,31 @@ def layer_target(post, key: str, size):
     return texture, fbo
 
 
-def layer_defines(post) -> dict:
-    """DOF_ONE_RADIUS where every visible atom has the same radius: the median is
-    each one's, and the shaders measure none (post/dof_layers.glsl)."""
+def layer_defines(post, layers: dict) -> dict:
+    """The shaders' variant: DOF_ONE_RADIUS where every visible atom has the same
+    radius (the median is each one's: none is measured, post/dof_layers.glsl);
+    DOF_NO_NEAR, DOF_NO_FAR where no pixel of the molecule can fall in that layer
+    (the background, far, blurs to itself): its half of the work is left out."""
     radii = post.frame.selections.radii[post.frame.selections.visible]
     one = len(radii) == 0 or float(radii.max() - radii.min()) <= 1e-4 * float(radii.max())
-    return {"DOF_ONE_RADIUS": True} if one else {}
+    low, high = pixel_depth_range(post, layers, 0.0 if one else 4.0 * layers["u_atom_radius"])
+    tr = layers["u_layers"]
+    defines = {"DOF_ONE_RADIUS": one, "DOF_NO_NEAR": low >= tr[1], "DOF_NO_FAR": high < tr[2]}
+    return {name: True for name, on in defines.items() if on}
+
+
+def pixel_depth_range(post, layers: dict, error: float) -> Tuple[float, float]:
+    """Bounds of the normalised depth a pixel of the molecule can have: its
+    surfaces lie between the molecule's front and back, and an atom's pixel counts
+    at its centre, behind its surface by at most its radius (the largest) plus the
+    `error` of a measured radius; the background (2) is far and blurs to itself."""
+    start, end = layers["u_depth_range"]
+    extent = max(end - start, 1e-4)
+    front, back = (float(v) for v in post.frame.depth_range)
+    radii = post.frame.selections.radii[post.frame.selections.visible]
+    reach = float(radii.max()) if len(radii) else 0.0
+    low, high = (front - start) / extent, (back + reach + error - start) / extent
+    return min(max(low, 0.0), 0.99999), min(max(high, 0.0), 0.99999)   # as post/dof_layers.glsl clamps
 
 
 def layer_depth_range(post, properties, subject=None) -> Tuple[float, float]:

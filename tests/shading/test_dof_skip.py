@@ -1,0 +1,58 @@
+"""dofPost leaves out a layer no pixel falls in (issue 15: the pass costs what the
+picture needs): C60 in focus from its front has no near layer, a molecule in front
+of the focus no far one, and leaving them out changes no pixel."""
+import numpy as np
+import pytest
+
+from molstyle.molecule import read_molecule
+from molstyle.render.effects import dof
+from molstyle.render.headless import render_array
+from molstyle.render.renderer import Renderer
+from molstyle.style.loader import load_style
+from tests.conftest import BUNDLED_MOLECULES
+from tests.shading.test_quality_dof import with_dof
+
+SIZE = (320, 240)
+
+
+def defines_used(gl_ctx, molecule, style):
+    chosen = []
+    original = dof.layer_defines
+
+    def spy(post, layers):
+        chosen.append(original(post, layers))
+        return chosen[-1]
+    dof.layer_defines = spy
+    try:
+        renderer = Renderer(gl_ctx, molecule, style, size=SIZE)
+        image = renderer.render_image()
+        renderer.release()
+    finally:
+        dof.layer_defines = original
+    return chosen[-1], image
+
+
+def everything(post, layers, original=dof.layer_defines):
+    return {k: v for k, v in original(post, layers).items() if not k.startswith("DOF_NO_")}
+
+
+@pytest.mark.parametrize("name, properties, left_out", [
+    ("c60.xyz", {}, "DOF_NO_NEAR"),                                     # autofocus on the front
+    ("caffeine.xyz", {"autofocus": False, "layers": [0.0, 0.0, 1.0, 1.0]}, "DOF_NO_FAR"),
+    ("water.xyz", {"autofocus": False, "layers": [0.0, 0.0, 1.0, 1.0]}, "DOF_NO_NEAR")])
+def test_a_layer_without_pixels_is_left_out_and_changes_nothing(gl_ctx, monkeypatch, name, properties,
+                                                              left_out):
+    molecule = read_molecule(BUNDLED_MOLECULES / name)
+    style = with_dof(load_style("advertisement"), **properties)
+    chosen, skipped = defines_used(gl_ctx, molecule, style)
+    assert left_out in chosen, chosen
+    monkeypatch.setattr(dof, "layer_defines", everything)
+    full = render_array(molecule, style, size=SIZE, ctx=gl_ctx)
+    assert np.array_equal(skipped, full)
+
+
+def test_near_and_far_atoms_keep_both_layers(gl_ctx):
+    molecule = read_molecule(BUNDLED_MOLECULES / "c60.xyz")
+    style = with_dof(load_style("advertisement"), autofocus=False, layers=[0.3, 0.4, 0.6, 0.7])
+    chosen, _ = defines_used(gl_ctx, molecule, style)
+    assert "DOF_NO_NEAR" not in chosen and "DOF_NO_FAR" not in chosen, chosen
