@@ -39,5 +39,7 @@ void main() {
         far += g * f.a * vec4(f.rgb, 1.0);
 #endif
     }
-    o_layers = pack_layers(mean_colour(near, 1.0), mean_colour(far, 1.0));
+    // the radius stays the texel's own (post/dof_split.frag), for the composition
+    o_layers = pack_layers(mean_colour(near, 1.0), mean_colour(far, 1.0),
+                           unpack_radius(texelFetch(t_layers, pixel, 0)));
 }

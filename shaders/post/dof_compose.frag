@@ -39,11 +39,14 @@ void neighbours(ivec2 pixel, ivec2 last) {
     }
 }
 
-// Both layers, each rgb the coverage-weighted colour, a the coverage.
-void upsample(out vec4 near, out vec4 far) {
+// Both layers, each rgb the coverage-weighted colour, a the coverage, and the
+// radius of the atom at `pixel` (its texel's, post/dof_split.frag).
+float upsample(ivec2 pixel, out vec4 near, out vec4 far) {
     vec4 n = vec4(0.0), f = vec4(0.0);
+    float radius = u_atom_radius;
     for (int k = 0; k < 4; ++k) {
         uvec4 texel = texelFetch(t_layers, g_base[k], 0);
+        if (g_base[k] == pixel / 2) radius = unpack_radius(texel);
 #ifndef DOF_NO_NEAR   // (effects/dof.py: layer_defines) no pixel in the layer: left out
         vec4 a = unpack_near(texel);
         n += g_bilinear[k] * a.a * vec4(a.rgb, 1.0);
@@ -55,6 +58,7 @@ void upsample(out vec4 near, out vec4 far) {
     }
     near = mean_colour(n, 1.0);
     far = mean_colour(f, 1.0);
+    return radius;
 }
 
 void main() {
@@ -62,8 +66,8 @@ void main() {
     neighbours(pixel, textureSize(t_layers, 0) - 1);
     vec4 sharp = texelFetch(t_color, pixel, 0);
     vec4 near, far;
-    upsample(near, far);
-    float t = layer_depth(t_depth, t_normal, pixel);
+    float radius = upsample(pixel, near, far);
+    float t = layer_depth_of(texelFetch(t_depth, pixel, 0).r, texelFetch(t_normal, pixel, 0), radius);
     vec3 base = mix(sharp.rgb, far.rgb, far.a > 0.0 ? far_weight(t) : 0.0);
     float to_near = near_weight(t);
     if (u_soft_edges) to_near = max(to_near, min(2.0 * near.a, 1.0));

@@ -17,9 +17,6 @@ float ramp(float a, float b, float t) {
 // the same sphere (an edge, a crease, a bond) the two directions disagree: the
 // median radius.
 float atom_radius(sampler2D normal, ivec2 pixel, float distance) {
-#ifdef DOF_ONE_RADIUS   // every atom has the median radius: nothing to measure
-    return u_atom_radius;
-#else
     ivec2 last = textureSize(normal, 0) - 1;
     for (int step = 2; step >= 1; --step) {
         ivec2 dx = ivec2(step, 0), dy = ivec2(0, step);
@@ -34,21 +31,28 @@ float atom_radius(sampler2D normal, ivec2 pixel, float distance) {
         return clamp(2.0 * per_pixel / (gx + gy), 0.25 * u_atom_radius, 4.0 * u_atom_radius);
     }
     return u_atom_radius;
-#endif
 }
 
 // Linear depth normalised over u_depth_range: 0 front, just under 1 back (so that
 // layers [0, 0, 1, 1] keep every atom in focus); the background is 2. An atom's
-// pixel counts at its centre's depth (surface depth + radius * normal z), so a
-// whole atom falls in one layer.
-float layer_depth(highp sampler2D depth, sampler2D normal, ivec2 pixel) {
-    float d = texelFetch(depth, pixel, 0).r;
+// pixel counts at its centre's depth (surface depth + `radius` * normal z), so a
+// whole atom falls in one layer. `d`: the pixel's depth-buffer value, `n`: its
+// G-buffer normal.
+float layer_depth_of(float d, vec4 n, float radius) {
     if (d >= 1.0) return 2.0;
-    vec4 n = texelFetch(normal, pixel, 0);
-    float distance = linear_depth(d);
-    float centre = n.a > 0.75 ? atom_radius(normal, pixel, distance) * (n.z * 2.0 - 1.0) : 0.0;
-    float t = (distance + centre - u_depth_range.x) / max(u_depth_range.y - u_depth_range.x, 1e-4);
+    float centre = n.a > 0.75 ? radius * (n.z * 2.0 - 1.0) : 0.0;
+    float t = (linear_depth(d) + centre - u_depth_range.x) / max(u_depth_range.y - u_depth_range.x, 1e-4);
     return clamp(t, 0.0, 0.99999);
+}
+
+// The radius of the atom at `pixel`, of depth-buffer value `d`: measured, or the
+// median where every atom has it (DOF_ONE_RADIUS, effects/dof.py: layer_defines).
+float radius_at(sampler2D normal, ivec2 pixel, float d) {
+#ifdef DOF_ONE_RADIUS
+    return u_atom_radius;
+#else
+    return atom_radius(normal, pixel, linear_depth(d));
+#endif
 }
 
 float near_weight(float t) { return 1.0 - ramp(u_layers.x, u_layers.y, t); }

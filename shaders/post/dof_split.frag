@@ -4,7 +4,8 @@
 // layer (both all pixels for the plain method). Per layer: rgb the
 // membership-weighted mean colour, a the mean membership (its coverage), so the
 // blur passes never look at the depth again. Both layers go into one texel
-// (post/dof_pack.glsl): every later pass reads the two with one fetch.
+// (post/dof_pack.glsl) with the radius the 2x2 pixels count their atom's centre
+// by: every later pass reads it all with one fetch.
 precision highp float;
 precision highp int;
 #include "common/depth.glsl"
@@ -21,17 +22,31 @@ layout(location = 0) out uvec4 o_layers;
 void main() {
     ivec2 first = ivec2(gl_FragCoord.xy) * 2;
     ivec2 last = textureSize(t_color, 0) - 1;
+    ivec2 at[4];
+    float depth[4];
+    vec4 normal[4];
+    int inner = 0;            // the pixel most inside its atom: there the radius is measured
+    for (int k = 0; k < 4; ++k) {
+        at[k] = min(first + ivec2(k & 1, k >> 1), last);
+        depth[k] = texelFetch(t_depth, at[k], 0).r;
+        normal[k] = texelFetch(t_normal, at[k], 0);
+        float facing = normal[k].a > 0.75 ? normal[k].z : -1.0;
+        float best = normal[inner].a > 0.75 ? normal[inner].z : -1.0;
+        if (facing > best) inner = k;
+    }
+    // one radius for the 2x2 pixels (mostly one atom; where two meet, the blur
+    // that follows hides a pixel counted with the other's radius)
+    float radius = radius_at(t_normal, at[inner], depth[inner]);
     vec4 near = vec4(0.0), far = vec4(0.0);   // rgb: weighted colour sum, a: weight sum
     for (int k = 0; k < 4; ++k) {
-        ivec2 at = min(first + ivec2(k & 1, k >> 1), last);
-        vec4 c = vec4(texelFetch(t_color, at, 0).rgb, 1.0);
+        vec4 c = vec4(texelFetch(t_color, at[k], 0).rgb, 1.0);
         vec2 w = vec2(1.0);                   // near, far
         if (u_soft_edges) {
-            float t = layer_depth(t_depth, t_normal, at);
+            float t = layer_depth_of(depth[k], normal[k], radius);
             w = vec2(near_weight(t), far_weight(t));
         }
         near += w.x * c;
         far += w.y * c;
     }
-    o_layers = pack_layers(mean_colour(near, 4.0), mean_colour(far, 4.0));
+    o_layers = pack_layers(mean_colour(near, 4.0), mean_colour(far, 4.0), radius);
 }
