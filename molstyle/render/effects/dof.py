@@ -6,23 +6,28 @@ its back; the background lies beyond 1), so a stylesheet means the same for
 every molecule and zoom. With `layers` = [TR0, TR1, TR2, TR3] a pixel is
   near for t <= TR0, lerp(near, focus) to TR1, focus to TR2, lerp(focus, far) to
   TR3, far beyond.
-One pass splits the image into its layers at half resolution (post/dof_split.frag:
-per layer the mean colour of its pixels and their coverage, the depth read once
-per pixel); a separable Gaussian blurs all three layers together, x then y, into
-multiple render targets (post/dof_blur.frag); the composition upsamples them by
-coverage and mixes them with the sharp full-resolution image (post/dof_compose.frag).
-Half resolution costs a quarter of the fill and the blur hides it.
+One pass splits the image into its two layers at half resolution
+(post/dof_split.frag: per layer the mean colour of its pixels and their coverage,
+the depth read once per pixel), packed into one texel (post/dof_pack.glsl: on
+llvmpipe fetches cost more than packing); a separable Gaussian blurs both
+layers together, x then y (post/dof_blur.frag, its taps from `blur_kernel`); the
+composition upsamples them by coverage and mixes them with the sharp
+full-resolution image (post/dof_compose.frag). Half resolution costs a quarter
+of the fill and the blur hides it. A layer no pixel can fall in this frame (C60
+focused on its front has no near layer) is left out of the shaders
+(`layer_defines`).
 
 The plain method blurs the whole image and picks per pixel by its own depth, so
 near atoms keep a sharp outline (the pixels around them are focus pixels) and
 in-focus atoms glow into the blurred far layer around them. With `soft_edges`
 (the default) each layer is blurred only from its own pixels, weighted by their
 layer membership and normalised (no focus colour leaks into the far layer: no
-glow), and the near layer's coverage is blurred with it and composited over the
-rest by that coverage, so a near atom's edge spreads softly over what lies behind.
-Under a near atom's edge the hidden pixels are unknown after the scene pass; the
-blur of the surrounding pixels that are not near stands in for them (a third
-blurred layer), so the edge fades on both sides of the silhouette.
+glow), and the near layer's coverage is blurred with it. The near layer is laid
+over the rest opaque where a near atom is (the pixel's own membership) and where
+its blurred coverage is a half or more (its silhouette), fading out a blur radius
+beyond: a blurred near atom hides what lies behind it (the hidden pixels are
+unknown after the scene pass, so a see-through edge could only show a guess) and
+no sharp rim of an in-focus atom shows at its edge.
 
 Without `focus`, `autofocus` (the default) focuses on the subject: the front of
 the atoms at the image centre (render/effects/autofocus.py) sits a third of the
@@ -30,10 +35,12 @@ way into the focus layer [TR1, TR2], and depth counts in units of the molecule's
 diameter from there, the same in every view, so a flat molecule seen face on is
 sharp all over and a ball's front is sharp where its back is soft.
 
-A pixel's layer is that of its atom's centre (its depth plus the median atom
-radius times its normal's z), not of its own surface point, so an atom across a
-layer border is blurred as a whole, not half sharp and half soft. The blur
-radius is in pixels of a 768-pixel-high image and scales with the target.
+A pixel's layer is that of its atom's centre (its depth plus the atom's radius
+times its normal's z), not of its own surface point, so an atom across a layer
+border is blurred as a whole, not half sharp and half soft. The radius is read
+from the G-buffer (how the normal turns across the screen, post/dof_layers.glsl)
+once per 2x2 pixels, unless every atom has the same one. The blur radius is in
+pixels of a 768-pixel-high image and scales with the target.
 
 With `focus` (a selection, docs/rules.md) the depth is normalised so that the
 selected atoms sit in the middle of the focus layer [TR1, TR2] (and follow it as
