@@ -1,23 +1,25 @@
 #version 300 es
-// Layered DoF, first pass: each texel of the half-resolution target gathers its
+// Layered DoF, first pass: each texel of the half-resolution targets gathers its
 // 2x2 full-resolution pixels once and splits them into the near and the far
-// layer (both all pixels for the plain method). Per layer: rgb the
-// membership-weighted mean colour, a the mean membership (its coverage), so the
-// blur passes never look at the depth again. Both layers go into one texel
-// (post/dof_pack.glsl) with the radius the 2x2 pixels count their atom's centre
-// by: every later pass reads it all with one fetch.
+// layer (both all pixels for the plain method). Per layer premultiplied: rgb the
+// membership-weighted colour, a the mean membership (its coverage), so the blur
+// and the upsample are plain bilinear filtering of RGBA (on llvmpipe a filtered
+// 8-bit fetch costs about half a plain fetch and a division) and never look at
+// the depth again. A third target keeps the radius the 2x2 pixels count their
+// atom's centre by, for the composition.
 precision highp float;
 precision highp int;
 #include "common/depth.glsl"
 #include "post/dof_layers.glsl"
-#include "post/dof_pack.glsl"
 
 uniform sampler2D t_color;
 uniform highp sampler2D t_depth;
 uniform sampler2D t_normal;
 uniform bool u_soft_edges;
 
-layout(location = 0) out uvec4 o_layers;
+layout(location = 0) out vec4 o_near;
+layout(location = 1) out vec4 o_far;
+layout(location = 2) out vec4 o_radius;
 
 void main() {
     ivec2 first = ivec2(gl_FragCoord.xy) * 2;
@@ -37,7 +39,7 @@ void main() {
     // one radius for the 2x2 pixels (mostly one atom; where two meet, the blur
     // that follows hides a pixel counted with the other's radius)
     float radius = radius_at(t_normal, at[inner], depth[inner]);
-    vec4 near = vec4(0.0), far = vec4(0.0);   // rgb: weighted colour sum, a: weight sum
+    vec4 near = vec4(0.0), far = vec4(0.0);
     for (int k = 0; k < 4; ++k) {
         vec4 c = vec4(texelFetch(t_color, at[k], 0).rgb, 1.0);
         vec2 w = vec2(1.0);                   // near, far
@@ -48,5 +50,7 @@ void main() {
         near += w.x * c;
         far += w.y * c;
     }
-    o_layers = pack_layers(mean_colour(near, 4.0), mean_colour(far, 4.0), radius);
+    o_near = near * 0.25;
+    o_far = far * 0.25;
+    o_radius = vec4(encode_radius(radius), 0.0, 0.0, 1.0);
 }

@@ -7,11 +7,11 @@ every molecule and zoom. With `layers` = [TR0, TR1, TR2, TR3] a pixel is
   near for t <= TR0, lerp(near, focus) to TR1, focus to TR2, lerp(focus, far) to
   TR3, far beyond.
 One pass splits the image into its two layers at half resolution
-(post/dof_split.frag: per layer the mean colour of its pixels and their coverage,
-the depth read once per pixel), packed into one texel (post/dof_pack.glsl: on
-llvmpipe fetches cost more than packing); a separable Gaussian blurs both
-layers together, x then y (post/dof_blur.frag, its taps from `blur_kernel`); the
-composition upsamples them by coverage and mixes them with the sharp
+(post/dof_split.frag: per layer its pixels' colour premultiplied by their
+membership and their coverage, the depth read once per pixel); a separable
+Gaussian blurs both layers together, x then y, two taps a bilinear fetch
+(post/dof_blur.frag, its taps from `blur_kernel`); the composition upsamples
+them bilinearly (premultiplied: by coverage) and mixes them with the sharp
 full-resolution image (post/dof_compose.frag). Half resolution costs a quarter
 of the fill and the blur hides it. A layer no pixel can fall in this frame (C60
 focused on its front has no near layer) is left out of the shaders
@@ -50,14 +50,13 @@ grows until it fits, so every selected atom stays sharp.
 """
 from typing import Sequence, Tuple
 
-import moderngl
 import numpy as np
 
 from molstyle.render.effects import EffectPass, register_pass
 from molstyle.render.effects.autofocus import SubjectCache
 from molstyle.render.targets import half_size
 
-LAYER_COUNT = 2  # near, far: packed into one RGBA32UI texel (post/dof_pack.glsl)
+LAYER_COUNT = 2  # near, far: the blurred targets (post/dof_blur.frag)
 REFERENCE_HEIGHT = 768.0   # blur_size is in pixels of an image this high
 SUBJECT_IN_BAND = 1.0 / 3.0   # where the subject's front sits in [TR1, TR2]
 MAX_TAPS = 64                 # post/dof_blur.frag's u_kernel
@@ -88,16 +87,18 @@ class DOFPass(EffectPass):
             return
         layers = self._layer_uniforms(post, properties, self.subject)
         defines = layer_defines(post, layers)
-        blurred = self._blurred(post, layers, radius, defines)
+        near, far, radii = self._blurred(post, layers, radius, defines)
         compose = post.program("post/dof_compose.frag", defines)
         post.draw(compose, post.output, {"color": post.color, "depth": post.depth, "normal": post.normal,
-                                         "layers": blurred}, layers)
+                                         "near": near, "far": far, "radius": radii}, layers)
 
     def _blurred(self, post, layers: dict, radius: float, defines: dict):
-        """Both layers at half resolution, blurred, packed (post/dof_pack.glsl)."""
+        """The near and far layers at half resolution, blurred, premultiplied by
+        their coverage; and each texel's atom radius (post/dof_split.frag)."""
         size = half_size(post.size)
-        split, split_fbo = layer_target(post, "dof-layers", size)
-        across, across_fbo = layer_target(post, "dof-across", size)
+        split, split_fbo = post.scratch.get_many("dof-layers", size, 3)
+        across, across_fbo = post.scratch.get_many("dof-across", size, LAYER_COUNT)
+        blurred, blurred_fbo = post.scratch.get_many("dof-blurred", size, LAYER_COUNT)
         # inside the output's region, each pass covers what the next one reads:
         # the y blur reads the x blur +-radius, which reads the split +-radius
         post.draw(post.program("post/dof_split.frag", defines), split_fbo,
@@ -105,11 +106,11 @@ class DOFPass(EffectPass):
                   grow=2 * radius + 8)
         blur = post.program("post/dof_blur.frag", defines)
         kernel = blur_kernel(radius * size[1] / post.size[1])
-        for direction, source, target, grow in (((1.0, 0.0), split, across_fbo, radius + 6),
-                                                ((0.0, 1.0), across, split_fbo, 4)):
-            post.draw(blur, target, {"layers": source},
+        for direction, source, target, grow in (((1.0, 0.0), split[:2], across_fbo, radius + 6),
+                                                ((0.0, 1.0), across, blurred_fbo, 4)):
+            post.draw(blur, target, dict(zip(("near", "far"), source)),
                       {"u_direction": direction, **kernel}, grow=grow)
-        return split
+        return blurred + split[2:]
 
     @staticmethod
     def _layer_uniforms(post, properties, subject=None):
@@ -122,24 +123,24 @@ class DOFPass(EffectPass):
 
 def blur_kernel(radius: float) -> dict:
     """The taps of one direction of the Gaussian of `radius` texels (sigma half of
-    it, cut at the radius), as u_taps and u_kernel: whole-texel offsets, weights
-    summing to 1. Past MAX_TAPS taps they spread out evenly over the radius."""
-    taps = min(int(np.ceil(radius)), (MAX_TAPS - 1) // 2)
+    it, cut at the radius), as u_taps and u_kernel (offset in texels, weight; the
+    weights sum to 1). Two neighbouring taps on a side are one bilinear fetch
+    between them, placed by their weights. Past MAX_TAPS taps they spread out
+    evenly over the radius."""
+    taps = min(int(np.ceil(radius)), MAX_TAPS - 1)
     stride = radius / taps if taps else 0.0
-    offsets = np.arange(-taps, taps + 1) * stride
+    offsets = np.arange(1, taps + 1) * stride
     sigma = max(radius * 0.5, 0.5)
     weights = np.exp(-offsets ** 2 / (2.0 * sigma * sigma))
+    pairs = [(0.0, 1.0)]
+    for i in range(0, taps, 2):
+        o, w = offsets[i:i + 2], weights[i:i + 2]
+        at = float((o * w).sum() / w.sum())
+        pairs += [(at, float(w.sum())), (-at, float(w.sum()))]
     kernel = np.zeros((MAX_TAPS, 2), np.float32)
-    kernel[:len(offsets)] = np.stack([np.floor(offsets + 0.5), weights / weights.sum()], axis=1)
-    return {"u_taps": len(offsets), "u_kernel": [(float(o), float(w)) for o, w in kernel]}
-
-
-def layer_target(post, key: str, size):
-    """A half-resolution RGBA32UI target for the packed layers (integer textures
-    are read with texelFetch: nearest, never filtered)."""
-    texture, fbo = post.scratch.get(key, size, components=4, dtype="u4")
-    texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
-    return texture, fbo
+    kernel[:len(pairs)] = pairs
+    kernel[:, 1] /= kernel[:, 1].sum()
+    return {"u_taps": len(pairs), "u_kernel": [(float(o), float(w)) for o, w in kernel]}
 
 
 def layer_defines(post, layers: dict) -> dict:
