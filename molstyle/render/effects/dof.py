@@ -82,11 +82,12 @@ class DOFPass(EffectPass):
 
     def run(self, post, properties) -> None:
         radius = blur_radius(properties, post.size)
-        if radius <= 0.0:   # nothing to blur: the image as it is
+        layers = self._layer_uniforms(post, properties, self.subject) if radius > 0.0 else None
+        defines = layer_defines(post, layers) if layers else {}
+        if radius <= 0.0 or {"DOF_NO_NEAR", "DOF_NO_FAR"} <= set(defines):
+            # nothing to blur, or every pixel in focus: the image as it is
             post.ctx.copy_framebuffer(post.output, post.gbuffer.target_for(post.color))
             return
-        layers = self._layer_uniforms(post, properties, self.subject)
-        defines = layer_defines(post, layers)
         near, far, radii = self._blurred(post, layers, radius, defines)
         compose = post.program("post/dof_compose.frag", defines)
         post.draw(compose, post.output, {"color": post.color, "depth": post.depth, "normal": post.normal,
