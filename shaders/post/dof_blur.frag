@@ -1,52 +1,40 @@
 #version 300 es
-// One direction of the layered DoF blur, all three layers at once (multiple
-// render targets, half resolution). Each tap weighs by its layer coverage (a, from
-// post/dof_split.frag or the previous direction). Output per layer: rgb the
-// weighted mean colour, a the blurred coverage (weights over the Gaussian), so
-// the two directions give exactly the 2-D coverage-weighted blur.
+// One direction of the layered DoF blur, both layers at once (multiple render
+// targets, half resolution). The layers are premultiplied by their coverage
+// (post/dof_split.frag), so a plain Gaussian of RGBA is the coverage-weighted
+// blur, and the bilinear filter halves the taps: two neighbouring taps are one
+// fetch between them, placed by their weights (effects/dof.py: blur_kernel).
 precision highp float;
 precision highp int;
 
-#define MAX_TAPS 48
+#define MAX_TAPS 64
 
 uniform sampler2D t_near;
 uniform sampler2D t_far;
-uniform sampler2D t_behind;
 uniform vec2 u_direction;
-uniform float u_blur_radius;          // pixels of this target
+uniform int u_taps;                   // how many of the taps below
+uniform vec2 u_kernel[MAX_TAPS];      // per tap: its offset in texels, its weight (they sum to 1)
 
 layout(location = 0) out vec4 o_near;
 layout(location = 1) out vec4 o_far;
-layout(location = 2) out vec4 o_behind;
-
-vec4 mean(vec4 sum, float gauss) {
-    return vec4(sum.a > 0.0 ? sum.rgb / sum.a : vec3(0.0), sum.a / gauss);
-}
 
 void main() {
-    ivec2 pixel = ivec2(gl_FragCoord.xy);
-    ivec2 last = textureSize(t_near, 0) - 1;
-    float taps = min(ceil(u_blur_radius), float(MAX_TAPS));
-    float stride = taps > 0.0 ? u_blur_radius / taps : 0.0;
-    float sigma = max(u_blur_radius * 0.5, 0.5);
-    // per layer: rgb the weighted colour sum, a the weight sum
-    vec4 near = vec4(0.0), far = vec4(0.0), behind = vec4(0.0);
-    float gauss = 0.0;
-    int count = 2 * int(taps) + 1;
-    for (int k = 0; k < 2 * MAX_TAPS + 1; ++k) {
-        if (k >= count) break;   // the same for every pixel: the loop really ends here
-        float offset = float(k - int(taps)) * stride;
-        ivec2 at = clamp(pixel + ivec2(u_direction * floor(offset + 0.5)), ivec2(0), last);
-        float g = exp(-offset * offset / (2.0 * sigma * sigma));
-        vec4 n = texelFetch(t_near, at, 0);
-        vec4 f = texelFetch(t_far, at, 0);
-        vec4 b = texelFetch(t_behind, at, 0);
-        near += g * n.a * vec4(n.rgb, 1.0);
-        far += g * f.a * vec4(f.rgb, 1.0);
-        behind += g * b.a * vec4(b.rgb, 1.0);
-        gauss += g;
+    vec2 texel = 1.0 / vec2(textureSize(t_near, 0));
+    vec2 at = gl_FragCoord.xy * texel;
+    vec2 step = u_direction * texel;
+    vec4 near = vec4(0.0), far = vec4(0.0);
+    for (int k = 0; k < MAX_TAPS; ++k) {
+        if (k >= u_taps) break;   // the same for every pixel: the loop really ends here
+        vec2 tap = at + step * u_kernel[k].x;
+        // DOF_NO_NEAR / DOF_NO_FAR (effects/dof.py: layer_defines): no pixel is in
+        // that layer this frame, so its half of the work is left out
+#ifndef DOF_NO_NEAR
+        near += u_kernel[k].y * texture(t_near, tap);
+#endif
+#ifndef DOF_NO_FAR
+        far += u_kernel[k].y * texture(t_far, tap);
+#endif
     }
-    o_near = mean(near, gauss);
-    o_far = mean(far, gauss);
-    o_behind = mean(behind, gauss);
+    o_near = near;
+    o_far = far;
 }

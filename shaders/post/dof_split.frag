@@ -1,9 +1,12 @@
 #version 300 es
 // Layered DoF, first pass: each texel of the half-resolution targets gathers its
-// 2x2 full-resolution pixels once and splits them into the three layers (near,
-// far, behind = all but near; every layer all pixels for the plain method). Per
-// layer: rgb the membership-weighted mean colour, a the mean membership, so the
-// blur passes never look at the depth again.
+// 2x2 full-resolution pixels once and splits them into the near and the far
+// layer (both all pixels for the plain method). Per layer premultiplied: rgb the
+// membership-weighted colour, a the mean membership (its coverage), so the blur
+// and the upsample are plain bilinear filtering of RGBA (on llvmpipe a filtered
+// 8-bit fetch costs about half a plain fetch and a division) and never look at
+// the depth again. A third target keeps the radius the 2x2 pixels count their
+// atom's centre by, for the composition.
 precision highp float;
 precision highp int;
 #include "common/depth.glsl"
@@ -16,33 +19,38 @@ uniform bool u_soft_edges;
 
 layout(location = 0) out vec4 o_near;
 layout(location = 1) out vec4 o_far;
-layout(location = 2) out vec4 o_behind;
-
-vec4 layer(vec3 weighted, float weight) {
-    return vec4(weight > 0.0 ? weighted / weight : vec3(0.0), weight * 0.25);
-}
+layout(location = 2) out vec4 o_radius;
 
 void main() {
     ivec2 first = ivec2(gl_FragCoord.xy) * 2;
     ivec2 last = textureSize(t_color, 0) - 1;
-    vec3 near = vec3(0.0), far = vec3(0.0), behind = vec3(0.0);
-    vec3 weights = vec3(0.0);                 // near, far, behind
+    ivec2 at[4];
+    float depth[4];
+    vec4 normal[4];
+    int inner = 0;            // the pixel most inside its atom: there the radius is measured
     for (int k = 0; k < 4; ++k) {
-        ivec2 at = min(first + ivec2(k & 1, k >> 1), last);
-        vec3 c = texelFetch(t_color, at, 0).rgb;
-        vec3 w = vec3(1.0);
+        at[k] = min(first + ivec2(k & 1, k >> 1), last);
+        depth[k] = texelFetch(t_depth, at[k], 0).r;
+        normal[k] = texelFetch(t_normal, at[k], 0);
+        float facing = normal[k].a > 0.75 ? normal[k].z : -1.0;
+        float best = normal[inner].a > 0.75 ? normal[inner].z : -1.0;
+        if (facing > best) inner = k;
+    }
+    // one radius for the 2x2 pixels (mostly one atom; where two meet, the blur
+    // that follows hides a pixel counted with the other's radius)
+    float radius = radius_at(t_normal, at[inner], depth[inner]);
+    vec4 near = vec4(0.0), far = vec4(0.0);
+    for (int k = 0; k < 4; ++k) {
+        vec4 c = vec4(texelFetch(t_color, at[k], 0).rgb, 1.0);
+        vec2 w = vec2(1.0);                   // near, far
         if (u_soft_edges) {
-            float t = layer_depth(t_depth, t_normal, at);
-            w.x = near_weight(t);
-            w.y = far_weight(t);
-            w.z = 1.0 - w.x;
+            float t = layer_depth_of(depth[k], normal[k], radius);
+            w = vec2(near_weight(t), far_weight(t));
         }
         near += w.x * c;
         far += w.y * c;
-        behind += w.z * c;
-        weights += w;
     }
-    o_near = layer(near, weights.x);
-    o_far = layer(far, weights.y);
-    o_behind = layer(behind, weights.z);
+    o_near = near * 0.25;
+    o_far = far * 0.25;
+    o_radius = vec4(encode_radius(radius), 0.0, 0.0, 1.0);
 }

@@ -6,23 +6,28 @@ its back; the background lies beyond 1), so a stylesheet means the same for
 every molecule and zoom. With `layers` = [TR0, TR1, TR2, TR3] a pixel is
   near for t <= TR0, lerp(near, focus) to TR1, focus to TR2, lerp(focus, far) to
   TR3, far beyond.
-One pass splits the image into its layers at half resolution (post/dof_split.frag:
-per layer the mean colour of its pixels and their coverage, the depth read once
-per pixel); a separable Gaussian blurs all three layers together, x then y, into
-multiple render targets (post/dof_blur.frag); the composition upsamples them by
-coverage and mixes them with the sharp full-resolution image (post/dof_compose.frag).
-Half resolution costs a quarter of the fill and the blur hides it.
+One pass splits the image into its two layers at half resolution
+(post/dof_split.frag: per layer its pixels' colour premultiplied by their
+membership and their coverage, the depth read once per pixel); a separable
+Gaussian blurs both layers together, x then y, two taps a bilinear fetch
+(post/dof_blur.frag, its taps from `blur_kernel`); the composition upsamples
+them bilinearly (premultiplied: by coverage) and mixes them with the sharp
+full-resolution image (post/dof_compose.frag). Half resolution costs a quarter
+of the fill and the blur hides it. A layer no pixel can fall in this frame (C60
+focused on its front has no near layer) is left out of the shaders
+(`layer_defines`).
 
 The plain method blurs the whole image and picks per pixel by its own depth, so
 near atoms keep a sharp outline (the pixels around them are focus pixels) and
 in-focus atoms glow into the blurred far layer around them. With `soft_edges`
 (the default) each layer is blurred only from its own pixels, weighted by their
 layer membership and normalised (no focus colour leaks into the far layer: no
-glow), and the near layer's coverage is blurred with it and composited over the
-rest by that coverage, so a near atom's edge spreads softly over what lies behind.
-Under a near atom's edge the hidden pixels are unknown after the scene pass; the
-blur of the surrounding pixels that are not near stands in for them (a third
-blurred layer), so the edge fades on both sides of the silhouette.
+glow), and the near layer's coverage is blurred with it. The near layer is laid
+over the rest opaque where a near atom is (the pixel's own membership) and where
+its blurred coverage is a half or more (its silhouette), fading out a blur radius
+beyond: a blurred near atom hides what lies behind it (the hidden pixels are
+unknown after the scene pass, so a see-through edge could only show a guess) and
+no sharp rim of an in-focus atom shows at its edge.
 
 Without `focus`, `autofocus` (the default) focuses on the subject: the front of
 the atoms at the image centre (render/effects/autofocus.py) sits a third of the
@@ -30,10 +35,12 @@ way into the focus layer [TR1, TR2], and depth counts in units of the molecule's
 diameter from there, the same in every view, so a flat molecule seen face on is
 sharp all over and a ball's front is sharp where its back is soft.
 
-A pixel's layer is that of its atom's centre (its depth plus the median atom
-radius times its normal's z), not of its own surface point, so an atom across a
-layer border is blurred as a whole, not half sharp and half soft. The blur
-radius is in pixels of a 768-pixel-high image and scales with the target.
+A pixel's layer is that of its atom's centre (its depth plus the atom's radius
+times its normal's z), not of its own surface point, so an atom across a layer
+border is blurred as a whole, not half sharp and half soft. The radius is read
+from the G-buffer (how the normal turns across the screen, post/dof_layers.glsl)
+once per 2x2 pixels, unless every atom has the same one. The blur radius is in
+pixels of a 768-pixel-high image and scales with the target.
 
 With `focus` (a selection, docs/rules.md) the depth is normalised so that the
 selected atoms sit in the middle of the focus layer [TR1, TR2] (and follow it as
@@ -49,9 +56,10 @@ from molstyle.render.effects import EffectPass, register_pass
 from molstyle.render.effects.autofocus import SubjectCache
 from molstyle.render.targets import half_size
 
-LAYER_COUNT = 3  # near, far, behind: the render targets of post/dof_split.frag and dof_blur.frag
+LAYER_COUNT = 2  # near, far: the blurred targets (post/dof_blur.frag)
 REFERENCE_HEIGHT = 768.0   # blur_size is in pixels of an image this high
 SUBJECT_IN_BAND = 1.0 / 3.0   # where the subject's front sits in [TR1, TR2]
+MAX_TAPS = 64                 # post/dof_blur.frag's u_kernel
 
 
 def blur_radius(properties, size) -> float:
@@ -62,7 +70,7 @@ def blur_radius(properties, size) -> float:
 @register_pass("dofPost")
 class DOFPass(EffectPass):
     glsl = ("post/dof_split.frag", "post/dof_blur.frag", "post/dof_compose.frag")
-    internal_uniforms = frozenset({"u_direction", "u_blur_radius", "u_atom_radius"})
+    internal_uniforms = frozenset({"u_direction", "u_taps", "u_kernel", "u_atom_radius"})
 
     def __init__(self):
         self.subject = SubjectCache()
@@ -74,33 +82,36 @@ class DOFPass(EffectPass):
 
     def run(self, post, properties) -> None:
         radius = blur_radius(properties, post.size)
-        if radius <= 0.0:   # nothing to blur: the image as it is
+        layers = self._layer_uniforms(post, properties, self.subject) if radius > 0.0 else None
+        defines = layer_defines(post, layers) if layers else {}
+        if radius <= 0.0 or {"DOF_NO_NEAR", "DOF_NO_FAR"} <= set(defines):
+            # nothing to blur, or every pixel in focus: the image as it is
             post.ctx.copy_framebuffer(post.output, post.gbuffer.target_for(post.color))
             return
-        layers = self._layer_uniforms(post, properties, self.subject)
-        near, far, behind = self._blurred(post, layers, radius)
-        compose = post.program("post/dof_compose.frag")
+        near, far, radii = self._blurred(post, layers, radius, defines)
+        compose = post.program("post/dof_compose.frag", defines)
         post.draw(compose, post.output, {"color": post.color, "depth": post.depth, "normal": post.normal,
-                                         "near": near, "far": far, "behind": behind},
-                  layers)
+                                         "near": near, "far": far, "radius": radii}, layers)
 
-    def _blurred(self, post, layers: dict, radius: float):
-        """The three layers at half resolution, blurred: rgb colour, a coverage."""
+    def _blurred(self, post, layers: dict, radius: float, defines: dict):
+        """The near and far layers at half resolution, blurred, premultiplied by
+        their coverage; and each texel's atom radius (post/dof_split.frag)."""
         size = half_size(post.size)
-        split, split_fbo = post.scratch.get_many("dof-layers", size, LAYER_COUNT)
+        split, split_fbo = post.scratch.get_many("dof-layers", size, 3)
         across, across_fbo = post.scratch.get_many("dof-across", size, LAYER_COUNT)
+        blurred, blurred_fbo = post.scratch.get_many("dof-blurred", size, LAYER_COUNT)
         # inside the output's region, each pass covers what the next one reads:
         # the y blur reads the x blur +-radius, which reads the split +-radius
-        post.draw(post.program("post/dof_split.frag"), split_fbo,
+        post.draw(post.program("post/dof_split.frag", defines), split_fbo,
                   {"color": post.color, "depth": post.depth, "normal": post.normal}, layers,
                   grow=2 * radius + 8)
-        blur = post.program("post/dof_blur.frag")
-        half_radius = radius * size[1] / post.size[1]
-        for direction, source, target, grow in (((1.0, 0.0), split, across_fbo, radius + 6),
-                                                ((0.0, 1.0), across, split_fbo, 4)):
-            post.draw(blur, target, dict(zip(("near", "far", "behind"), source)),
-                      {"u_direction": direction, "u_blur_radius": half_radius}, grow=grow)
-        return split
+        blur = post.program("post/dof_blur.frag", defines)
+        kernel = blur_kernel(radius * size[1] / post.size[1])
+        for direction, source, target, grow in (((1.0, 0.0), split[:2], across_fbo, radius + 6),
+                                                ((0.0, 1.0), across, blurred_fbo, 4)):
+            post.draw(blur, target, dict(zip(("near", "far"), source)),
+                      {"u_direction": direction, **kernel}, grow=grow)
+        return blurred + split[2:]
 
     @staticmethod
     def _layer_uniforms(post, properties, subject=None):
@@ -109,6 +120,55 @@ class DOFPass(EffectPass):
                 "u_soft_edges": bool(properties["soft_edges"]),
                 "u_depth_range": layer_depth_range(post, properties, subject),
                 "u_atom_radius": float(np.median(radii)) if len(radii) else 0.0}
+
+
+def blur_kernel(radius: float) -> dict:
+    """The taps of one direction of the Gaussian of `radius` texels (sigma half of
+    it, cut at the radius), as u_taps and u_kernel (offset in texels, weight; the
+    weights sum to 1). Two neighbouring taps on a side are one bilinear fetch
+    between them, placed by their weights. Past MAX_TAPS taps they spread out
+    evenly over the radius."""
+    taps = min(int(np.ceil(radius)), MAX_TAPS - 1)
+    stride = radius / taps if taps else 0.0
+    offsets = np.arange(1, taps + 1) * stride
+    sigma = max(radius * 0.5, 0.5)
+    weights = np.exp(-offsets ** 2 / (2.0 * sigma * sigma))
+    pairs = [(0.0, 1.0)]
+    for i in range(0, taps, 2):
+        o, w = offsets[i:i + 2], weights[i:i + 2]
+        at = float((o * w).sum() / w.sum())
+        pairs += [(at, float(w.sum())), (-at, float(w.sum()))]
+    kernel = np.zeros((MAX_TAPS, 2), np.float32)
+    kernel[:len(pairs)] = pairs
+    kernel[:, 1] /= kernel[:, 1].sum()
+    return {"u_taps": len(pairs), "u_kernel": [(float(o), float(w)) for o, w in kernel]}
+
+
+def layer_defines(post, layers: dict) -> dict:
+    """The shaders' variant: DOF_ONE_RADIUS where every visible atom has the same
+    radius (the median is each one's: none is measured, post/dof_layers.glsl);
+    DOF_NO_NEAR, DOF_NO_FAR where no pixel of the molecule can fall in that layer
+    (the background, far, blurs to itself): its half of the work is left out."""
+    radii = post.frame.selections.radii[post.frame.selections.visible]
+    one = len(radii) == 0 or float(radii.max() - radii.min()) <= 1e-4 * float(radii.max())
+    low, high = pixel_depth_range(post, layers, 0.0 if one else 4.0 * layers["u_atom_radius"])
+    tr = layers["u_layers"]
+    defines = {"DOF_ONE_RADIUS": one, "DOF_NO_NEAR": low >= tr[1], "DOF_NO_FAR": high < tr[2]}
+    return {name: True for name, on in defines.items() if on}
+
+
+def pixel_depth_range(post, layers: dict, error: float) -> Tuple[float, float]:
+    """Bounds of the normalised depth a pixel of the molecule can have: its
+    surfaces lie between the molecule's front and back, and an atom's pixel counts
+    at its centre, behind its surface by at most its radius (the largest) plus the
+    `error` of a measured radius; the background (2) is far and blurs to itself."""
+    start, end = layers["u_depth_range"]
+    extent = max(end - start, 1e-4)
+    front, back = (float(v) for v in post.frame.depth_range)
+    radii = post.frame.selections.radii[post.frame.selections.visible]
+    reach = float(radii.max()) if len(radii) else 0.0
+    low, high = (front - start) / extent, (back + reach + error - start) / extent
+    return min(max(low, 0.0), 0.99999), min(max(high, 0.0), 0.99999)   # as post/dof_layers.glsl clamps
 
 
 def layer_depth_range(post, properties, subject=None) -> Tuple[float, float]:
