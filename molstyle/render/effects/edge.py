@@ -1,19 +1,28 @@
 """The pass of `edgePost` (declared in molstyle/shading/edge.py): image-space
-outlines from the normal and depth buffers (Sobel).
+outlines from the normal and depth buffers.
 
-One full-screen pass (shaders/post/edge.frag). It finds silhouettes against the
-background and against other atoms (depth jumps) and the junctions where a bond
-enters an atom (a change of kind in the window); other creases with `creases`.
-The stride is in pixels of a 768-pixel-high image and scales with the target,
-so a 2048-wide still has the lines of the 1024 one; a line is one pixel at
-least (a hairline), so a small image keeps its outlines. Lines also fade with the drawn
-objects' size on screen (`fade_below`): line density control for proteins.
+Three full-screen passes, inside the molecule's rectangle (render/region.py):
+  1. shaders/post/edge_seed.frag: neighbouring pixels compared, so a line starts
+     exactly where the depth or the normal steps (silhouettes, atom-bond
+     junctions, creases with `creases`), whatever the stride;
+  2. edge_spread.frag and 3. edge.frag: an exact Euclidean distance transform
+     over a radius that grows with the stride (rows, then columns), so every
+     line is as wide as the stride says, single and unbroken. A silhouette's
+     ink lies on its far side (the object in front keeps its colour: small
+     atoms and thin bonds stay atoms and bonds); a junction's on both sides.
+Lines are about 2 * stride pixels wide. The stride is in pixels of a
+768-pixel-high image and scales with the target, so a 2048-wide still has the
+lines of the 1024 one; a line is two pixels at least, so a small image keeps
+its outlines. Lines also fade with the drawn objects' size on screen
+(`fade_below`): line density control for proteins.
 """
 import numpy as np
 
 from molstyle.render.effects import EffectPass, register_pass
 
 EDGE_FRAGMENT = "post/edge.frag"
+SEED_FRAGMENT = "post/edge_seed.frag"
+SPREAD_FRAGMENT = "post/edge_spread.frag"
 REFERENCE_HEIGHT = 768.0
 
 
@@ -24,6 +33,13 @@ def stride_width(sample_distance: float, height: int) -> float:
 
 def stride_pixels(sample_distance: float, height: int) -> int:
     return max(1, int(round(stride_width(sample_distance, height))))
+
+
+def line_radii(stride: int):
+    """(silhouette, centred) radii in pixels around the pixels a line starts on: a
+    silhouette starts on the pixel pair across it and spreads on its far side to
+    2 * stride pixels; a centred line starts on two pixels too and spreads both ways."""
+    return 2 * stride - 2, stride - 1
 
 
 def full_height(post) -> float:
@@ -54,16 +70,27 @@ def line_opacity(properties, post) -> float:
 
 @register_pass("edgePost")
 class EdgePass(EffectPass):
-    glsl = (EDGE_FRAGMENT,)
-    internal_uniforms = frozenset({"u_stride", "u_line_opacity"})
+    glsl = (SEED_FRAGMENT, SPREAD_FRAGMENT, EDGE_FRAGMENT)
+    internal_uniforms = frozenset({"u_radius", "u_silhouette_radius", "u_centred_radius",
+                                   "u_line_opacity"})
 
     def reach(self, post, properties):
-        # ink lies at most one stride outside a silhouette
-        return stride_pixels(properties["sample_distance"], post.size[1]) + 2
+        # ink lies at most 2 * stride pixels outside a silhouette
+        return 2 * stride_pixels(properties["sample_distance"], post.size[1]) + 2
 
     def run(self, post, properties) -> None:
-        uniforms = {**self.uniforms(properties),
-                    "u_stride": stride_pixels(properties["sample_distance"], post.size[1]),
-                    "u_line_opacity": line_opacity(properties, post)}
+        silhouette, centred = line_radii(stride_pixels(properties["sample_distance"], post.size[1]))
+        radius = max(silhouette, centred)
+        declared = self.uniforms(properties)
+        seed, seed_fbo = post.scratch.get("edge-seed", post.size, dtype="f4")
+        post.draw(post.program(SEED_FRAGMENT), seed_fbo, {"normal": post.normal, "depth": post.depth},
+                  declared, grow=2 * radius + 1)
+        spread = seed
+        if radius > 0:   # a radius of 0 spreads nothing: the seeds are their own distances
+            spread, spread_fbo = post.scratch.get("edge-spread", post.size, dtype="f4")
+            post.draw(post.program(SPREAD_FRAGMENT), spread_fbo, {"seed": seed},
+                      {"u_radius": radius}, grow=radius + 1)
         post.draw(post.program(EDGE_FRAGMENT), post.output,
-                  {"color": post.color, "normal": post.normal, "depth": post.depth}, uniforms)
+                  {"color": post.color, "depth": post.depth, "spread": spread},
+                  {**declared, "u_radius": radius, "u_silhouette_radius": float(silhouette),
+                   "u_centred_radius": float(centred), "u_line_opacity": line_opacity(properties, post)})
