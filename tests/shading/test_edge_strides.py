@@ -1,0 +1,63 @@
+"""edgePost at a wide stride (issue 13, point 5): one line per silhouette, no
+hooks or hatching inside atoms, unbroken junctions; measured against the exact
+projected geometry (tests/shading/edge_geometry.py), not against the G-buffer
+the pass reads.
+
+Strides of 3 to 5 pixels on a 512x384 image (sample_distance 6 to 10: the
+property counts pixels of a 768-pixel-high image), as 3 to 5 at 1024x768.
+Before the seed-and-spread passes (molstyle/render/effects/edge.py) a Sobel
+window sampled a stride apart read the steps it did not straddle: a bond about
+two strides wide got two or three lines on each side, or a line lifted off it
+with background between.
+"""
+import numpy as np
+import pytest
+
+from molstyle.molecule import read_molecule
+from molstyle.providers.camera import View, rotation_matrix
+from molstyle.render.renderer import Renderer
+from tests.conftest import BUNDLED_MOLECULES
+from tests.scenes import light, molecule, style
+from tests.shading.edge_geometry import Visible
+
+SIZE = (512, 384)
+EDGE = (255, 0, 255)
+FRONT = (light((0.0, 0.0, 10.0)),)
+
+
+def drawn(gl_ctx, mol, stride, angles=(0, 0, 0), **representation):
+    """(ink mask, exact geometry) of `mol` with edgePost at `stride` pixels."""
+    post = [("edgePost", {"edge_color": EDGE, "fade_below": 0.0, "sample_distance": 2 * stride})]
+    renderer = Renderer(gl_ctx, mol, style("default", post=post, lights=FRONT, **representation), size=SIZE)
+    renderer.set_view(View(rotation=rotation_matrix(*angles)))
+    image = renderer.render_image()
+    visible = Visible(renderer)
+    renderer.release()
+    return np.all(image == np.array(EDGE, np.uint8), axis=-1), visible
+
+
+def runs(line):
+    """(first, last) index of each run of True."""
+    steps = np.diff(np.concatenate([[0], line.astype(int), [0]]))
+    return list(zip(np.flatnonzero(steps == 1), np.flatnonzero(steps == -1) - 1))
+
+
+# half the bond's length in ångström: the fitted view draws the bond 12, 10 and 6
+# pixels wide; before, two or three lines each side at strides (5, 4 and 5, 3)
+@pytest.mark.parametrize("half", [5.0, 6.0, 10.0])
+@pytest.mark.parametrize("stride", [3, 4, 5])
+def test_one_line_on_each_side_of_a_bond_touching_it(gl_ctx, stride, half):
+    ink, visible = drawn(gl_ctx, molecule(["C", "C"], [(-half, 0, 0), (half, 0, 0)], [(0, 1)]), stride)
+    bond = visible.ids == visible.atoms      # the one cylinder
+    columns = np.flatnonzero(bond.any(axis=0))
+    wrong = []
+    for column in columns[len(columns) // 4: 3 * len(columns) // 4]:   # away from the atoms
+        rows = np.flatnonzero(bond[:, column])
+        top, bottom = rows.min(), rows.max()
+        window = slice(top - 6 * stride, bottom + 6 * stride + 1)
+        found = [(a + window.start, b + window.start) for a, b in runs(ink[window, column])]
+        # exactly one run per silhouette crossing, each on the pixel beside the bond
+        if not (len(found) == 2 and found[0][0] <= top - 1 <= found[0][1]
+                and found[1][0] <= bottom + 1 <= found[1][1]):
+            wrong.append((int(column), found))
+    assert not wrong, f"{len(wrong)} columns across the bond ({bottom - top + 1} px) wrong, e.g. {wrong[0]}"
