@@ -14,8 +14,11 @@
 // (ghost lines beside thin bonds, hatching where a hydrogen meets a carbon).
 // Out: r = 0 on a silhouette (else FAR), g = the nearer depth there (else FAR),
 // b = 0 on a centred line (else FAR): squared distances, for the spread passes.
+// With INK (a stride of one pixel: lines two pixels wide, nothing to spread) the
+// pass draws the lines itself, on the pixels that start them.
 precision highp float;
 precision highp int;
+#include "common/color.glsl"
 #include "common/depth.glsl"
 
 uniform sampler2D t_normal;
@@ -23,8 +26,14 @@ uniform sampler2D t_depth;
 uniform float u_normal_threshold;
 uniform float u_depth_threshold;
 uniform bool u_creases;
-
+#ifdef INK
+uniform sampler2D t_color;
+uniform vec3 u_edge_color;          // linear RGB
+uniform float u_line_opacity;       // 0..1, from the atoms' size on screen
+out vec4 o_color;
+#else
 out vec4 o_seed;
+#endif
 
 const float FAR = 1e30;
 
@@ -57,5 +66,11 @@ void main() {
     bool silhouette = gradient > u_depth_threshold ||
                       (turn > u_normal_threshold && gradient > 0.25 * u_depth_threshold);
     bool centred = kinds || (u_creases && turn > u_normal_threshold);
+#ifdef INK
+    float ink = float(silhouette || centred) * u_line_opacity;
+    vec4 color = texelFetch(t_color, pixel, 0);
+    o_color = vec4(mix(color.rgb, linear_to_srgb(u_edge_color), ink), max(color.a, ink));
+#else
     o_seed = vec4(silhouette ? 0.0 : FAR, silhouette ? nearer : FAR, centred ? 0.0 : FAR, 0.0);
+#endif
 }

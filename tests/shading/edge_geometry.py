@@ -96,3 +96,4 @@ class Visible:
         """Atom pixels farther than `margin` pixels (4-neighbour steps) from any line."""
         from tests.scenes import dilate
         return (self.kind(self.ids) == 1) & ~dilate(self.lines(), margin)
+

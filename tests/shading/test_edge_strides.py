@@ -61,3 +61,47 @@ def test_one_line_on_each_side_of_a_bond_touching_it(gl_ctx, stride, half):
                 and found[1][0] <= bottom + 1 <= found[1][1]):
             wrong.append((int(column), found))
     assert not wrong, f"{len(wrong)} columns across the bond ({bottom - top + 1} px) wrong, e.g. {wrong[0]}"
+
+
+def hydrogen_on_carbon(tilt, toward):
+    """A methyl-like C-H, the hydrogen turned `tilt` degrees out of the screen plane
+    toward the viewer (toward=1) or away, and a second carbon on the other side."""
+    t = np.radians(tilt)
+    return molecule(["C", "H", "C"], [(0, 0, 0), (1.09 * np.cos(t), 0.3, toward * 1.09 * np.sin(t)),
+                                      (-1.5, 0, 0)], [(0, 1), (0, 2)])
+
+
+def ink_inside_atoms(ink, visible, stride):
+    # lines reach 2 strides beyond where they belong (a silhouette's far side)
+    inside = visible.atom_interiors(2 * stride + 2)
+    assert inside.sum() > 1000
+    return int((ink & inside).sum())
+
+
+# space-filling: the Sobel window inked 2 to 16 pixels inside these atoms at stride 3,
+# 48 to 88 at 4, 163 to 262 at 5 (hooks where the hydrogen's outline meets its
+# carbon's, hatching along their intersection)
+@pytest.mark.parametrize("tilt, toward", [(20, 1), (70, 1), (20, -1), (70, -1)])
+@pytest.mark.parametrize("stride", [3, 4, 5])
+def test_no_ink_inside_atoms_where_a_hydrogen_meets_its_carbon(gl_ctx, stride, tilt, toward):
+    ink, visible = drawn(gl_ctx, hydrogen_on_carbon(tilt, toward), stride, mode="spacefill")
+    assert ink_inside_atoms(ink, visible, stride) == 0
+
+
+# caffeine space-filling, turned 60 degrees: 6 and 62 pixels inside atoms at strides 4 and 5
+@pytest.mark.parametrize("stride", [3, 4, 5])
+def test_no_ink_inside_caffeines_atoms(gl_ctx, stride):
+    caffeine = read_molecule(BUNDLED_MOLECULES / "caffeine.xyz")
+    ink, visible = drawn(gl_ctx, caffeine, stride, (60, 0, 0), mode="spacefill")
+    assert ink_inside_atoms(ink, visible, stride) == 0
+
+
+# the Sobel window left junction pixels bare: anthracene turned 60 degrees 0.5 % at
+# stride 4 and 1.1 % at 5, caffeine turned 70 degrees about y 0.3 % at 5
+@pytest.mark.parametrize("name, angles", [("anthracene.xyz", (60, 0, 0)), ("caffeine.xyz", (0, 70, 0))])
+@pytest.mark.parametrize("stride", [3, 4, 5])
+def test_every_junction_of_atom_and_bond_is_inked(gl_ctx, stride, name, angles):
+    ink, visible = drawn(gl_ctx, read_molecule(BUNDLED_MOLECULES / name), stride, angles)
+    junctions = visible.junctions()
+    missed = int((junctions & ~ink).sum())
+    assert junctions.sum() > 100 and missed == 0, f"{missed} of {int(junctions.sum())} junction pixels not inked"

@@ -4,7 +4,8 @@ outlines from the normal and depth buffers.
 Three full-screen passes, inside the molecule's rectangle (render/region.py):
   1. shaders/post/edge_seed.frag: neighbouring pixels compared, so a line starts
      exactly where the depth or the normal steps (silhouettes, atom-bond
-     junctions, creases with `creases`), whatever the stride;
+     junctions, creases with `creases`), whatever the stride; at a stride of one
+     pixel that is the line, drawn by this pass alone (the default styles' case);
   2. edge_spread.frag and 3. edge.frag: an exact Euclidean distance transform
      over a radius that grows with the stride (rows, then columns), so every
      line is as wide as the stride says, single and unbroken. A silhouette's
@@ -81,16 +82,18 @@ class EdgePass(EffectPass):
     def run(self, post, properties) -> None:
         silhouette, centred = line_radii(stride_pixels(properties["sample_distance"], post.size[1]))
         radius = max(silhouette, centred)
-        declared = self.uniforms(properties)
+        declared = {**self.uniforms(properties), "u_line_opacity": line_opacity(properties, post)}
+        textures = {"normal": post.normal, "depth": post.depth}
+        if radius == 0:   # a stride of one pixel: the lines are the pixels that start them
+            post.draw(post.program(SEED_FRAGMENT, {"INK": True}), post.output,
+                      {**textures, "color": post.color}, declared)
+            return
         seed, seed_fbo = post.scratch.get("edge-seed", post.size, dtype="f4")
-        post.draw(post.program(SEED_FRAGMENT), seed_fbo, {"normal": post.normal, "depth": post.depth},
-                  declared, grow=2 * radius + 1)
-        spread = seed
-        if radius > 0:   # a radius of 0 spreads nothing: the seeds are their own distances
-            spread, spread_fbo = post.scratch.get("edge-spread", post.size, dtype="f4")
-            post.draw(post.program(SPREAD_FRAGMENT), spread_fbo, {"seed": seed},
-                      {"u_radius": radius}, grow=radius + 1)
+        post.draw(post.program(SEED_FRAGMENT), seed_fbo, textures, declared, grow=2 * radius + 1)
+        spread, spread_fbo = post.scratch.get("edge-spread", post.size, dtype="f4")
+        post.draw(post.program(SPREAD_FRAGMENT), spread_fbo, {"seed": seed}, {"u_radius": radius},
+                  grow=radius + 1)
         post.draw(post.program(EDGE_FRAGMENT), post.output,
                   {"color": post.color, "depth": post.depth, "spread": spread},
                   {**declared, "u_radius": radius, "u_silhouette_radius": float(silhouette),
-                   "u_centred_radius": float(centred), "u_line_opacity": line_opacity(properties, post)})
+                   "u_centred_radius": float(centred)})
