@@ -9,7 +9,7 @@ among them: each effect's own tests must kill its mutants) and restores the
 file. Prints one line per mutant, killed or SURVIVED, and exits 1 if any
 survived. A baseline run without a mutant must pass first.
 
-The mutants are the ones issue #16 names (the SSAO, toon, DoF and Sobel changes
+The mutants are the ones issue #16 names (the SSAO, toon, DoF and edge changes
 that once went unnoticed) plus reader mutants. Add one as a Mutant(...) line.
 """
 import argparse
@@ -30,7 +30,8 @@ SSAO_TESTS = ("tests/shading/test_ssao.py", "tests/shading/test_ssao_properties.
 TOON_TESTS = ("tests/shading/test_toon.py", "tests/shading/test_toon_properties.py")
 DOF_TESTS = ("tests/shading/test_dof.py", "tests/shading/test_dof_focus.py",
              "tests/shading/test_dof_transitions.py")
-EDGE_TESTS = ("tests/shading/test_edge.py", "tests/shading/test_edge_properties.py")
+EDGE_TESTS = ("tests/shading/test_edge.py", "tests/shading/test_edge_properties.py",
+              "tests/shading/test_edge_strides.py")
 READER_TESTS = ("tests/molecule",)
 
 
@@ -49,6 +50,8 @@ BLEND = "shaders/post/ssao_blend.frag"
 TOON = "shaders/shading/toon.glsl"
 DOF = "shaders/post/dof_layers.glsl"
 EDGE = "shaders/post/edge.frag"
+EDGE_SEED = "shaders/post/edge_seed.frag"
+EDGE_SPREAD = "shaders/post/edge_spread.frag"
 
 MUTANTS = (
     # -- SSAO ---------------------------------------------------------------------------
@@ -96,18 +99,15 @@ MUTANTS = (
            "ramp(u_layers.x, u_layers.y, t)", "ramp(u_layers.y, u_layers.x, t)", DOF_TESTS),
     Mutant("dof: far transition swapped (TR3, TR2)", DOF,
            "ramp(u_layers.z, u_layers.w, t)", "ramp(u_layers.w, u_layers.z, t)", DOF_TESTS),
-    # -- Sobel edges ----------------------------------------------------------------------
-    Mutant("edge: depth gradient along x only", EDGE,
-           "length(vec2(depth_column[2] - depth_column[0], depth_row[2] - depth_row[0]))\n"
-           "                           / max(d[4], 1e-6);",
-           "abs(depth_column[2] - depth_column[0]) / max(d[4], 1e-6);", EDGE_TESTS),
-    Mutant("edge: normal gradient along x only", EDGE,
-           "length(vec2(length(normal_jump(column[0], column[1], column[2])),\n"
-           "                                        length(normal_jump(row[0], row[1], row[2]))));",
-           "length(normal_jump(column[0], column[1], column[2]));", EDGE_TESTS),
-    Mutant("edge: Sobel centre weight 1 instead of 2", EDGE,
-           "column[k] = (n[k] + 2.0 * n[3 + k] + n[6 + k]) * 0.25;",
-           "column[k] = (n[k] + n[3 + k] + n[6 + k]) * 0.25;", EDGE_TESTS),
+    # -- edge lines (seed, spread) -------------------------------------------------------
+    Mutant("edge: x neighbours only", EDGE_SEED,
+           "for (int k = 0; k < 4; ++k) {", "for (int k = 0; k < 2; ++k) {", EDGE_TESTS),
+    Mutant("edge: no depth edges over a normal jump", EDGE_SEED,
+           "(turn > u_normal_threshold && gradient > 0.25 * u_depth_threshold)", "false", EDGE_TESTS),
+    Mutant("edge: silhouette ink on the near side too", EDGE,
+           "step(spread.g, depth)", "1.0", EDGE_TESTS),
+    Mutant("edge: spread ignores the distance along the row", EDGE_SPREAD,
+           "float square = float(dx * dx);", "float square = 0.0;", EDGE_TESTS),
     # -- molecule readers -----------------------------------------------------------------
     Mutant("xyz: x and z columns swapped", "molstyle/molecule/readers/xyz.py",
            "_floats([row[pos:pos + 3] for row in rows]", "_floats([row[pos:pos + 3][::-1] for row in rows]",
