@@ -36,7 +36,7 @@ def _primitives(renderer, camera):
 
 class Visible:
     """ids: per pixel (rows top first) the front-most sphere (0..atoms-1) or
-    cylinder (atoms..), -1 for the background; depth: its distance along the ray."""
+    cylinder (atoms..), -1 for the background; depth: its view distance."""
 
     def __init__(self, renderer):
         camera = renderer.camera()
@@ -63,7 +63,8 @@ class Visible:
             best[hit], ids[hit] = t[hit], len(spheres) + k
         self.atoms = len(spheres)
         self.ids = ids.reshape(size[1], size[0])
-        self.depth = best.reshape(size[1], size[0])
+        # the view distance (-z in view space), as the pass's linear depth
+        self.depth = -(origin[:, 2] + best * direction[:, 2]).reshape(size[1], size[0])
 
     def _pairs(self, where):
         """Both pixels of each 4-neighbour pair for which where(a, b, depth_a, depth_b) holds."""

@@ -25,9 +25,11 @@ EDGE = (255, 0, 255)
 FRONT = (light((0.0, 0.0, 10.0)),)
 
 
-def drawn(gl_ctx, mol, stride, angles=(0, 0, 0), **representation):
-    """(ink mask, exact geometry) of `mol` with edgePost at `stride` pixels."""
-    post = [("edgePost", {"edge_color": EDGE, "fade_below": 0.0, "sample_distance": 2 * stride})]
+def drawn(gl_ctx, mol, stride, angles=(0, 0, 0), post=None, **representation):
+    """(ink mask, exact geometry) of `mol` with edgePost at `stride` pixels (and `post`'s
+    other properties)."""
+    post = [("edgePost", {"edge_color": EDGE, "fade_below": 0.0, "sample_distance": 2 * stride,
+                          **(post or {})})]
     renderer = Renderer(gl_ctx, mol, style("default", post=post, lights=FRONT, **representation), size=SIZE)
     renderer.set_view(View(rotation=rotation_matrix(*angles)))
     image = renderer.render_image()
@@ -105,3 +107,21 @@ def test_every_junction_of_atom_and_bond_is_inked(gl_ctx, stride, name, angles):
     junctions = visible.junctions()
     missed = int((junctions & ~ink).sum())
     assert junctions.sum() > 100 and missed == 0, f"{missed} of {int(junctions.sum())} junction pixels not inked"
+
+
+@pytest.mark.parametrize("stride", [3, 4, 5])
+def test_an_atom_just_in_front_of_another_is_outlined_over_it(gl_ctx, stride):
+    """Nearer by less than depth_threshold, but with the normal jumping: one object
+    over another, so a silhouette, one line on the pixel beside it."""
+    pair = molecule(["C", "C"], [(-0.6, 0.0, 0.0), (0.6, 0.0, 3.5)])   # apart: no intersection
+    _, visible = drawn(gl_ctx, pair, stride, mode="spacefill")
+    row = visible.ids.shape[0] // 2
+    ids, depth = visible.ids[row], visible.depth[row]
+    crossing = int(np.flatnonzero((ids[:-1] == 0) & (ids[1:] == 1))[0])   # back atom | front atom
+    rise = (depth[crossing] - depth[crossing + 1]) / depth[crossing + 1]
+    # twice the step: only the normal jump over a quarter of the threshold's step makes it a line
+    post = {"depth_threshold": float(2 * rise)}
+    ink, _ = drawn(gl_ctx, pair, stride, post=post, mode="spacefill")
+    window = ink[row, crossing - 4 * stride: crossing + 4 * stride]
+    found = runs(window)
+    assert len(found) == 1 and found[0][0] <= 4 * stride <= found[0][1] + 1, found
