@@ -80,9 +80,9 @@ def ink_inside_atoms(ink, visible, stride):
     return int((ink & inside).sum())
 
 
-# space-filling: the Sobel window inked 2 to 16 pixels inside these atoms at stride 3,
-# 48 to 88 at 4, 163 to 262 at 5 (hooks where the hydrogen's outline meets its
-# carbon's, hatching along their intersection)
+# space-filling: the Sobel window inked 12 to 163 pixels inside these atoms at stride 3,
+# 88 to 409 at 4, 208 to 880 at 5 (hooks where the hydrogen's outline meets its
+# carbon's, arcs and hatching along their intersection)
 @pytest.mark.parametrize("tilt, toward", [(20, 1), (70, 1), (20, -1), (70, -1)])
 @pytest.mark.parametrize("stride", [3, 4, 5])
 def test_no_ink_inside_atoms_where_a_hydrogen_meets_its_carbon(gl_ctx, stride, tilt, toward):
@@ -90,7 +90,8 @@ def test_no_ink_inside_atoms_where_a_hydrogen_meets_its_carbon(gl_ctx, stride, t
     assert ink_inside_atoms(ink, visible, stride) == 0
 
 
-# caffeine space-filling, turned 60 degrees: 6 and 62 pixels inside atoms at strides 4 and 5
+# caffeine space-filling, turned 60 degrees: 525, 1026 and 1706 pixels inside atoms at
+# strides 3, 4 and 5 before
 @pytest.mark.parametrize("stride", [3, 4, 5])
 def test_no_ink_inside_caffeines_atoms(gl_ctx, stride):
     caffeine = read_molecule(BUNDLED_MOLECULES / "caffeine.xyz")
@@ -112,7 +113,8 @@ def test_every_junction_of_atom_and_bond_is_inked(gl_ctx, stride, name, angles):
 @pytest.mark.parametrize("stride", [3, 4, 5])
 def test_an_atom_just_in_front_of_another_is_outlined_over_it(gl_ctx, stride):
     """Nearer by less than depth_threshold, but with the normal jumping: one object
-    over another, so a silhouette, one line on the pixel beside it."""
+    over another, so a silhouette, one line on the pixel beside it. (Kept from the
+    Sobel pass, which drew it too: this guards the rule, tests/mutants.py.)"""
     pair = molecule(["C", "C"], [(-0.6, 0.0, 0.0), (0.6, 0.0, 3.5)])   # apart: no intersection
     _, visible = drawn(gl_ctx, pair, stride, mode="spacefill")
     row = visible.ids.shape[0] // 2
