@@ -22,7 +22,7 @@ from molstyle.style.loader import load_style
 
 PANEL = (256, 192)
 LABEL_HEIGHT = 18
-METHODS = (("education", "edgePost (Sobel on normals + depth)"),
+METHODS = (("education", "edgePost (depth + normal steps)"),
            ("education-dot", "dot-product rim (toon)"),
            ("education-hull", "hull (back faces pushed out)"))
 STEPS = (2, 4, 8)
