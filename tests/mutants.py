@@ -100,8 +100,10 @@ MUTANTS = (
     Mutant("dof: far transition swapped (TR3, TR2)", DOF,
            "ramp(u_layers.z, u_layers.w, t)", "ramp(u_layers.w, u_layers.z, t)", DOF_TESTS),
     # -- edge lines (seed, spread) -------------------------------------------------------
-    Mutant("edge: x neighbours only", EDGE_SEED,
-           "for (int k = 0; k < 4; ++k) {", "for (int k = 0; k < 2; ++k) {", EDGE_TESTS),
+    Mutant("edge: depth gradient along x only", EDGE_SEED,
+           "gradient = max(gradient, r);", "gradient = max(gradient, k < 2 ? r : 0.0);", EDGE_TESTS),
+    Mutant("edge: normal gradient along x only", EDGE_SEED,
+           "turn = max(turn, j);", "turn = max(turn, k < 2 ? j : 0.0);", EDGE_TESTS),
     Mutant("edge: no depth edges over a normal jump", EDGE_SEED,
            "(turn > u_normal_threshold && gradient > 0.25 * u_depth_threshold)", "false", EDGE_TESTS),
     Mutant("edge: silhouette ink on the near side too", EDGE,
