@@ -13,19 +13,41 @@ precision highp float;
 uniform vec3 u_outline_color;   // linear RGB
 
 flat in float v_hull_gap;
+#ifdef HULL_GAPS
+// HULL_GAPS (render/hull_gaps.py): no depth of its own, so the quad's (behind
+// everything) is tested before this shader runs. Mode 1 writes the line's key
+// into the key target (blended by MIN); mode 2 inks the pixel where another
+// line's one-pixel ring lies too, in the quad's depth.
+uniform int u_hull_mode;
+uniform highp sampler2D t_hull_keys;   // mode 2: mode 1's keys
+flat in vec4 v_hull_key;
+#endif
 
 layout(location = 0) out vec4 o_color;
 layout(location = 1) out vec4 o_normal;
 layout(location = 2) out vec4 o_id;      // hulls are lines, no object: ID 0
 
 void main() {
+#ifdef HULL_GAPS
+    if (u_hull_mode == 2) {          // test the pixel before the ray: most have no ring
+        vec4 keys = floor(texelFetch(t_hull_keys, ivec2(gl_FragCoord.xy), 0) * 255.0 + 0.5);
+        if (keys.x > 254.0 || keys == v_hull_key) discard;
+    }
+#endif
     Hit hit = cast_ray(true);
     if (!hit.found) discard;
+#ifdef HULL_GAPS
+    if (u_hull_mode == 1) {
+        o_color = v_hull_key / 255.0;
+        return;
+    }
+#else
     // the centre (or axis point) lies one inflated radius inside the hit, along its normal
     float plane = hit.position.z - hit.normal.z * v_axis_radius.w - v_hull_gap;
     float ndc = hull_plane_ndc(plane);
     if (ndc < -1.0) discard;      // in front of the near plane
     gl_FragDepth = ndc * 0.5 + 0.5;
+#endif
     vec3 n = normalize(vec3(hit.normal.xy, abs(hit.normal.z)) + vec3(0.0, 0.0, 1e-4));
     o_color = vec4(linear_to_srgb(u_outline_color), 1.0);
     o_id = vec4(0.0);

@@ -34,6 +34,7 @@ import numpy as np
 
 from molstyle.molecule.model import Molecule
 from molstyle.providers.camera import Camera
+from molstyle.render.hull_gaps import HullGaps
 from molstyle.render.instances import atom_radii, hull_bond_rows
 from molstyle.render.programs import ProgramCache, set_uniforms
 from molstyle.render.scene import Drawables, Group, vertex_array
@@ -42,6 +43,7 @@ from molstyle.style.model import Representation
 
 # Uniforms the hull pass sets (beside u_view, u_projection and the shader's outline_color).
 HULL_UNIFORMS = frozenset({"u_hull_size", "u_hull_aspect", "u_hull_limit", "u_hull_gap",
+                           "u_hull_extra", "u_hull_key_base", "u_hull_mode", "t_hull_keys",
                            "u_outline_color", "u_view", "u_projection"})
 
 
@@ -102,6 +104,7 @@ class HullPass:
                  molecule: Molecule, rep: Representation, frame: int):
         self.ctx = ctx
         self.groups: List[HullGroup] = []
+        self.gaps = HullGaps(ctx, programs, drawables)
         self.cartoon = drawables.cartoon
         radii = atom_radii(molecule, rep)
         self.atom_radius = float(np.median(radii)) if len(radii) else 0.5
@@ -156,6 +159,9 @@ class HullPass:
             group.program["u_view"].write(view)
             group.program["u_projection"].write(projection)
             group.vao.render(moderngl.TRIANGLES, instances=group.count)
+        if active:
+            self.gaps.draw(frame, active, view, projection)
+            frame.gbuffer.fbo.use()
         for group, program, vao in cartoon:   # the cartoon's own mesh, pushed out the same way
             set_uniforms(program, {**hull_uniforms(camera, hull_size(group), self.cartoon.hull_radius),
                                    "u_outline_color": group.shader.uniforms["u_outline_color"]})
@@ -170,3 +176,4 @@ class HullPass:
             if group.buffer is not None:
                 group.buffer.release()
         self.groups.clear()
+        self.gaps.release()

@@ -32,6 +32,9 @@ DEPTH_COPY_UNIT = 12          # texture unit of the pre-pass depth copy (shadow 
 IMPOSTOR_HULL_PROGRAMS = (
     (SPHERE_IMPOSTOR_VERTEX, IMPOSTOR_HULL_FRAGMENT, {"HULL": True, "FAR_SIDE": True}),
     (CYLINDER_IMPOSTOR_VERTEX, IMPOSTOR_HULL_FRAGMENT, {"HULL": True, "FAR_SIDE": True, "CONNECTOR": True}))
+# the hull's gap passes (render/hull_gaps.py): atoms, then bonds
+IMPOSTOR_GAP_PROGRAMS = tuple((vertex, fragment, {**defines, "HULL_GAPS": True})
+                              for vertex, fragment, defines in IMPOSTOR_HULL_PROGRAMS)
 # the shadow pass: atoms, then half-bonds (scene.SHADOW_PROGRAMS' order)
 IMPOSTOR_SHADOW_PROGRAMS = (
     (SPHERE_IMPOSTOR_VERTEX, IMPOSTOR_DEPTH_FRAGMENT, {"FAR_SIDE": True}),
@@ -81,6 +84,7 @@ class ImpostorDrawables(Drawables):
 
     geometry = "impostor"
     hull_programs = IMPOSTOR_HULL_PROGRAMS
+    gap_programs = IMPOSTOR_GAP_PROGRAMS
     shadow_programs = IMPOSTOR_SHADOW_PROGRAMS
 
     def __init__(self, ctx: moderngl.Context, programs: ProgramCache, geometry: SceneGeometry,

@@ -128,6 +128,7 @@ class Drawables:
 
     geometry = ""             # "mesh" | "impostor"
     hull_programs = HULL_PROGRAMS
+    gap_programs = ()            # the hull's gap passes: impostors only (render/hull_gaps.py)
     shadow_programs = SHADOW_PROGRAMS
     sphere: Mesh              # the atom's unit mesh (an impostor's quad)
     cylinder: Mesh            # the half-bond's

@@ -7,8 +7,8 @@ from typing import Dict, Iterator, Tuple
 
 from molstyle.render.cartoon import MESH_HULL_PROGRAM, MESH_SHADOW_PROGRAM, MESH_VERTEX
 from molstyle.render.effects import effect_passes
-from molstyle.render.impostors import (IMPOSTOR_FRAGMENT, IMPOSTOR_HULL_PROGRAMS, IMPOSTOR_SHADOW_PROGRAMS,
-                                       SPHERE_IMPOSTOR_VERTEX, TESTED, impostor_program_variants)
+from molstyle.render.impostors import (IMPOSTOR_FRAGMENT, IMPOSTOR_GAP_PROGRAMS, IMPOSTOR_HULL_PROGRAMS,
+                                       IMPOSTOR_SHADOW_PROGRAMS, SPHERE_IMPOSTOR_VERTEX, TESTED, impostor_program_variants)
 from molstyle.render.postchain import FULLSCREEN
 from molstyle.render.scene import (CYLINDER_VERTEX, HULL_PROGRAMS, SCENE_FRAGMENT, SHADOW_PROGRAMS,
                                    SPHERE_VERTEX)
@@ -57,7 +57,7 @@ def effect_variants(name: str) -> Iterator[Variant]:
 # the renderer's own passes, whatever the style: shadows, hulls, anti-aliasing
 # (antialias.py, accumulate.py), the final copy
 RENDERER_VARIANTS = (*SHADOW_PROGRAMS, *IMPOSTOR_SHADOW_PROGRAMS, *HULL_PROGRAMS,
-                     *IMPOSTOR_HULL_PROGRAMS, (FULLSCREEN, "post/copy.frag", {}),
+                     *IMPOSTOR_HULL_PROGRAMS, *IMPOSTOR_GAP_PROGRAMS, (FULLSCREEN, "post/copy.frag", {}),
                      (FULLSCREEN, "post/fxaa.frag", {}), (FULLSCREEN, "post/upscale.frag", {}),
                      (FULLSCREEN, "post/upscale_pack.frag", {}),
                      (FULLSCREEN, "post/accumulate.frag", {}),

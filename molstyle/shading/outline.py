@@ -1,7 +1,7 @@
 """The hull outline, available to every object shader: declared once here, drawn by
 the hull pass (molstyle/render/hull.py) for any group whose `hull_size` is above 0.
 """
-from molstyle.shading.properties import Color, Float
+from molstyle.shading.properties import Color, Float, Int
 
 
 class HullOutline:
@@ -17,10 +17,14 @@ class HullOutline:
         "outline to be drawn over it: a line wherever the object passes in front of another, "
         "whatever their colours, and none where two merely intersect at nearly the same depth "
         "(larger: only clearly separated layers get a line)"))
+    hull_bridge = Int(2, min=0, max=2, uniform=False, help=(
+        "background between two outlines at most this many pixels wide is inked, so the back "
+        "layers of a crystal show no white threads between nearly touching lines; a wider gap "
+        "is left as it is (0: no bridging)"))
 
     @classmethod
     def unseen(cls, values):
         if values["hull_size"] <= 0:
             quiet = "this instance draws no outline (its hull_size is 0)"
-            return {"outline_color": quiet, "hull_gap": quiet}
+            return {"outline_color": quiet, "hull_gap": quiet, "hull_bridge": quiet}
         return {}

@@ -13,6 +13,9 @@
 // back faces only (hull, shadow).
 precision highp float;
 #include "common/camera.glsl"
+#ifdef HULL_GAPS
+#include "common/hull.glsl"
+#endif
 
 // Every pass of the scene's near side (one pass, the depth pre-pass and the
 // depth-tested shading) draws the front-plane quad: the same interpolated rays,
@@ -33,6 +36,11 @@ uniform float u_hull_size;    // as in geometry/hull_cylinder.vert
 uniform float u_hull_limit;
 uniform float u_hull_gap;
 flat out float v_hull_gap;    // how far behind the centre or axis the hull stands (view units)
+#endif
+#ifdef HULL_GAPS
+uniform float u_hull_extra;      // the ring beyond the line (render/hull_gaps.py), clip space per unit w
+uniform float u_hull_key_base;   // the key of this draw's first line
+flat out vec4 v_hull_key;        // common/hull.glsl: hull_key
 #endif
 
 #ifdef FRONT_PLANE
@@ -65,7 +73,13 @@ void main() {
     float radius = a_radius;
     float depth = -(start.z + end.z) * 0.5;
 #ifdef HULL
-    radius += min(u_hull_size * (orthographic ? 1.0 : depth), u_hull_limit) / u_projection[1][1];
+    float w = orthographic ? 1.0 : depth;
+    float push = min(u_hull_size * w, u_hull_limit);
+#ifdef HULL_GAPS
+    push += u_hull_extra * w;
+    v_hull_key = hull_key(u_hull_key_base, gl_InstanceID);
+#endif
+    radius += push / u_projection[1][1];
     v_hull_gap = u_hull_gap * a_radius;   // of the radius before the push
 #endif
 #ifdef FRONT_PLANE
@@ -98,5 +112,8 @@ void main() {
     // is not: hold it on the near plane (moving depth only toward the viewer keeps
     // it in front of its object; the ray-cast depth does not use it)
     gl_Position.z = max(gl_Position.z, -gl_Position.w);
+#endif
+#ifdef HULL_GAPS
+    gl_Position.z = HULL_GAPS_NDC * gl_Position.w;
 #endif
 }

@@ -12,6 +12,9 @@
 // tie at the sphere's centre and rounding failed the test there (pinholes).
 precision highp float;
 #include "common/camera.glsl"
+#ifdef HULL_GAPS
+#include "common/hull.glsl"
+#endif
 
 // Every pass of the scene's near side (one pass, the depth pre-pass and the
 // depth-tested shading) draws the front-plane quad: the same interpolated rays,
@@ -32,6 +35,11 @@ uniform float u_hull_limit;
 uniform float u_hull_gap;
 flat out float v_hull_gap;    // how far behind the centre or axis the hull stands (view units)
 #endif
+#ifdef HULL_GAPS
+uniform float u_hull_extra;      // the ring beyond the line (render/hull_gaps.py), clip space per unit w
+uniform float u_hull_key_base;   // the key of this draw's first line
+flat out vec4 v_hull_key;        // common/hull.glsl: hull_key
+#endif
 
 #ifdef FRONT_PLANE
 const float FRONT_GAP = 0.02;
@@ -51,7 +59,12 @@ void main() {
     // the mesh hull pushes clip xy by min(size * w, limit): that is this many
     // world units at the atom's distance w
     float w = orthographic ? 1.0 : -center.z;
-    radius += min(u_hull_size * w, u_hull_limit) / u_projection[1][1];
+    float push = min(u_hull_size * w, u_hull_limit);
+#ifdef HULL_GAPS
+    push += u_hull_extra * w;
+    v_hull_key = hull_key(u_hull_key_base, gl_InstanceID);
+#endif
+    radius += push / u_projection[1][1];
     v_hull_gap = u_hull_gap * a_radius;   // of the radius before the push
 #endif
     vec3 to_eye = orthographic ? vec3(0.0, 0.0, 1.0) : -center / max(length(center), 1e-20);
@@ -81,5 +94,8 @@ void main() {
     // is not: hold it on the near plane (moving depth only toward the viewer keeps
     // it in front of its object; the ray-cast depth does not use it)
     gl_Position.z = max(gl_Position.z, -gl_Position.w);
+#endif
+#ifdef HULL_GAPS
+    gl_Position.z = HULL_GAPS_NDC * gl_Position.w;
 #endif
 }
