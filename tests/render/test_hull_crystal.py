@@ -42,3 +42,61 @@ def test_no_hairlines_in_the_outline(gl_ctx, name, most):
     assert ink > 50000, "the outline is drawn"
     # main's hull (d43145f): 225 (NaCl), 388 (Mg), 308 (C60)
     assert hair <= most, hair
+
+
+def render(gl_ctx, name, size, **properties):
+    style = {"extends": "education-hull", "shaders": [
+        {"name": "school", "shader": "toon", "properties": {"outline_color": list(INK), **properties}}]}
+    renderer = Renderer(gl_ctx, read_molecule(molecules_dir() / name), load_style_data(style), size=size)
+    image = renderer.render_image()
+    renderer.release()
+    return image
+
+
+def threads(image, widest=2):
+    """(ink pixels, background pixels in runs of at most `widest` along a row or a
+    column with outline ink right at both ends): white threads between two lines."""
+    ink = np.all(image == np.array(INK, np.uint8), axis=-1)
+    background = np.all(image == 255, axis=-1)
+    thread = np.zeros_like(ink)
+    for flip in (False, True):   # rows, then columns
+        a, b, out = (ink.T, background.T, thread.T) if flip else (ink, background, thread)
+        n = a.shape[1]
+        for width in range(1, widest + 1):
+            run = a[:, :n - width - 1] & a[:, width + 1:]
+            for k in range(width):
+                run = run & b[:, 1 + k:n - width + k]
+            for k in range(width):
+                out[:, 1 + k:n - width + k] |= run
+    return int(ink.sum()), int(thread.sum())
+
+
+def test_threads_counts_background_between_two_lines_only():
+    image = np.full((5, 12, 3), 255, np.uint8)
+    image[:, [0, 2, 3, 6, 7]] = INK          # gaps of 1 (col 1) and 2 (cols 4-5) between lines
+    image[:, 8:11] = 255                      # a gap of 3 (cols 8-10) up to col 11
+    image[:, 11] = INK
+    assert threads(image) == (30, 15)
+    assert threads(np.zeros_like(image)) == (0, 0)   # a black image: no ink, no threads
+
+
+@pytest.mark.parametrize("size, most", [((1024, 768), 200), ((320, 240), 150)])
+@pytest.mark.parametrize("name", ["nacl_rocksalt_3x3x3.cif", "mg_hcp_4x4x3.cif"])
+def test_no_threads_of_background_between_lines(gl_ctx, name, size, most):
+    # one layer of the lattice seen through the gaps of the next: where two lines
+    # lie almost edge to edge, the background between them is a white hairline
+    ink, thread = threads(render(gl_ctx, name, size))
+    print(f"{name} {size}: {ink} ink pixels, {thread} background pixels in threads")
+    assert ink > size[0] * size[1] // 10, "the outline is drawn"
+    # main (d43145f): 468 and 333 (NaCl 1024x768, 320x240), 333 and 233 (Mg);
+    # bridged: 153, 101, 150, 99 (what is left: ends of wider gaps, gaps of three)
+    assert thread <= most, thread
+
+
+def test_hull_bridge_zero_leaves_the_threads(gl_ctx):
+    name, size = "nacl_rocksalt_3x3x3.cif", (1024, 768)
+    open_ink, open_threads = threads(render(gl_ctx, name, size, hull_bridge=0))
+    ink, bridged = threads(render(gl_ctx, name, size))
+    assert open_threads > 2 * bridged, (open_threads, bridged)
+    # what the bridges add is the threads and a rounded corner here and there, not wider lines
+    assert 0 < ink - open_ink < 0.02 * open_ink, (ink, open_ink)
