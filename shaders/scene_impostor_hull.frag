@@ -15,12 +15,13 @@ uniform vec3 u_outline_color;   // linear RGB
 flat in float v_hull_gap;
 #ifdef HULL_GAPS
 // HULL_GAPS (render/hull_gaps.py): no depth of its own, so the quad's (behind
-// everything) is tested before this shader runs. Mode 1 writes the line's key
-// into the key target (blended by MIN); mode 2 inks the pixel where another
-// line's one-pixel ring lies too, in the quad's depth.
+// everything) is tested before this shader runs. Mode 1 writes the line's depth
+// level into the key target (blended by MIN); mode 2 inks the pixel where the
+// one-pixel ring of a line more than a radius nearer or farther lies too.
 uniform int u_hull_mode;
 uniform highp sampler2D t_hull_keys;   // mode 2: mode 1's keys
-flat in vec4 v_hull_key;
+uniform vec2 u_hull_depth_range;       // the molecule's front and back, view distances
+uniform float u_hull_apart;            // how much nearer or farther the other line must be (view units)
 #endif
 
 layout(location = 0) out vec4 o_color;
@@ -29,21 +30,26 @@ layout(location = 2) out vec4 o_id;      // hulls are lines, no object: ID 0
 
 void main() {
 #ifdef HULL_GAPS
+    vec2 keys = vec2(2.0);
     if (u_hull_mode == 2) {          // test the pixel before the ray: most have no ring
-        vec4 keys = floor(texelFetch(t_hull_keys, ivec2(gl_FragCoord.xy), 0) * 255.0 + 0.5);
-        if (keys.x > 254.0 || keys == v_hull_key) discard;
+        keys = texelFetch(t_hull_keys, ivec2(gl_FragCoord.xy), 0).xy * 255.0;
+        if (keys.x > 254.5) discard;
     }
 #endif
     Hit hit = cast_ray(true);
     if (!hit.found) discard;
+    // the centre (or axis point) lies one inflated radius inside the hit, along its normal
+    float center = hit.position.z - hit.normal.z * v_axis_radius.w;
 #ifdef HULL_GAPS
+    float level = hull_level(center, u_hull_depth_range);
     if (u_hull_mode == 1) {
-        o_color = v_hull_key / 255.0;
+        o_color = vec4(level, 254.0 - level, 0.0, 0.0) / 255.0;
         return;
     }
+    float apart = u_hull_apart / max(u_hull_depth_range.y - u_hull_depth_range.x, 1e-6) * 254.0;
+    if (keys.x > level - apart && 254.0 - keys.y < level + apart) discard;   // none far enough
 #else
-    // the centre (or axis point) lies one inflated radius inside the hit, along its normal
-    float plane = hit.position.z - hit.normal.z * v_axis_radius.w - v_hull_gap;
+    float plane = center - v_hull_gap;
     float ndc = hull_plane_ndc(plane);
     if (ndc < -1.0) discard;      // in front of the near plane
     gl_FragDepth = ndc * 0.5 + 0.5;

@@ -43,7 +43,7 @@ from molstyle.style.model import Representation
 
 # Uniforms the hull pass sets (beside u_view, u_projection and the shader's outline_color).
 HULL_UNIFORMS = frozenset({"u_hull_size", "u_hull_aspect", "u_hull_limit", "u_hull_gap",
-                           "u_hull_extra", "u_hull_key_base", "u_hull_mode", "t_hull_keys",
+                           "u_hull_extra", "u_hull_mode", "u_hull_depth_range", "u_hull_apart", "t_hull_keys",
                            "u_outline_color", "u_view", "u_projection"})
 
 

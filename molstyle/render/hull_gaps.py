@@ -8,17 +8,18 @@ background only (they stand behind everything, so the depth test drops every
 other pixel before its fragment shader runs):
 
 1. every line one pixel wider (its inner ring) into an RGBA8 key target, blended
-   by MIN: each background pixel keeps the least and greatest key of the rings
-   over it (common/hull.glsl: hull_key);
+   by MIN: each background pixel keeps the least and greatest depth level of the
+   objects whose rings lie over it (common/hull.glsl: hull_level);
 2. every line `hull_bridge` pixels wider into the G-buffer, in the outline
-   colour, where a ring's key lies that is not its own: the pixel is within one
-   pixel of another line and within `hull_bridge` of this one, so the gap it lies
-   in is at most that wide. A gap one wider is left alone (its middle pixel is a
-   pixel too far from both lines for either's inner ring).
+   colour, where such a ring's object lies more than APART_RADII atom radii
+   nearer or farther than its own: the pixel is within one pixel of another
+   line and within `hull_bridge` of this one, so the gap it lies in is at most
+   that wide. A gap one wider is left alone (its middle pixel is a pixel too
+   far from both lines for either's inner ring).
 
-Lines of one object (an atom and its bond) have keys of their own too, so a
-concave corner where two lines meet is rounded by a pixel or two, as a closing
-would round it. Filled pixels keep the quads' depth, just inside the far plane.
+The depth rule keeps an atom's line and its own bond's apart: with any two lines
+bridged, the corners where they meet grew one-pixel teeth (anthracene). Filled
+pixels keep the quads' depth, just inside the far plane.
 Only the impostor hull has these passes (Drawables.gap_programs).
 """
 from typing import Dict, Optional
@@ -31,6 +32,9 @@ from molstyle.shading.outline import HullOutline
 
 KEY_UNIT = 13        # texture unit of the key target in pass 2 (shadows 8-11, depth copy 12)
 INNER_PIXELS = 1.0   # the ring of a line whose key marks the background
+# Two lines are bridged only where their objects lie this many typical atom radii
+# apart in depth: one layer seen past another, not an atom and its own bond.
+APART_RADII = 2.0
 
 
 def bridge(group) -> int:
@@ -80,26 +84,25 @@ class HullGaps:
         self.fbo.depth_mask = False
         self.ctx.enable(moderngl.BLEND)
         self.ctx.blend_equation = moderngl.MIN
-        self._pass(groups, 1, lambda g: INNER_PIXELS * pixel, view, projection)
+        self._pass(groups, 1, lambda g: INNER_PIXELS * pixel, view, projection, frame.depth_range)
         self.ctx.blend_equation = moderngl.FUNC_ADD
         self.ctx.disable(moderngl.BLEND)
         frame.gbuffer.fbo.use()
         self.keys.use(KEY_UNIT)
-        self._pass(groups, 2, lambda g: bridge(g) * pixel, view, projection)
+        self._pass(groups, 2, lambda g: bridge(g) * pixel, view, projection, frame.depth_range)
 
-    def _pass(self, groups, mode: int, extra, view: bytes, projection: bytes) -> None:
-        base = 0
+    def _pass(self, groups, mode: int, extra, view: bytes, projection: bytes, depth_range) -> None:
         for group in groups:
             program = self.programs[group.source.connector]
             set_uniforms(program, {key: group.program[key].value
                                    for key in ("u_hull_size", "u_hull_limit") if key in group.program})
             set_uniforms(program, {"u_hull_mode": mode, "u_hull_extra": extra(group),
-                                   "u_hull_key_base": float(base), "t_hull_keys": KEY_UNIT,
+                                   "u_hull_depth_range": tuple(float(d) for d in depth_range),
+                                   "u_hull_apart": APART_RADII * group.atom_radius, "t_hull_keys": KEY_UNIT,
                                    "u_outline_color": group.source.shader.uniforms["u_outline_color"]})
             program["u_view"].write(view)
             program["u_projection"].write(projection)
             self._vao(group).render(moderngl.TRIANGLES, instances=group.count)
-            base += group.count
 
     def _release_target(self) -> None:
         for obj in (self.fbo, self.clear_fbo, self.keys):

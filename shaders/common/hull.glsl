@@ -13,12 +13,9 @@ float hull_plane_ndc(float view_z) {
 // every object, so the depth test drops the rest before the fragment shader.
 const float HULL_GAPS_NDC = 1.0 - 1.0 / 262144.0;
 
-// A line's key, to tell it from its neighbours: (k mod 255, k / 255 mod 255) for
-// the k-th line of the frame, each also as 254 - k, so one minimum blend (MIN)
-// of many keys keeps their least and greatest in the two 8-bit halves.
-vec4 hull_key(float base, int instance) {
-    float k = base + float(instance);
-    vec2 low_high = mod(vec2(k, floor((k + 0.5) / 255.0)), 255.0);
-    return vec4(low_high.x, 254.0 - low_high.x, low_high.y, 254.0 - low_high.y);
+// A line's key is its depth: 0 at the molecule's front to 254 at its back (view
+// distances u_hull_depth_range), kept by a MIN blend as (least, 254 - greatest).
+float hull_level(float view_z, vec2 range) {
+    return floor(clamp((-view_z - range.x) / max(range.y - range.x, 1e-6), 0.0, 1.0) * 254.0 + 0.5);
 }
 #endif

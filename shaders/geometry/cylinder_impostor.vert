@@ -39,8 +39,6 @@ flat out float v_hull_gap;    // how far behind the centre or axis the hull stan
 #endif
 #ifdef HULL_GAPS
 uniform float u_hull_extra;      // the ring beyond the line (render/hull_gaps.py), clip space per unit w
-uniform float u_hull_key_base;   // the key of this draw's first line
-flat out vec4 v_hull_key;        // common/hull.glsl: hull_key
 #endif
 
 #ifdef FRONT_PLANE
@@ -77,7 +75,6 @@ void main() {
     float push = min(u_hull_size * w, u_hull_limit);
 #ifdef HULL_GAPS
     push += u_hull_extra * w;
-    v_hull_key = hull_key(u_hull_key_base, gl_InstanceID);
 #endif
     radius += push / u_projection[1][1];
     v_hull_gap = u_hull_gap * a_radius;   // of the radius before the push

@@ -89,7 +89,7 @@ def test_no_threads_of_background_between_lines(gl_ctx, name, size, most):
     print(f"{name} {size}: {ink} ink pixels, {thread} background pixels in threads")
     assert ink > size[0] * size[1] // 10, "the outline is drawn"
     # main (d43145f): 468 and 333 (NaCl 1024x768, 320x240), 333 and 233 (Mg);
-    # bridged: 153, 101, 150, 99 (what is left: ends of wider gaps, gaps of three)
+    # bridged: 139, 64, 177, 113 (what is left: the ends of wider gaps, lines of one layer)
     assert thread <= most, thread
 
 
