@@ -20,7 +20,8 @@ class HullOutline:
     hull_bridge = Int(2, min=0, max=2, uniform=False, help=(
         "background between two outlines at most this many pixels wide is inked, so the back "
         "layers of a crystal show no white threads between nearly touching lines; a wider gap "
-        "is left as it is (0: no bridging)"))
+        "is left as it is (0: no bridging). Only between objects two atom radii apart in depth, "
+        "and only for the impostor back-end's atoms and bonds (two more draws of their hull)"))
 
     @classmethod
     def unseen(cls, values):
