@@ -25,9 +25,10 @@ Only the impostor hull has these passes (Drawables.gap_programs).
 from typing import Dict, Optional
 
 import moderngl
+import numpy as np
 
 from molstyle.render.programs import ProgramCache, set_uniforms
-from molstyle.render.scene import Drawables, vertex_array
+from molstyle.render.scene import Drawables, Mesh, vertex_array
 from molstyle.shading.outline import HullOutline
 
 KEY_UNIT = 13        # texture unit of the key target in pass 2 (shadows 8-11, depth copy 12)
@@ -35,6 +36,35 @@ INNER_PIXELS = 1.0   # the ring of a line whose key marks the background
 # Two lines are bridged only where their objects lie this many typical atom radii
 # apart in depth: one layer seen past another, not an atom and its own bond.
 APART_RADII = 2.0
+
+
+RING_SEGMENTS = 16   # sides of an atom's ring (common/hull.glsl: RING_SEGMENTS)
+
+
+def ring():
+    """An atom's ring, (cos, sin, 0) inner and (cos, sin, 1) outer corners, counter-clockwise
+    as impostors.quad's (geometry/sphere_impostor.vert scales them round the line)."""
+    angles = np.arange(RING_SEGMENTS) * 2.0 * np.pi / RING_SEGMENTS
+    circle = np.stack([np.cos(angles), np.sin(angles)], axis=1)
+    vertices = np.vstack([np.c_[circle, np.zeros(RING_SEGMENTS)], np.c_[circle, np.ones(RING_SEGMENTS)]])
+    i = np.arange(RING_SEGMENTS)
+    j, o = (i + 1) % RING_SEGMENTS, RING_SEGMENTS
+    triangles = np.vstack([np.stack([i, o + i, j], 1), np.stack([j, o + i, o + j], 1)])
+    return vertices.astype(np.float32), triangles.astype(np.int32)
+
+
+def strips():
+    """A bond's two side strips, (along, side, 0 inner or 1 outer) corners counter-clockwise
+    as impostors.quad's (geometry/cylinder_impostor.vert lays them along the bond): on
+    llvmpipe a quad's pixels cost even where the depth test drops them, and a bond's
+    whole quad is several times the strips' area."""
+    vertices, triangles = [], []
+    for side in (-1.0, 1.0):
+        n = len(vertices)
+        first, second = (0.0, 1.0) if side > 0 else (1.0, 0.0)   # the lower row first
+        vertices += [(-1.0, side, first), (1.0, side, first), (-1.0, side, second), (1.0, side, second)]
+        triangles += [(n, n + 1, n + 2), (n + 2, n + 1, n + 3)]
+    return np.array(vertices, np.float32), np.array(triangles, np.int32)
 
 
 def bridge(group) -> int:
@@ -48,7 +78,7 @@ class HullGaps:
     def __init__(self, ctx: moderngl.Context, programs: ProgramCache, drawables: Drawables):
         self.ctx = ctx
         self.programs = [programs.get(*p) for p in drawables.gap_programs]
-        self.meshes = (drawables.sphere, drawables.cylinder) if self.programs else ()
+        self.meshes = (Mesh(ctx, *ring()), Mesh(ctx, *strips())) if self.programs else ()
         self.vaos: Dict[int, moderngl.VertexArray] = {}
         self.keys: Optional[moderngl.Texture] = None
         self.fbo = self.clear_fbo = self.depth = None
@@ -115,3 +145,6 @@ class HullGaps:
         for vao in self.vaos.values():
             vao.release()
         self.vaos.clear()
+        for mesh in self.meshes:
+            mesh.release()
+        self.meshes = ()

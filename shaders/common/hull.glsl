@@ -12,6 +12,7 @@ float hull_plane_ndc(float view_z) {
 // on the background only: their quads stand here, behind every hull (above) and
 // every object, so the depth test drops the rest before the fragment shader.
 const float HULL_GAPS_NDC = 1.0 - 1.0 / 262144.0;
+const float RING_SEGMENTS = 16.0;   // render/hull_gaps.py: RING_SEGMENTS
 
 // A line's key is its depth: 0 at the molecule's front to 254 at its back (view
 // distances u_hull_depth_range), kept by a MIN blend as (least, 254 - greatest).

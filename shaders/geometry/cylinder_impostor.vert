@@ -76,6 +76,9 @@ void main() {
 #ifdef HULL_GAPS
     push += u_hull_extra * w;
 #endif
+#ifdef HULL_GAPS
+    float line = radius + (push - u_hull_extra * w) / u_projection[1][1];   // the line's own edge
+#endif
     radius += push / u_projection[1][1];
     v_hull_gap = u_hull_gap * a_radius;   // of the radius before the push
 #endif
@@ -95,7 +98,18 @@ void main() {
 #ifdef FAR_SIDE
     corner.y = -corner.y;
 #endif
-    vec2 image = 0.5 * (a + b) + along * corner.x * (half_length + reach) + across * corner.y * reach;
+#ifdef HULL_GAPS
+    // two strips along the sides, atom to atom (render/hull_gaps.py: strips()): from
+    // inside the line's edge (its image at the farther end) out; the ends lie in the
+    // atoms, whose own rings go round them
+    float inner = orthographic ? line : line / (max(-start.z, -end.z) + line);
+    float side = mix(inner, reach, a_position.z);
+    float extent = half_length;
+#else
+    float side = reach;
+    float extent = half_length + reach;
+#endif
+    vec2 image = 0.5 * (a + b) + along * corner.x * extent + across * corner.y * side;
     // the corner's point at the bond's depth (perspective: on the corner's ray)
     vec3 point = orthographic ? vec3(image, -depth) : vec3(image * depth, -depth);
     v_position = point;

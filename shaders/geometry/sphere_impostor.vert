@@ -61,6 +61,9 @@ void main() {
 #ifdef HULL_GAPS
     push += u_hull_extra * w;
 #endif
+#ifdef HULL_GAPS
+    float line = radius + (push - u_hull_extra * w) / u_projection[1][1];   // the line's own edge
+#endif
     radius += push / u_projection[1][1];
     v_hull_gap = u_hull_gap * a_radius;   // of the radius before the push
 #endif
@@ -75,6 +78,12 @@ void main() {
     vec2 corner = a_position.xy;
 #ifdef FAR_SIDE
     corner.x = -corner.x;
+#endif
+#ifdef HULL_GAPS
+    // the ring only (render/hull_gaps.py: ring()): from the line's silhouette, inside
+    // it, to a polygon of RING_SEGMENTS sides round the wider one
+    float inner = orthographic ? line : line * d / sqrt(max(d * d - line * line, 1e-20));
+    half_side = mix(inner, half_side / cos(3.14159265 / RING_SEGMENTS), a_position.z);
 #endif
     v_offset = (right * corner.x + up * corner.y) * half_side;
 #ifdef FRONT_PLANE
