@@ -17,11 +17,12 @@ class HullOutline:
         "outline to be drawn over it: a line wherever the object passes in front of another, "
         "whatever their colours, and none where two merely intersect at nearly the same depth "
         "(larger: only clearly separated layers get a line)"))
-    hull_bridge = Int(2, min=0, max=2, uniform=False, help=(
+    hull_bridge = Int(0, min=0, max=2, uniform=False, help=(
         "background between two outlines at most this many pixels wide is inked, so the back "
         "layers of a crystal show no white threads between nearly touching lines; a wider gap "
         "is left as it is (0: no bridging). Only between objects two atom radii apart in depth, "
-        "and only for the impostor back-end's atoms and bonds (two more draws of their hull)"))
+        "and only for the impostor back-end's atoms and bonds: two more draws of their hull, about "
+        "a fifth of a crystal's frame on llvmpipe, so off unless a style asks (education-hull: 2)"))
 
     @classmethod
     def unseen(cls, values):
