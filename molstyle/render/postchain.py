@@ -68,7 +68,8 @@ class PostFrame:
     output: moderngl.Framebuffer         # where this effect writes its result
     _vao_cache: dict
     # where the pass that writes `output` runs (None: everywhere); the chain has
-    # already copied the input there, so pixels outside keep it (render/region.py)
+    # already filled the output outside it with what the input holds there (the
+    # background), so pixels outside keep it (render/region.py)
     region: Optional[Rect] = None
 
     @property
@@ -172,7 +173,7 @@ class PostChain:
 
         `frame.region`: where the scene drew (None: anywhere). Each effect's output
         pass then runs only there, grown by the effect's reach; what lies outside
-        is the input, copied."""
+        is the flat background (`_background`)."""
         gbuffer = frame.gbuffer
         current, region = gbuffer.color, frame.region
         for resolved, effect in zip(self.resolved, self.effects):
@@ -181,12 +182,21 @@ class PostChain:
             with frame.timer.measure(resolved.instance):
                 region = grown(region, effect.reach(post, resolved.properties), post.size)
                 if region is not None:
-                    self.ctx.copy_framebuffer(post.output, gbuffer.target_for(current))
+                    self._background(post.output, frame)
                 post.region = region
                 effect.run(post, resolved.properties)
             current = gbuffer.other(current)
         self.last_region = region   # where the result differs from the background (antialias.py)
         return current
+
+    @staticmethod
+    def _background(output: moderngl.Framebuffer, frame: Frame) -> None:
+        """The output outside the effect's region: what the input holds there, the
+        background as GBuffer.clear left it (the scene draws inside frame.region,
+        each effect inside its grown region). A clear costs a fraction of the copy
+        it replaces (a full-screen blit, 2.5 ms at 1024x768 on llvmpipe)."""
+        r, g, b = (c / 255.0 for c in frame.camera.bgcolor)
+        output.clear(r, g, b, 0.0)
 
     def release(self) -> None:
         for effect in self.effects:
