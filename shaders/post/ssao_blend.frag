@@ -1,5 +1,6 @@
 #version 300 es
-// c = c_s * ao^k in linear light (decode sRGB, multiply, encode); background untouched.
+// c = c_s * ao^k in linear light (sRGB decoded, multiplied, encoded: `darkened`);
+// background untouched.
 // The occlusion is half resolution (texel (x, y) stands for pixel (2x, 2y), and
 // holds (ao, view z) of that pixel: post/ssao.frag): it is
 // upsampled bilinearly where the four texels around the pixel lie at its depth,
@@ -7,14 +8,12 @@
 // occlusion crosses from one surface to another.
 precision highp float;
 precision highp int;
-#include "common/color.glsl"
 #include "common/depth.glsl"
 
 const float DEPTH_TOLERANCE = 0.03;   // of the molecule's depth extent, as in blur_bilateral.frag
 
 uniform sampler2D t_color;
 uniform highp sampler2D t_ao;
-uniform sampler2D t_normal;
 uniform highp sampler2D t_depth;
 uniform vec2 u_depth_range;
 uniform float u_ssao_factor;          // k
@@ -25,9 +24,9 @@ out vec4 o_color;
 // two or amid four: the bilinear weights are 1 or halves, i.e. the mean of the
 // four texels at lower + (0 or its odd offset), duplicates included. Straight-line
 // code: llvmpipe runs every branch of a loop over weights anyway.
-float upsampled_ao(ivec2 pixel) {
+float upsampled_ao(ivec2 pixel, float depth) {
     ivec2 last = textureSize(t_ao, 0) - 1;
-    float z = -linear_depth(texelFetch(t_depth, pixel, 0).r);
+    float z = -linear_depth(depth);
     float tolerance = DEPTH_TOLERANCE * max(u_depth_range.y - u_depth_range.x, 1e-4);
     ivec2 lower = pixel >> 1;
     ivec2 odd = pixel & 1;
@@ -44,13 +43,29 @@ float upsampled_ao(ivec2 pixel) {
     return nearest;
 }
 
+// encode(decode(c) * g) without decoding and encoding (six powers per pixel, a third
+// of the pass on llvmpipe), g = ao^k: where c and the result lie on sRGB's power
+// segment it is (c + 0.055) * g^(1/2.4) - 0.055; where c lies on its linear one
+// (c < 0.04045, so does the result) c * g; where only the result does (darker than
+// 0.04045), a quartic in (y + 0.055) of the power form y, within 0.02 of an 8-bit
+// step of the exact 12.92 * ((y + 0.055) / 1.055)^2.4 (fitted by least squares).
+vec3 darkened(vec3 c, float ao, float k) {
+    float l = log2(max(ao, 1e-6));   // one logarithm for both powers
+    float g = exp2(l * k), h = exp2(l * k / 2.4);
+    vec3 y = (c + 0.055) * h - 0.055;
+    vec3 x = y + 0.055;
+    vec3 dark = x * x * (1.75002302 + x * (39.10860257 - x * 115.22179675));
+    return clamp(mix(c * g, mix(dark, y, step(0.04045, y)), step(0.04045, c)), 0.0, 1.0);
+}
+
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     vec4 c = texelFetch(t_color, pixel, 0);
-    if (u_ssao_factor == 0.0 || texelFetch(t_normal, pixel, 0).a == 0.0) {
+    float depth = texelFetch(t_depth, pixel, 0).r;
+    if (u_ssao_factor == 0.0 || depth >= 1.0) {   // the background (one fetch fewer than its normal)
         o_color = c;
         return;
     }
-    float ao = upsampled_ao(pixel);
-    o_color = vec4(linear_to_srgb(srgb_to_linear(c.rgb) * pow(max(ao, 0.0), u_ssao_factor)), c.a);
+    float ao = upsampled_ao(pixel, depth);
+    o_color = vec4(darkened(c.rgb, clamp(ao, 0.0, 1.0), u_ssao_factor), c.a);
 }

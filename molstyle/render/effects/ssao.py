@@ -96,8 +96,7 @@ class SSAOPass(EffectPass):
             ao = self._occlusion(post, properties, grow=2 * (blur + NOISE_SIZE) + 8)
             ao = self._blur(post, ao, blur)
         blend = post.program("post/ssao_blend.frag")
-        post.draw(blend, post.output, {"color": post.color, "ao": ao, "normal": post.normal,
-                                       "depth": post.depth},
+        post.draw(blend, post.output, {"color": post.color, "ao": ao, "depth": post.depth},
                   {"u_ssao_factor": float(properties["ssao_factor"])})
 
     def _occlusion(self, post, properties, grow):
