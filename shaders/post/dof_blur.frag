@@ -6,6 +6,7 @@
 // fetch between them, placed by their weights (effects/dof.py: blur_kernel).
 precision highp float;
 precision highp int;
+#include "post/dof_targets.glsl"
 
 #define MAX_TAPS 64
 
@@ -15,11 +16,15 @@ uniform vec2 u_direction;
 uniform int u_taps;                   // how many of the taps below
 uniform vec2 u_kernel[MAX_TAPS];      // per tap: its offset in texels, its weight (they sum to 1)
 
+#ifndef DOF_NO_NEAR
 layout(location = 0) out vec4 o_near;
-layout(location = 1) out vec4 o_far;
+#endif
+#ifndef DOF_NO_FAR
+layout(location = DOF_FAR_AT) out vec4 o_far;
+#endif
 
 void main() {
-    vec2 texel = 1.0 / vec2(textureSize(t_near, 0));
+    vec2 texel = 1.0 / vec2(textureSize(DOF_A_LAYER, 0));
     vec2 at = gl_FragCoord.xy * texel;
     vec2 step = u_direction * texel;
     vec4 near = vec4(0.0), far = vec4(0.0);
@@ -35,6 +40,10 @@ void main() {
         far += u_kernel[k].y * texture(t_far, tap);
 #endif
     }
+#ifndef DOF_NO_NEAR
     o_near = near;
+#endif
+#ifndef DOF_NO_FAR
     o_far = far;
+#endif
 }

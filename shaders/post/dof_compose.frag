@@ -12,6 +12,7 @@ precision highp float;
 precision highp int;
 #include "common/depth.glsl"
 #include "post/dof_layers.glsl"
+#include "post/dof_targets.glsl"
 
 uniform sampler2D t_color;            // the sharp image
 uniform highp sampler2D t_depth;
@@ -31,7 +32,7 @@ vec3 colour_of(vec4 layer, vec3 otherwise) {
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     // this pixel's centre on the half-resolution targets (texel j holds pixels 2j, 2j+1)
-    vec2 at = gl_FragCoord.xy * 0.5 / vec2(textureSize(t_near, 0));
+    vec2 at = gl_FragCoord.xy * 0.5 / vec2(textureSize(DOF_A_LAYER, 0));
     vec4 sharp = texelFetch(t_color, pixel, 0);
     vec4 near = vec4(0.0), far = vec4(0.0);
 #ifndef DOF_NO_NEAR   // (effects/dof.py: layer_defines) no pixel in the layer: left out

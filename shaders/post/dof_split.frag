@@ -6,20 +6,28 @@
 // and the upsample are plain bilinear filtering of RGBA (on llvmpipe a filtered
 // 8-bit fetch costs about half a plain fetch and a division) and never look at
 // the depth again. A third target keeps the radius the 2x2 pixels count their
-// atom's centre by, for the composition.
+// atom's centre by, for the composition (only the targets read later are there:
+// post/dof_targets.glsl).
 precision highp float;
 precision highp int;
 #include "common/depth.glsl"
 #include "post/dof_layers.glsl"
+#include "post/dof_targets.glsl"
 
 uniform sampler2D t_color;
 uniform highp sampler2D t_depth;
 uniform sampler2D t_normal;
 uniform bool u_soft_edges;
 
+#ifndef DOF_NO_NEAR
 layout(location = 0) out vec4 o_near;
-layout(location = 1) out vec4 o_far;
-layout(location = 2) out vec4 o_radius;
+#endif
+#ifndef DOF_NO_FAR
+layout(location = DOF_FAR_AT) out vec4 o_far;
+#endif
+#ifndef DOF_ONE_RADIUS
+layout(location = DOF_RADIUS_AT) out vec4 o_radius;
+#endif
 
 void main() {
     ivec2 first = ivec2(gl_FragCoord.xy) * 2;
@@ -50,7 +58,13 @@ void main() {
         near += w.x * c;
         far += w.y * c;
     }
+#ifndef DOF_NO_NEAR
     o_near = near * 0.25;
+#endif
+#ifndef DOF_NO_FAR
     o_far = far * 0.25;
+#endif
+#ifndef DOF_ONE_RADIUS
     o_radius = vec4(encode_radius(radius), 0.0, 0.0, 1.0);
+#endif
 }

@@ -59,3 +59,20 @@ def test_near_and_far_atoms_keep_both_layers(gl_ctx):
     style = with_dof(load_style("advertisement"), autofocus=False, layers=[0.3, 0.4, 0.6, 0.7])
     chosen, _ = defines_used(gl_ctx, molecule, style)
     assert "DOF_NO_NEAR" not in chosen and "DOF_NO_FAR" not in chosen, chosen
+
+
+def test_a_left_out_layer_and_a_single_radius_get_no_render_target(gl_ctx, monkeypatch):
+    """C60 focused on its front (no near layer, one radius): the split and both
+    blur passes write one target each, the far layer (post/dof_targets.glsl)."""
+    from molstyle.render.postchain import Scratch
+    counts = {}
+    original = Scratch.get_many
+
+    def spy(self, key, size, count, *args, **kwargs):
+        counts[key] = count
+        return original(self, key, size, count, *args, **kwargs)
+    monkeypatch.setattr(Scratch, "get_many", spy)
+    chosen, image = defines_used(gl_ctx, read_molecule(BUNDLED_MOLECULES / "c60.xyz"),
+                                 with_dof(load_style("advertisement")))
+    assert {"DOF_NO_NEAR", "DOF_ONE_RADIUS"} <= set(chosen), chosen
+    assert counts == {"dof-layers": 1, "dof-across": 1, "dof-blurred": 1}, counts

@@ -56,7 +56,6 @@ from molstyle.render.effects import EffectPass, register_pass
 from molstyle.render.effects.autofocus import SubjectCache
 from molstyle.render.targets import half_size
 
-LAYER_COUNT = 2  # near, far: the blurred targets (post/dof_blur.frag)
 REFERENCE_HEIGHT = 768.0   # blur_size is in pixels of an image this high
 SUBJECT_IN_BAND = 1.0 / 3.0   # where the subject's front sits in [TR1, TR2]
 MAX_TAPS = 64                 # post/dof_blur.frag's u_kernel
@@ -88,18 +87,20 @@ class DOFPass(EffectPass):
             # nothing to blur, or every pixel in focus: the image as it is
             post.ctx.copy_framebuffer(post.output, post.gbuffer.target_for(post.color))
             return
-        near, far, radii = self._blurred(post, layers, radius, defines)
         compose = post.program("post/dof_compose.frag", defines)
         post.draw(compose, post.output, {"color": post.color, "depth": post.depth, "normal": post.normal,
-                                         "near": near, "far": far, "radius": radii}, layers)
+                                         **self._blurred(post, layers, radius, defines)}, layers)
 
-    def _blurred(self, post, layers: dict, radius: float, defines: dict):
-        """The near and far layers at half resolution, blurred, premultiplied by
-        their coverage; and each texel's atom radius (post/dof_split.frag)."""
+    def _blurred(self, post, layers: dict, radius: float, defines: dict) -> dict:
+        """{"near", "far": the layers at half resolution, blurred, premultiplied by
+        their coverage; "radius": each texel's atom radius} (post/dof_split.frag),
+        without what the defines leave out (post/dof_targets.glsl)."""
         size = half_size(post.size)
-        split, split_fbo = post.scratch.get_many("dof-layers", size, 3)
-        across, across_fbo = post.scratch.get_many("dof-across", size, LAYER_COUNT)
-        blurred, blurred_fbo = post.scratch.get_many("dof-blurred", size, LAYER_COUNT)
+        names = kept_targets(defines)
+        layers_only = [n for n in names if n != "radius"]
+        split, split_fbo = post.scratch.get_many("dof-layers", size, len(names))
+        across, across_fbo = post.scratch.get_many("dof-across", size, len(layers_only))
+        blurred, blurred_fbo = post.scratch.get_many("dof-blurred", size, len(layers_only))
         # inside the output's region, each pass covers what the next one reads:
         # the y blur reads the x blur +-radius, which reads the split +-radius
         post.draw(post.program("post/dof_split.frag", defines), split_fbo,
@@ -107,11 +108,11 @@ class DOFPass(EffectPass):
                   grow=2 * radius + 8)
         blur = post.program("post/dof_blur.frag", defines)
         kernel = blur_kernel(radius * size[1] / post.size[1])
-        for direction, source, target, grow in (((1.0, 0.0), split[:2], across_fbo, radius + 6),
+        for direction, source, target, grow in (((1.0, 0.0), split, across_fbo, radius + 6),
                                                 ((0.0, 1.0), across, blurred_fbo, 4)):
-            post.draw(blur, target, dict(zip(("near", "far"), source)),
+            post.draw(blur, target, dict(zip(layers_only, source)),
                       {"u_direction": direction, **kernel}, grow=grow)
-        return blurred + split[2:]
+        return {**dict(zip(names, split)), **dict(zip(layers_only, blurred))}
 
     @staticmethod
     def _layer_uniforms(post, properties, subject=None):
@@ -142,6 +143,13 @@ def blur_kernel(radius: float) -> dict:
     kernel[:len(pairs)] = pairs
     kernel[:, 1] /= kernel[:, 1].sum()
     return {"u_taps": len(pairs), "u_kernel": [(float(o), float(w)) for o, w in kernel]}
+
+
+def kept_targets(defines: dict) -> list:
+    """The split pass's render targets, in order (post/dof_targets.glsl): the
+    layers some pixel can fall in, then the radius unless every atom has one."""
+    names = [n for n in ("near", "far") if f"DOF_NO_{n.upper()}" not in defines]
+    return names + ([] if "DOF_ONE_RADIUS" in defines else ["radius"])
 
 
 def layer_defines(post, layers: dict) -> dict:
