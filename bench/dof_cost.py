@@ -5,8 +5,8 @@
 One renderer per molecule renders the style once (advertisement by default);
 then only the depth-of-field pass runs, many times, with the same input, output
 and region the post chain gives it (its region grown by the reach of the effects
-before it), each run timed by a GL timer query after the chain's copy of the
-input. Variants, round-robin in every round so the machine's drift hits all:
+before it), each run timed by a GL timer query with the chain's fill of the
+output outside the region. Variants, round-robin in every round so the machine's drift hits all:
   new    the pass as it is in this checkout;
   old    the pass of an older commit (`--against`: its Python pass module and its
          post/dof_* shaders from git), when given;
@@ -33,7 +33,7 @@ from molstyle.cli.options import parse_size  # noqa: E402
 from molstyle.molecule import read_molecule  # noqa: E402
 from molstyle.render import effects  # noqa: E402
 from molstyle.render.context import headless_context  # noqa: E402
-from molstyle.render.postchain import PostFrame  # noqa: E402
+from molstyle.render.postchain import PostChain, PostFrame  # noqa: E402
 from molstyle.render.programs import ProgramCache  # noqa: E402
 from molstyle.render.region import grown  # noqa: E402
 from molstyle.render.renderer import Renderer  # noqa: E402
@@ -147,7 +147,7 @@ def timed(ctx, query, post, properties, region, effect) -> dict:
     ctx.finish()
     with query:
         if post.region is not None:
-            ctx.copy_framebuffer(post.output, post.gbuffer.target_for(post.color))
+            PostChain._background(post.output, post.frame)   # as the chain does first
         effect.run(post, properties)
     ctx.finish()
     result = {"total": query.elapsed / 1e6}
