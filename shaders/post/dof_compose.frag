@@ -10,16 +10,13 @@
 // atom at its edge).
 precision highp float;
 precision highp int;
-#include "common/depth.glsl"
-#include "post/dof_layers.glsl"
 #include "post/dof_targets.glsl"
 
 uniform sampler2D t_color;            // the sharp image
-uniform highp sampler2D t_depth;
-uniform sampler2D t_normal;
 uniform sampler2D t_near;             // premultiplied near colour, a: its blurred coverage
 uniform sampler2D t_far;
-uniform sampler2D t_radius;           // post/dof_split.frag: the radius of each texel's atom
+uniform sampler2D t_near_weights;     // post/dof_split.frag: each pixel's layer memberships
+uniform sampler2D t_far_weights;
 uniform bool u_soft_edges;
 
 out vec4 o_color;
@@ -41,15 +38,16 @@ void main() {
 #ifndef DOF_NO_FAR
     far = texture(t_far, at);
 #endif
-#ifdef DOF_ONE_RADIUS
-    float radius = u_atom_radius;
-#else
-    float radius = decode_radius(texelFetch(t_radius, pixel / 2, 0).r);
+    // this pixel's channel of its texel (post/dof_targets.glsl)
+    int k = (pixel.x & 1) + 2 * (pixel.y & 1);
+    float to_far = 0.0, to_near = 0.0;
+#ifndef DOF_NO_FAR
+    if (far.a > 1.0 / 512.0) to_far = texelFetch(t_far_weights, pixel / 2, 0)[k];
 #endif
-    float t = layer_depth_of(texelFetch(t_depth, pixel, 0).r, texelFetch(t_normal, pixel, 0), radius);
-    float to_far = far.a > 1.0 / 512.0 ? far_weight(t) : 0.0;
+#ifndef DOF_NO_NEAR
+    to_near = texelFetch(t_near_weights, pixel / 2, 0)[k];
+#endif
     vec3 base = mix(sharp.rgb, colour_of(far, sharp.rgb), to_far);
-    float to_near = near_weight(t);
     if (u_soft_edges) to_near = max(to_near, min(2.0 * near.a, 1.0));
     o_color = vec4(mix(base, colour_of(near, base), to_near), max(sharp.a, to_near));
 }

@@ -55,10 +55,5 @@ float radius_at(sampler2D normal, ivec2 pixel, float d) {
 #endif
 }
 
-// The radius kept for the composition in an 8-bit channel: in units of 4 median
-// radii (atom_radius clamps it to [1/4, 4] of the median).
-float encode_radius(float radius) { return radius / (4.0 * max(u_atom_radius, 1e-6)); }
-float decode_radius(float stored) { return stored * 4.0 * u_atom_radius; }
-
 float near_weight(float t) { return 1.0 - ramp(u_layers.x, u_layers.y, t); }
 float far_weight(float t) { return ramp(u_layers.z, u_layers.w, t); }

@@ -5,9 +5,9 @@
 // membership-weighted colour, a the mean membership (its coverage), so the blur
 // and the upsample are plain bilinear filtering of RGBA (on llvmpipe a filtered
 // 8-bit fetch costs about half a plain fetch and a division) and never look at
-// the depth again. A third target keeps the radius the 2x2 pixels count their
-// atom's centre by, for the composition (only the targets read later are there:
-// post/dof_targets.glsl).
+// the depth again. Per layer a target keeps the 2x2 pixels' own memberships for
+// the composition, so it reads neither their depth nor their normal again
+// (post/dof_targets.glsl).
 precision highp float;
 precision highp int;
 #include "common/depth.glsl"
@@ -25,8 +25,11 @@ layout(location = 0) out vec4 o_near;
 #ifndef DOF_NO_FAR
 layout(location = DOF_FAR_AT) out vec4 o_far;
 #endif
-#ifndef DOF_ONE_RADIUS
-layout(location = DOF_RADIUS_AT) out vec4 o_radius;
+#ifndef DOF_NO_NEAR
+layout(location = DOF_NEAR_WEIGHTS_AT) out vec4 o_near_weights;
+#endif
+#ifndef DOF_NO_FAR
+layout(location = DOF_FAR_WEIGHTS_AT) out vec4 o_far_weights;
 #endif
 
 void main() {
@@ -48,13 +51,13 @@ void main() {
     // that follows hides a pixel counted with the other's radius)
     float radius = radius_at(t_normal, at[inner], depth[inner]);
     vec4 near = vec4(0.0), far = vec4(0.0);
+    vec4 near_weights, far_weights;           // per pixel k, for the composition
     for (int k = 0; k < 4; ++k) {
         vec4 c = vec4(texelFetch(t_color, at[k], 0).rgb, 1.0);
-        vec2 w = vec2(1.0);                   // near, far
-        if (u_soft_edges) {
-            float t = layer_depth_of(depth[k], normal[k], radius);
-            w = vec2(near_weight(t), far_weight(t));
-        }
+        float t = layer_depth_of(depth[k], normal[k], radius);
+        near_weights[k] = near_weight(t);
+        far_weights[k] = far_weight(t);
+        vec2 w = u_soft_edges ? vec2(near_weights[k], far_weights[k]) : vec2(1.0);
         near += w.x * c;
         far += w.y * c;
     }
@@ -64,7 +67,10 @@ void main() {
 #ifndef DOF_NO_FAR
     o_far = far * 0.25;
 #endif
-#ifndef DOF_ONE_RADIUS
-    o_radius = vec4(encode_radius(radius), 0.0, 0.0, 1.0);
+#ifndef DOF_NO_NEAR
+    o_near_weights = near_weights;
+#endif
+#ifndef DOF_NO_FAR
+    o_far_weights = far_weights;
 #endif
 }

@@ -61,9 +61,10 @@ def test_near_and_far_atoms_keep_both_layers(gl_ctx):
     assert "DOF_NO_NEAR" not in chosen and "DOF_NO_FAR" not in chosen, chosen
 
 
-def test_a_left_out_layer_and_a_single_radius_get_no_render_target(gl_ctx, monkeypatch):
+def test_a_left_out_layer_gets_no_render_target(gl_ctx, monkeypatch):
     """C60 focused on its front (no near layer, one radius): the split and both
-    blur passes write one target each, the far layer (post/dof_targets.glsl)."""
+    blur passes write the far layer only, the split its per-pixel weights beside
+    it and no radius (post/dof_targets.glsl)."""
     from molstyle.render.postchain import Scratch
     counts = {}
     original = Scratch.get_many
@@ -75,4 +76,4 @@ def test_a_left_out_layer_and_a_single_radius_get_no_render_target(gl_ctx, monke
     chosen, image = defines_used(gl_ctx, read_molecule(BUNDLED_MOLECULES / "c60.xyz"),
                                  with_dof(load_style("advertisement")))
     assert {"DOF_NO_NEAR", "DOF_ONE_RADIUS"} <= set(chosen), chosen
-    assert counts == {"dof-layers": 1, "dof-across": 1, "dof-blurred": 1}, counts
+    assert counts == {"dof-layers": 2, "dof-across": 1, "dof-blurred": 1}, counts

@@ -8,14 +8,16 @@ every molecule and zoom. With `layers` = [TR0, TR1, TR2, TR3] a pixel is
   TR3, far beyond.
 One pass splits the image into its two layers at half resolution
 (post/dof_split.frag: per layer its pixels' colour premultiplied by their
-membership and their coverage, the depth read once per pixel); a separable
+membership and their coverage, the depth read once per pixel; and per layer
+each pixel's own membership, 8-bit, four pixels a texel, so the composition
+reads no depth, normal or radius); a separable
 Gaussian blurs both layers together, x then y, two taps a bilinear fetch
 (post/dof_blur.frag, its taps from `blur_kernel`); the composition upsamples
 them bilinearly (premultiplied: by coverage) and mixes them with the sharp
 full-resolution image (post/dof_compose.frag). Half resolution costs a quarter
 of the fill and the blur hides it. A layer no pixel can fall in this frame (C60
-focused on its front has no near layer) is left out of the shaders
-(`layer_defines`).
+focused on its front has no near layer) is left out of the shaders and gets
+no render target (`layer_defines`, post/dof_targets.glsl).
 
 The plain method blurs the whole image and picks per pixel by its own depth, so
 near atoms keep a sharp outline (the pixels around them are focus pixels) and
@@ -88,16 +90,17 @@ class DOFPass(EffectPass):
             post.ctx.copy_framebuffer(post.output, post.gbuffer.target_for(post.color))
             return
         compose = post.program("post/dof_compose.frag", defines)
-        post.draw(compose, post.output, {"color": post.color, "depth": post.depth, "normal": post.normal,
-                                         **self._blurred(post, layers, radius, defines)}, layers)
+        post.draw(compose, post.output, {"color": post.color, **self._blurred(post, layers, radius, defines)},
+                  layers)
 
     def _blurred(self, post, layers: dict, radius: float, defines: dict) -> dict:
         """{"near", "far": the layers at half resolution, blurred, premultiplied by
-        their coverage; "radius": each texel's atom radius} (post/dof_split.frag),
-        without what the defines leave out (post/dof_targets.glsl)."""
+        their coverage; "near_weights", "far_weights": each pixel's membership}
+        (post/dof_split.frag), without what the defines leave out
+        (post/dof_targets.glsl)."""
         size = half_size(post.size)
         names = kept_targets(defines)
-        layers_only = [n for n in names if n != "radius"]
+        layers_only = [n for n in names if not n.endswith("_weights")]
         split, split_fbo = post.scratch.get_many("dof-layers", size, len(names))
         across, across_fbo = post.scratch.get_many("dof-across", size, len(layers_only))
         blurred, blurred_fbo = post.scratch.get_many("dof-blurred", size, len(layers_only))
@@ -147,9 +150,9 @@ def blur_kernel(radius: float) -> dict:
 
 def kept_targets(defines: dict) -> list:
     """The split pass's render targets, in order (post/dof_targets.glsl): the
-    layers some pixel can fall in, then the radius unless every atom has one."""
+    layers some pixel can fall in, then their per-pixel memberships."""
     names = [n for n in ("near", "far") if f"DOF_NO_{n.upper()}" not in defines]
-    return names + ([] if "DOF_ONE_RADIUS" in defines else ["radius"])
+    return names + [f"{n}_weights" for n in names]
 
 
 def layer_defines(post, layers: dict) -> dict:
