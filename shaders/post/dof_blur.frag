@@ -8,13 +8,17 @@ precision highp float;
 precision highp int;
 #include "post/dof_targets.glsl"
 
-#define MAX_TAPS 64
+// DOF_TAPS: how many taps, a compile-time count (effects/dof.py sets it from the
+// blur radius), so the loop is unrolled: llvmpipe ran a uniform-bounded loop over
+// a 64-entry array half again as slow
+#ifndef DOF_TAPS
+#define DOF_TAPS 1
+#endif
 
 uniform sampler2D t_near;
 uniform sampler2D t_far;
 uniform vec2 u_direction;
-uniform int u_taps;                   // how many of the taps below
-uniform vec2 u_kernel[MAX_TAPS];      // per tap: its offset in texels, its weight (they sum to 1)
+uniform vec2 u_kernel[DOF_TAPS];      // per tap: its offset in texels, its weight (they sum to 1)
 
 #ifndef DOF_NO_NEAR
 layout(location = 0) out vec4 o_near;
@@ -28,8 +32,7 @@ void main() {
     vec2 at = gl_FragCoord.xy * texel;
     vec2 step = u_direction * texel;
     vec4 near = vec4(0.0), far = vec4(0.0);
-    for (int k = 0; k < MAX_TAPS; ++k) {
-        if (k >= u_taps) break;   // the same for every pixel: the loop really ends here
+    for (int k = 0; k < DOF_TAPS; ++k) {
         vec2 tap = at + step * u_kernel[k].x;
         // DOF_NO_NEAR / DOF_NO_FAR (effects/dof.py: layer_defines): no pixel is in
         // that layer this frame, so its half of the work is left out

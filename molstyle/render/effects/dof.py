@@ -60,7 +60,7 @@ from molstyle.render.targets import half_size
 
 REFERENCE_HEIGHT = 768.0   # blur_size is in pixels of an image this high
 SUBJECT_IN_BAND = 1.0 / 3.0   # where the subject's front sits in [TR1, TR2]
-MAX_TAPS = 64                 # post/dof_blur.frag's u_kernel
+MAX_TAPS = 64                 # fetches of one blur direction at most (a compile-time count each)
 
 
 def blur_radius(properties, size) -> float:
@@ -71,7 +71,7 @@ def blur_radius(properties, size) -> float:
 @register_pass("dofPost")
 class DOFPass(EffectPass):
     glsl = ("post/dof_split.frag", "post/dof_blur.frag", "post/dof_compose.frag")
-    internal_uniforms = frozenset({"u_direction", "u_taps", "u_kernel", "u_atom_radius"})
+    internal_uniforms = frozenset({"u_direction", "u_kernel", "u_atom_radius"})
 
     def __init__(self):
         self.subject = SubjectCache()
@@ -109,8 +109,8 @@ class DOFPass(EffectPass):
         post.draw(post.program("post/dof_split.frag", defines), split_fbo,
                   {"color": post.color, "depth": post.depth, "normal": post.normal}, layers,
                   grow=2 * radius + 8)
-        blur = post.program("post/dof_blur.frag", defines)
         kernel = blur_kernel(radius * size[1] / post.size[1])
+        blur = post.program("post/dof_blur.frag", {**defines, "DOF_TAPS": len(kernel["u_kernel"])})
         for direction, source, target, grow in (((1.0, 0.0), split, across_fbo, radius + 6),
                                                 ((0.0, 1.0), across, blurred_fbo, 4)):
             post.draw(blur, target, dict(zip(layers_only, source)),
@@ -128,10 +128,10 @@ class DOFPass(EffectPass):
 
 def blur_kernel(radius: float) -> dict:
     """The taps of one direction of the Gaussian of `radius` texels (sigma half of
-    it, cut at the radius), as u_taps and u_kernel (offset in texels, weight; the
-    weights sum to 1). Two neighbouring taps on a side are one bilinear fetch
-    between them, placed by their weights. Past MAX_TAPS taps they spread out
-    evenly over the radius."""
+    it, cut at the radius), as u_kernel (offset in texels, weight; the weights sum
+    to 1; post/dof_blur.frag compiles for its length). Two neighbouring taps on a
+    side are one bilinear fetch between them, placed by their weights. Past
+    MAX_TAPS taps they spread out evenly over the radius."""
     taps = min(int(np.ceil(radius)), MAX_TAPS - 1)
     stride = radius / taps if taps else 0.0
     offsets = np.arange(1, taps + 1) * stride
@@ -142,10 +142,9 @@ def blur_kernel(radius: float) -> dict:
         o, w = offsets[i:i + 2], weights[i:i + 2]
         at = float((o * w).sum() / w.sum())
         pairs += [(at, float(w.sum())), (-at, float(w.sum()))]
-    kernel = np.zeros((MAX_TAPS, 2), np.float32)
-    kernel[:len(pairs)] = pairs
+    kernel = np.array(pairs, np.float32)
     kernel[:, 1] /= kernel[:, 1].sum()
-    return {"u_taps": len(pairs), "u_kernel": [(float(o), float(w)) for o, w in kernel]}
+    return {"u_kernel": [(float(o), float(w)) for o, w in kernel]}
 
 
 def kept_targets(defines: dict) -> list:
