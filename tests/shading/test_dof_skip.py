@@ -77,3 +77,21 @@ def test_a_left_out_layer_gets_no_render_target(gl_ctx, monkeypatch):
                                  with_dof(load_style("advertisement")))
     assert {"DOF_NO_NEAR", "DOF_ONE_RADIUS"} <= set(chosen), chosen
     assert counts == {"dof-layers": 2, "dof-across": 1, "dof-blurred": 1}, counts
+
+
+def test_the_blur_compiles_for_its_tap_count(gl_ctx, monkeypatch):
+    """The blur's loop runs a compile-time count of taps (post/dof_blur.frag:
+    DOF_TAPS), the kernel's length, not up to a uniform over a padded array."""
+    from molstyle.render.postchain import PostFrame
+    compiled = []
+    original = PostFrame.program
+
+    def spy(self, fragment, defines=None):
+        if fragment == "post/dof_blur.frag":
+            compiled.append(dict(defines or {}))
+        return original(self, fragment, defines)
+    monkeypatch.setattr(PostFrame, "program", spy)
+    defines_used(gl_ctx, read_molecule(BUNDLED_MOLECULES / "c60.xyz"), with_dof(load_style("advertisement")))
+    assert compiled and all("DOF_TAPS" in d for d in compiled), compiled
+    kernel = dof.blur_kernel(3.3)
+    assert len(kernel["u_kernel"]) == 5 and abs(sum(w for _, w in kernel["u_kernel"]) - 1.0) < 1e-6
