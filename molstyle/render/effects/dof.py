@@ -8,14 +8,16 @@ every molecule and zoom. With `layers` = [TR0, TR1, TR2, TR3] a pixel is
   TR3, far beyond.
 One pass splits the image into its two layers at half resolution
 (post/dof_split.frag: per layer its pixels' colour premultiplied by their
-membership and their coverage, the depth read once per pixel); a separable
+membership and their coverage, the depth read once per pixel; and per layer
+each pixel's own membership, 8-bit, four pixels a texel, so the composition
+reads no depth, normal or radius); a separable
 Gaussian blurs both layers together, x then y, two taps a bilinear fetch
 (post/dof_blur.frag, its taps from `blur_kernel`); the composition upsamples
 them bilinearly (premultiplied: by coverage) and mixes them with the sharp
 full-resolution image (post/dof_compose.frag). Half resolution costs a quarter
 of the fill and the blur hides it. A layer no pixel can fall in this frame (C60
-focused on its front has no near layer) is left out of the shaders
-(`layer_defines`).
+focused on its front has no near layer) is left out of the shaders and gets
+no render target (`layer_defines`, post/dof_targets.glsl).
 
 The plain method blurs the whole image and picks per pixel by its own depth, so
 near atoms keep a sharp outline (the pixels around them are focus pixels) and
@@ -56,10 +58,9 @@ from molstyle.render.effects import EffectPass, register_pass
 from molstyle.render.effects.autofocus import SubjectCache
 from molstyle.render.targets import half_size
 
-LAYER_COUNT = 2  # near, far: the blurred targets (post/dof_blur.frag)
 REFERENCE_HEIGHT = 768.0   # blur_size is in pixels of an image this high
 SUBJECT_IN_BAND = 1.0 / 3.0   # where the subject's front sits in [TR1, TR2]
-MAX_TAPS = 64                 # post/dof_blur.frag's u_kernel
+MAX_TAPS = 64                 # fetches of one blur direction at most (a compile-time count each)
 
 
 def blur_radius(properties, size) -> float:
@@ -70,7 +71,7 @@ def blur_radius(properties, size) -> float:
 @register_pass("dofPost")
 class DOFPass(EffectPass):
     glsl = ("post/dof_split.frag", "post/dof_blur.frag", "post/dof_compose.frag")
-    internal_uniforms = frozenset({"u_direction", "u_taps", "u_kernel", "u_atom_radius"})
+    internal_uniforms = frozenset({"u_direction", "u_kernel", "u_atom_radius"})
 
     def __init__(self):
         self.subject = SubjectCache()
@@ -88,30 +89,33 @@ class DOFPass(EffectPass):
             # nothing to blur, or every pixel in focus: the image as it is
             post.ctx.copy_framebuffer(post.output, post.gbuffer.target_for(post.color))
             return
-        near, far, radii = self._blurred(post, layers, radius, defines)
         compose = post.program("post/dof_compose.frag", defines)
-        post.draw(compose, post.output, {"color": post.color, "depth": post.depth, "normal": post.normal,
-                                         "near": near, "far": far, "radius": radii}, layers)
+        post.draw(compose, post.output, {"color": post.color, **self._blurred(post, layers, radius, defines)},
+                  layers)
 
-    def _blurred(self, post, layers: dict, radius: float, defines: dict):
-        """The near and far layers at half resolution, blurred, premultiplied by
-        their coverage; and each texel's atom radius (post/dof_split.frag)."""
+    def _blurred(self, post, layers: dict, radius: float, defines: dict) -> dict:
+        """{"near", "far": the layers at half resolution, blurred, premultiplied by
+        their coverage; "near_weights", "far_weights": each pixel's membership}
+        (post/dof_split.frag), without what the defines leave out
+        (post/dof_targets.glsl)."""
         size = half_size(post.size)
-        split, split_fbo = post.scratch.get_many("dof-layers", size, 3)
-        across, across_fbo = post.scratch.get_many("dof-across", size, LAYER_COUNT)
-        blurred, blurred_fbo = post.scratch.get_many("dof-blurred", size, LAYER_COUNT)
+        names = kept_targets(defines)
+        layers_only = [n for n in names if not n.endswith("_weights")]
+        split, split_fbo = post.scratch.get_many("dof-layers", size, len(names))
+        across, across_fbo = post.scratch.get_many("dof-across", size, len(layers_only))
+        blurred, blurred_fbo = post.scratch.get_many("dof-blurred", size, len(layers_only))
         # inside the output's region, each pass covers what the next one reads:
         # the y blur reads the x blur +-radius, which reads the split +-radius
         post.draw(post.program("post/dof_split.frag", defines), split_fbo,
                   {"color": post.color, "depth": post.depth, "normal": post.normal}, layers,
                   grow=2 * radius + 8)
-        blur = post.program("post/dof_blur.frag", defines)
         kernel = blur_kernel(radius * size[1] / post.size[1])
-        for direction, source, target, grow in (((1.0, 0.0), split[:2], across_fbo, radius + 6),
+        blur = post.program("post/dof_blur.frag", {**defines, "DOF_TAPS": len(kernel["u_kernel"])})
+        for direction, source, target, grow in (((1.0, 0.0), split, across_fbo, radius + 6),
                                                 ((0.0, 1.0), across, blurred_fbo, 4)):
-            post.draw(blur, target, dict(zip(("near", "far"), source)),
+            post.draw(blur, target, dict(zip(layers_only, source)),
                       {"u_direction": direction, **kernel}, grow=grow)
-        return blurred + split[2:]
+        return {**dict(zip(names, split)), **dict(zip(layers_only, blurred))}
 
     @staticmethod
     def _layer_uniforms(post, properties, subject=None):
@@ -124,10 +128,10 @@ class DOFPass(EffectPass):
 
 def blur_kernel(radius: float) -> dict:
     """The taps of one direction of the Gaussian of `radius` texels (sigma half of
-    it, cut at the radius), as u_taps and u_kernel (offset in texels, weight; the
-    weights sum to 1). Two neighbouring taps on a side are one bilinear fetch
-    between them, placed by their weights. Past MAX_TAPS taps they spread out
-    evenly over the radius."""
+    it, cut at the radius), as u_kernel (offset in texels, weight; the weights sum
+    to 1; post/dof_blur.frag compiles for its length). Two neighbouring taps on a
+    side are one bilinear fetch between them, placed by their weights. Past
+    MAX_TAPS taps they spread out evenly over the radius."""
     taps = min(int(np.ceil(radius)), MAX_TAPS - 1)
     stride = radius / taps if taps else 0.0
     offsets = np.arange(1, taps + 1) * stride
@@ -138,10 +142,16 @@ def blur_kernel(radius: float) -> dict:
         o, w = offsets[i:i + 2], weights[i:i + 2]
         at = float((o * w).sum() / w.sum())
         pairs += [(at, float(w.sum())), (-at, float(w.sum()))]
-    kernel = np.zeros((MAX_TAPS, 2), np.float32)
-    kernel[:len(pairs)] = pairs
+    kernel = np.array(pairs, np.float32)
     kernel[:, 1] /= kernel[:, 1].sum()
-    return {"u_taps": len(pairs), "u_kernel": [(float(o), float(w)) for o, w in kernel]}
+    return {"u_kernel": [(float(o), float(w)) for o, w in kernel]}
+
+
+def kept_targets(defines: dict) -> list:
+    """The split pass's render targets, in order (post/dof_targets.glsl): the
+    layers some pixel can fall in, then their per-pixel memberships."""
+    names = [n for n in ("near", "far") if f"DOF_NO_{n.upper()}" not in defines]
+    return names + [f"{n}_weights" for n in names]
 
 
 def layer_defines(post, layers: dict) -> dict:
