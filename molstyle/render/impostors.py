@@ -130,7 +130,8 @@ class ImpostorDrawables(Drawables):
         """
         gbuffer = frame.gbuffer
         prepass = self.use_prepass if self.use_prepass is not None else prepass_pays(
-            gbuffer.size, sum(group.count for group in self.groups), self.overdraw(frame))
+            gbuffer.size, sum(group.count for group in self.groups), self.overdraw(frame),
+            shadowed=bool(self.shadow_maps))
         if not prepass:
             self._draw_groups("single", values, blocks, culled)
             return
@@ -186,10 +187,15 @@ PREPASS_PIXELS_PER_QUAD = 1.0
 # hardly overlap, the pre-pass and its depth copy cost 1.2x of the one-pass frame;
 # it pays where quads cover pixels several times over (hidden atoms behind the front).
 PREPASS_MIN_OVERDRAW = 1.45
+# Measured (/tmp A/B, pre-pass forced on and off, interleaved, 1024x768): a shader that
+# reads shadow maps costs so much per fragment (llvmpipe shades the discarded corners of
+# every quad too) that the pre-pass pays at any overdraw: C60 education 1.15x, advertisement
+# 1.27x faster with it; water and anthracene 0.98-1.07x. Unshadowed scenes keep the rule.
 
 
-def prepass_pays(size, quads: int, overdraw: float = float("inf")) -> bool:
-    return size[0] * size[1] >= PREPASS_PIXELS_PER_QUAD * quads and overdraw >= PREPASS_MIN_OVERDRAW
+def prepass_pays(size, quads: int, overdraw: float = float("inf"), shadowed: bool = False) -> bool:
+    enough_pixels = size[0] * size[1] >= PREPASS_PIXELS_PER_QUAD * quads
+    return enough_pixels and (shadowed or overdraw >= PREPASS_MIN_OVERDRAW)
 
 
 def proxy_area(rows: np.ndarray, connector: bool) -> float:

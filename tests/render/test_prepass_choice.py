@@ -13,8 +13,8 @@ from tests.scenes import foreground
 SIZE = (256, 192)
 
 
-def passes_drawn(ctx, name):
-    renderer = Renderer(ctx, read_molecule(BUNDLED_MOLECULES / name), load_style("default"), size=SIZE,
+def passes_drawn(ctx, name, style="default"):
+    renderer = Renderer(ctx, read_molecule(BUNDLED_MOLECULES / name), load_style(style), size=SIZE,
                         geometry="impostor", profile=True)
     try:
         renderer.render_frame()
@@ -33,7 +33,19 @@ def test_the_prepass_runs_where_quads_overlap(gl_ctx, name, prepass):
     assert foreground(image).any()
 
 
+@pytest.mark.parametrize("style", ["education", "advertisement"])
+def test_shadowed_shading_takes_the_prepass_at_low_overdraw(gl_ctx, style):
+    # C60 overlaps little (overdraw about 1.3), but shading that reads shadow maps is
+    # dear enough that shading only the visible fragments pays (1.15x / 1.27x measured)
+    passes, overdraw, image = passes_drawn(gl_ctx, "c60.xyz", style)
+    assert overdraw < PREPASS_MIN_OVERDRAW
+    assert "depth prepass" in passes
+    assert foreground(image).any()
+
+
 def test_the_rule():
+    assert prepass_pays((100, 100), 10, overdraw=1.0, shadowed=True)
+    assert not prepass_pays((100, 100), 20_000, overdraw=1.0, shadowed=True)
     assert not prepass_pays((100, 100), 10, overdraw=1.0)
     assert prepass_pays((100, 100), 10, overdraw=3.0)
     assert not prepass_pays((100, 100), 20_000, overdraw=3.0), "more quads than pixels: vertices dominate"
