@@ -20,7 +20,6 @@ flat in float v_hull_gap;
 // one-pixel ring of a line more than a radius nearer or farther lies too.
 uniform int u_hull_mode;
 uniform highp sampler2D t_hull_keys;   // mode 2: mode 1's keys
-uniform vec2 u_hull_depth_range;       // the molecule's front and back, view distances
 uniform float u_hull_apart;            // how much nearer or farther the other line must be (view units)
 #endif
 

@@ -42,7 +42,7 @@ from molstyle.shading.outline import HullOutline
 from molstyle.style.model import Representation
 
 # Uniforms the hull pass sets (beside u_view, u_projection and the shader's outline_color).
-HULL_UNIFORMS = frozenset({"u_hull_size", "u_hull_aspect", "u_hull_limit", "u_hull_gap",
+HULL_UNIFORMS = frozenset({"u_hull_size", "u_hull_aspect", "u_hull_limit", "u_hull_gap", "u_hull_taper",
                            "u_hull_extra", "u_hull_mode", "u_hull_depth_range", "u_hull_apart", "t_hull_keys",
                            "u_outline_color", "u_view", "u_projection"})
 
@@ -65,16 +65,24 @@ def hull_gap(group) -> float:
     return float(group.shader.properties.get("hull_gap", HullOutline.hull_gap.default))
 
 
+def hull_taper(group) -> float:
+    """The share the line loses from the molecule's front to its back."""
+    return float(group.shader.properties.get("hull_depth_taper", 0.0))
+
+
 def limit_fraction(size: float) -> float:
     """The cap on the line's width, as a fraction of the atom radius, for hull_size."""
     return min(1.0, LIMIT_OF_ATOM_RADIUS * (max(size, REFERENCE_SIZE) / REFERENCE_SIZE) ** 0.5)
 
 
 def hull_uniforms(camera: Camera, size: float, atom_radius: float,
-                  gap: float = HullOutline.hull_gap.default) -> dict:
-    """hull_size as the vertex shaders use it: clip-space push, aspect, limit; the depth gap."""
+                  gap: float = HullOutline.hull_gap.default, taper: float = 0.0,
+                  depth_range=(0.0, 1.0)) -> dict:
+    """hull_size as the vertex shaders use it: clip-space push, aspect, limit; the depth
+    gap; the taper over the molecule's depth range (view distances, front and back)."""
     p = camera.projection
-    return {"u_hull_size": float(size), "u_hull_gap": float(gap),
+    return {"u_hull_size": float(size), "u_hull_gap": float(gap), "u_hull_taper": float(taper),
+            "u_hull_depth_range": tuple(float(d) for d in depth_range),
             "u_hull_aspect": (float(p[0, 0] / p[1, 1]), 1.0),
             # a world length L at view distance w spans L * p[1,1] in clip space (before / w)
             "u_hull_limit": float(limit_fraction(size) * atom_radius * p[1, 1])}
@@ -154,7 +162,8 @@ class HullPass:
         projection = np.asarray(camera.projection, "f4").T.tobytes()
         for group in active:
             set_uniforms(group.program, {
-                **hull_uniforms(camera, hull_size(group.source), group.atom_radius, hull_gap(group.source)),
+                **hull_uniforms(camera, hull_size(group.source), group.atom_radius, hull_gap(group.source),
+                                hull_taper(group.source), frame.depth_range),
                 "u_outline_color": group.source.shader.uniforms["u_outline_color"]})
             group.program["u_view"].write(view)
             group.program["u_projection"].write(projection)
@@ -163,7 +172,8 @@ class HullPass:
             self.gaps.draw(frame, active, view, projection)
             frame.gbuffer.fbo.use()
         for group, program, vao in cartoon:   # the cartoon's own mesh, pushed out the same way
-            set_uniforms(program, {**hull_uniforms(camera, hull_size(group), self.cartoon.hull_radius),
+            set_uniforms(program, {**hull_uniforms(camera, hull_size(group), self.cartoon.hull_radius,
+                                                 taper=hull_taper(group), depth_range=frame.depth_range),
                                    "u_outline_color": group.shader.uniforms["u_outline_color"]})
             program["u_view"].write(view)
             program["u_projection"].write(projection)

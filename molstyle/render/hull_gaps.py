@@ -125,7 +125,7 @@ class HullGaps:
         for group in groups:
             program = self.programs[group.source.connector]
             set_uniforms(program, {key: group.program[key].value
-                                   for key in ("u_hull_size", "u_hull_limit") if key in group.program})
+                                   for key in ("u_hull_size", "u_hull_limit", "u_hull_taper") if key in group.program})
             set_uniforms(program, {"u_hull_mode": mode, "u_hull_extra": extra(group),
                                    "u_hull_depth_range": tuple(float(d) for d in depth_range),
                                    "u_hull_apart": APART_RADII * group.atom_radius, "t_hull_keys": KEY_UNIT,

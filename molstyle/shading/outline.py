@@ -17,6 +17,10 @@ class HullOutline:
         "outline to be drawn over it: a line wherever the object passes in front of another, "
         "whatever their colours, and none where two merely intersect at nearly the same depth "
         "(larger: only clearly separated layers get a line)"))
+    hull_depth_taper = Float(0.0, min=0.0, max=1.0, uniform=False, help=(
+        "the share by which the line narrows from the molecule's front to its back (0: the same "
+        "width at every depth; 0.5: half as wide at the back), so the lines of the front layers "
+        "of a crystal do not cut the atoms of the back layers into pieces"))
     hull_bridge = Int(0, min=0, max=2, uniform=False, help=(
         "background between two outlines at most this many pixels wide is inked, so the back "
         "layers of a crystal show no white threads between nearly touching lines; a wider gap "
@@ -28,5 +32,6 @@ class HullOutline:
     def unseen(cls, values):
         if values["hull_size"] <= 0:
             quiet = "this instance draws no outline (its hull_size is 0)"
-            return {"outline_color": quiet, "hull_gap": quiet, "hull_bridge": quiet}
+            return {"outline_color": quiet, "hull_gap": quiet, "hull_bridge": quiet,
+                    "hull_depth_taper": quiet}
         return {}

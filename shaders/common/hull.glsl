@@ -7,6 +7,18 @@ float hull_plane_ndc(float view_z) {
     return min(clip.z / clip.w, 1.0 - 1.0 / 65536.0);
 }
 
+uniform vec2 u_hull_depth_range;   // the molecule's front and back, view distances
+uniform float u_hull_taper;        // hull_depth_taper: the share the line loses front to back
+
+// The line's width as a share of hull_size's at view-space z: 1 at the molecule's
+// front, 1 - taper at its back, so back layers of a crystal are not cut to pieces
+// by the same thick lines as the front (illustrators thin lines with depth).
+float hull_taper(float view_z) {
+    vec2 range = u_hull_depth_range;
+    float t = clamp((-view_z - range.x) / max(range.y - range.x, 1e-6), 0.0, 1.0);
+    return 1.0 - u_hull_taper * t;
+}
+
 #ifdef HULL_GAPS
 // The gap passes (render/hull_gaps.py) draw every line again a pixel or two wider,
 // on the background only: their quads stand here, behind every hull (above) and

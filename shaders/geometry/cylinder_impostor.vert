@@ -13,7 +13,7 @@
 // back faces only (hull, shadow).
 precision highp float;
 #include "common/camera.glsl"
-#ifdef HULL_GAPS
+#ifdef HULL
 #include "common/hull.glsl"
 #endif
 
@@ -72,7 +72,7 @@ void main() {
     float depth = -(start.z + end.z) * 0.5;
 #ifdef HULL
     float w = orthographic ? 1.0 : depth;
-    float push = min(u_hull_size * w, u_hull_limit);
+    float push = min(u_hull_size * w, u_hull_limit) * hull_taper(-depth);
 #ifdef HULL_GAPS
     push += u_hull_extra * w;
 #endif

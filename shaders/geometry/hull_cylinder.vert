@@ -29,7 +29,8 @@ void main() {
     vec3 normal = mat3(u_view) * radial;
     vec3 on_axis = a_start + axis * a_position.z;
     vec4 pos = u_projection * u_view * vec4(on_axis + radial * a_radius, 1.0);
-    pos.xy += normal.xy * u_hull_aspect * min(u_hull_size * pos.w, u_hull_limit);
+    pos.xy += normal.xy * u_hull_aspect * min(u_hull_size * pos.w, u_hull_limit)
+              * hull_taper((u_view * vec4(on_axis, 1.0)).z);
     // on the plane behind the axis point, as geometry/hull_sphere.vert does
     pos.z = hull_plane_ndc((u_view * vec4(on_axis, 1.0)).z - u_hull_gap * a_radius) * pos.w;
     v_normal = normal;

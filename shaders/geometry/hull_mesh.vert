@@ -3,6 +3,7 @@
 // for atoms: back faces pushed sideways along their view-space normal.
 precision highp float;
 #include "common/camera.glsl"
+#include "common/hull.glsl"
 
 in vec3 a_position;
 in vec3 a_normal;
@@ -16,7 +17,8 @@ out vec3 v_normal;       // view space
 void main() {
     vec3 normal = mat3(u_view) * a_normal;
     vec4 pos = u_projection * u_view * vec4(a_position, 1.0);
-    pos.xy += normal.xy * u_hull_aspect * min(u_hull_size * pos.w, u_hull_limit);
+    pos.xy += normal.xy * u_hull_aspect * min(u_hull_size * pos.w, u_hull_limit)
+              * hull_taper((u_view * vec4(a_position, 1.0)).z);
     v_normal = normal;
     gl_Position = pos;
 }

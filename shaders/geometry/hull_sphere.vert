@@ -23,7 +23,8 @@ void main() {
     // tight near/far planes clip z is negative at the molecule's front). The
     // limit keeps the line thinner than the atoms where they are small on
     // screen (a protein), so the hull does not bury the molecule in ink.
-    pos.xy += normal.xy * u_hull_aspect * min(u_hull_size * pos.w, u_hull_limit);
+    pos.xy += normal.xy * u_hull_aspect * min(u_hull_size * pos.w, u_hull_limit)
+              * hull_taper((u_view * vec4(a_center, 1.0)).z);
     // every vertex on one plane behind the centre (render/hull.py): the whole
     // width of the line covers what lies farther back, nothing nearer
     pos.z = hull_plane_ndc((u_view * vec4(a_center, 1.0)).z - u_hull_gap * a_radius) * pos.w;

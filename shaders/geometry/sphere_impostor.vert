@@ -12,7 +12,7 @@
 // tie at the sphere's centre and rounding failed the test there (pinholes).
 precision highp float;
 #include "common/camera.glsl"
-#ifdef HULL_GAPS
+#ifdef HULL
 #include "common/hull.glsl"
 #endif
 
@@ -57,7 +57,7 @@ void main() {
     // the mesh hull pushes clip xy by min(size * w, limit): that is this many
     // world units at the atom's distance w
     float w = orthographic ? 1.0 : -center.z;
-    float push = min(u_hull_size * w, u_hull_limit);
+    float push = min(u_hull_size * w, u_hull_limit) * hull_taper(center.z);
 #ifdef HULL_GAPS
     push += u_hull_extra * w;
 #endif
