@@ -3,7 +3,9 @@
 With one line width at every depth, the thick lines of a tilted crystal's front
 and middle layers chop the atoms of its back layers into small pieces. With
 `hull_depth_taper` the line narrows from the molecule's front to its back, as an
-illustrator's (and Mol*'s) does; education-hull sets it.
+illustrator's (and Mol*'s) does. education-hull does not set it yet: any taper
+above 0.2 opens more white threads between the back layers' lines on Mg than
+tests/render/test_hull_crystal.py allows (the bridges are keyed on depth).
 """
 import numpy as np
 
@@ -66,8 +68,8 @@ def back_layer_share(image, mask):
 def test_back_layers_of_a_tilted_crystal_keep_their_atoms(gl_ctx):
     mol = read_molecule(molecules_dir() / "nacl_rocksalt_3x3x3.cif")
     size = (1024, 768)
-    flat, atoms, camera = render(gl_ctx, mol, size, hull_depth_taper=0.0)     # main's look
-    tapered, _, _ = render(gl_ctx, mol, size)                                 # education-hull's own
+    flat, atoms, camera = render(gl_ctx, mol, size)                   # education-hull as it is
+    tapered, _, _ = render(gl_ctx, mol, size, hull_depth_taper=0.6)
     mask = back_atom_pixels(atoms, camera, size)
     assert mask.sum() > 20000, "the back layers show"
     ink_flat, atom_flat = back_layer_share(flat, mask)
