@@ -28,7 +28,6 @@ Then GL timer queries per pass (molstyle/render/profiler.py) of the plain frame.
 import argparse
 import statistics
 import sys
-import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parent.parent
@@ -36,9 +35,9 @@ if str(REPO) not in sys.path:
     sys.path.insert(0, str(REPO))
 
 from bench.passes import pass_times  # noqa: E402
+from molstyle.bench.sampler import timed_rounds  # noqa: E402
 from molstyle.cli.options import parse_size  # noqa: E402
 from molstyle.molecule import read_molecule  # noqa: E402
-from molstyle.providers.camera import View, rotation_matrix  # noqa: E402
 from molstyle.render.context import headless_context, renderer_name  # noqa: E402
 from molstyle.render.impostors import (CYLINDER_IMPOSTOR_VERTEX, IMPOSTOR_FRAGMENT,  # noqa: E402
                                        SPHERE_IMPOSTOR_VERTEX, TESTED)
@@ -157,21 +156,11 @@ def make(ctx, molecule, style, size, variant: str) -> Renderer:
 
 def interleaved(ctx, molecule, style, size, frames: int, warmup: int = 3):
     renderers = {name: make(ctx, molecule, style, size, name) for name in VARIANTS}
-    times = {name: [] for name in VARIANTS}
     try:
-        for i in range(warmup + frames):
-            for name in (VARIANTS if i % 2 == 0 else VARIANTS[::-1]):
-                renderer = renderers[name]
-                renderer.set_view(View(rotation=rotation_matrix(0, i * 2.0, 0)))
-                start = time.perf_counter()
-                renderer.render_frame()
-                ctx.finish()
-                if i >= warmup:
-                    times[name].append((time.perf_counter() - start) * 1000.0)
+        return timed_rounds(ctx, renderers, frames, warmup)
     finally:
         for renderer in renderers.values():
             renderer.release()
-    return times
 
 
 def main(argv=None):

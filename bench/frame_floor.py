@@ -22,16 +22,15 @@ import shutil
 import statistics
 import sys
 import tempfile
-import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parent.parent
 if str(REPO) not in sys.path:
     sys.path.insert(0, str(REPO))
 
+from molstyle.bench.sampler import timed_rounds  # noqa: E402
 from molstyle.cli.options import parse_size  # noqa: E402
 from molstyle.molecule import read_molecule  # noqa: E402
-from molstyle.providers.camera import View, rotation_matrix  # noqa: E402
 from molstyle.render import programs as programs_module  # noqa: E402
 from molstyle.render import renderer as renderer_module  # noqa: E402
 from molstyle.render.context import headless_context, renderer_name  # noqa: E402
@@ -109,21 +108,11 @@ def interleaved(ctx, molecule, style, size, frames: int, warmup: int = 3):
     with tempfile.TemporaryDirectory() as tmp:
         trees = {name: shader_tree(Path(tmp) / name, name == "solid") for name in ("flat", "solid")}
         renderers = {name: make(ctx, molecule, style, size, name, trees) for name in VARIANTS}
-        times = {name: [] for name in VARIANTS}
         try:
-            for i in range(warmup + frames):
-                for name in (VARIANTS if i % 2 == 0 else VARIANTS[::-1]):
-                    renderer = renderers[name]
-                    renderer.set_view(View(rotation=rotation_matrix(0, i * 2.0, 0)))
-                    start = time.perf_counter()
-                    renderer.render_frame()
-                    ctx.finish()
-                    if i >= warmup:
-                        times[name].append((time.perf_counter() - start) * 1000.0)
+            return timed_rounds(ctx, renderers, frames, warmup)
         finally:
             for renderer in renderers.values():
                 renderer.release()
-    return times
 
 
 def main(argv=None):

@@ -100,6 +100,14 @@ def measure_styles(ctx: moderngl.Context, molecule, styles: Dict[str, object], s
     return samples
 
 
+def timed_rounds(ctx: moderngl.Context, renderers: Dict[str, Renderer], frames: int,
+                 warmup: int = 3, step_degrees: float = 2.0) -> Dict[str, List[float]]:
+    """Wall-clock ms per frame of each renderer (a variant of one scene), interleaved
+    round by round on the same views: what bench/fixed_cost.py and frame_floor.py compare."""
+    return interleaved(renderers, lambda _label, renderer, view: _timed_frame(ctx, renderer, view),
+                       frames, warmup, step_degrees)
+
+
 def _build(ctx, molecule, style, size, sample) -> Optional[Renderer]:
     try:
         return Renderer(ctx, molecule, style, size=size, profile=False)
