@@ -26,7 +26,6 @@ frame; a frame is render_frame() + ctx.finish() on the wall clock):
 Then GL timer queries per pass (molstyle/render/profiler.py) of the plain frame.
 """
 import argparse
-import statistics
 import sys
 from pathlib import Path
 
@@ -35,6 +34,7 @@ if str(REPO) not in sys.path:
     sys.path.insert(0, str(REPO))
 
 from bench.passes import pass_times  # noqa: E402
+from molstyle.bench.report import variant_lines  # noqa: E402
 from molstyle.bench.sampler import timed_rounds  # noqa: E402
 from molstyle.cli.options import parse_size  # noqa: E402
 from molstyle.molecule import read_molecule  # noqa: E402
@@ -174,10 +174,7 @@ def main(argv=None):
     molecule, style = read_molecule(args.molecule), load_style(args.style)
     print(f"renderer: {renderer_name(ctx)}; {args.molecule.name} {args.style} {args.size}, {args.frames} frames each")
     times = interleaved(ctx, molecule, style, size, args.frames)
-    for name in VARIANTS:
-        median = statistics.median(times[name])
-        ratio = statistics.median([a / b for a, b in zip(times[name], times["frame"])])
-        print(f"  {name:12s} {median:6.2f} ms/frame {1000.0 / median:6.1f} FPS  x{ratio:.2f} of the frame, same rounds")
+    print("\n".join(variant_lines(times, width=12)))
     passes = pass_times(ctx, molecule, {args.style: style}, size, frames=8)[args.style]
     print("  GPU per pass (frame): " + ", ".join(f"{k} {v:.2f}" for k, v in passes.items()))
 

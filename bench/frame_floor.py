@@ -19,7 +19,6 @@ covers; what separates `clear` from 0 is the fixed cost of a frame.
 """
 import argparse
 import shutil
-import statistics
 import sys
 import tempfile
 from pathlib import Path
@@ -28,6 +27,7 @@ REPO = Path(__file__).resolve().parent.parent
 if str(REPO) not in sys.path:
     sys.path.insert(0, str(REPO))
 
+from molstyle.bench.report import variant_lines  # noqa: E402
 from molstyle.bench.sampler import timed_rounds  # noqa: E402
 from molstyle.cli.options import parse_size  # noqa: E402
 from molstyle.molecule import read_molecule  # noqa: E402
@@ -126,10 +126,7 @@ def main(argv=None):
     molecule, style = read_molecule(args.molecule), load_style(args.style)
     print(f"renderer: {renderer_name(ctx)}; {args.molecule.name} {args.style} {args.size}, {args.frames} frames each")
     times = interleaved(ctx, molecule, style, size, args.frames)
-    for name in VARIANTS:
-        median = statistics.median(times[name])
-        ratio = statistics.median([a / b for a, b in zip(times[name], times["frame"])])
-        print(f"  {name:8s} {median:6.2f} ms/frame {1000.0 / median:6.1f} FPS  x{ratio:.2f} of the frame, same rounds")
+    print("\n".join(variant_lines(times, width=8)))
 
 
 if __name__ == "__main__":

@@ -26,6 +26,17 @@ def write_csv(result: Dict, path: Path) -> None:
             writer.writerow(row)
 
 
+def variant_lines(times: Dict, reference: str = "frame", width: int = 8):
+    """One line per variant of interleaved frame times (ms lists of equal length, the
+    same rounds): median ms, FPS, and the median per-round ratio to `reference`."""
+    import statistics
+    for name, samples in times.items():
+        median = statistics.median(samples)
+        ratio = statistics.median([a / b for a, b in zip(samples, times[reference])])
+        yield (f"  {name:{width}s} {median:6.2f} ms/frame {1000.0 / median:6.1f} FPS  "
+               f"x{ratio:.2f} of the {reference}, same rounds")
+
+
 def table(result: Dict) -> str:
     """A plain-text table: one line per case."""
     lines = [f"renderer: {result['renderer']}; {result['size'][0]}x{result['size'][1]}; "

@@ -5,6 +5,7 @@ all take a Frame, so a pass that needs one more per-frame quantity reads a field
 here instead of growing every signature between the renderer and itself.
 """
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Mapping, Optional, Sequence, Tuple
 
 import numpy as np
@@ -25,6 +26,13 @@ class SelectionRanges:
         self.molecule, self.visible, self.radii = molecule, visible, radii
         self._masks: dict = {}
         self._ranges: dict = {}
+
+    @cached_property
+    def median_visible_radius(self) -> float:
+        """The median radius of the visible atoms (0 if none): made once per style,
+        not per frame (a median over 9BHH's 93k atoms is a millisecond)."""
+        radii = self.radii[self.visible]
+        return float(np.median(radii)) if len(radii) else 0.0
 
     def mask(self, selection: Mapping) -> np.ndarray:
         """The visible atoms `selection` picks (made once per selection and style)."""

@@ -67,7 +67,7 @@ def hull_gap(group) -> float:
 
 def hull_taper(group) -> float:
     """The share the line loses from the molecule's front to its back."""
-    return float(group.shader.properties.get("hull_depth_taper", 0.0))
+    return float(group.shader.properties.get("hull_depth_taper", HullOutline.hull_depth_taper.default))
 
 
 def limit_fraction(size: float) -> float:
@@ -76,7 +76,7 @@ def limit_fraction(size: float) -> float:
 
 
 def hull_uniforms(camera: Camera, size: float, atom_radius: float,
-                  gap: float = HullOutline.hull_gap.default, taper: float = 0.0,
+                  gap: float = HullOutline.hull_gap.default, taper: float = HullOutline.hull_depth_taper.default,
                   depth_range=(0.0, 1.0)) -> dict:
     """hull_size as the vertex shaders use it: clip-space push, aspect, limit; the depth
     gap; the taper over the molecule's depth range (view distances, front and back)."""

@@ -119,11 +119,10 @@ class DOFPass(EffectPass):
 
     @staticmethod
     def _layer_uniforms(post, properties, subject=None):
-        radii = post.frame.selections.radii[post.frame.selections.visible]
         return {"u_layers": tuple(float(v) for v in properties["layers"]),
                 "u_soft_edges": bool(properties["soft_edges"]),
                 "u_depth_range": layer_depth_range(post, properties, subject),
-                "u_atom_radius": float(np.median(radii)) if len(radii) else 0.0}
+                "u_atom_radius": post.frame.selections.median_visible_radius}
 
 
 def blur_kernel(radius: float) -> dict:
