@@ -50,8 +50,11 @@ def object_variants(glsl: str) -> Iterator[Variant]:
 
 def effect_variants(name: str) -> Iterator[Variant]:
     """The full-screen programs of one post effect's passes."""
-    for fragment in effect_passes()[name].glsl:
+    effect = effect_passes()[name]
+    for fragment in effect.glsl:
         yield FULLSCREEN, fragment, {}
+    for fragment, defines in effect.glsl_variants:
+        yield FULLSCREEN, fragment, defines
 
 
 # the renderer's own passes, whatever the style: shadows, hulls, anti-aliasing

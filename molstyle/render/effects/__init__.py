@@ -19,11 +19,14 @@ class EffectPass:
     """The passes of one post effect. `glsl`: its fragment shaders (validated and
     contract-tested without being listed anywhere else); `internal_uniforms`: the
     uniforms its passes set themselves (a blur direction, say), beside the declared
-    properties and the post frame's common ones."""
+    properties and the post frame's common ones; `glsl_variants`: the defines they
+    compile in besides (validated too)."""
 
     name = ""                                   # set by register_pass
     declaration: Type[Shader] = Shader          # the declared effect, set by register_pass
     glsl: tuple = ()
+    # (fragment, defines) the passes also compile (render/variants.py validates them as GLSL ES 3.00)
+    glsl_variants: tuple = ()
     internal_uniforms: frozenset = frozenset()
 
     def uniforms(self, properties) -> Dict[str, object]:

@@ -71,6 +71,9 @@ def blur_radius(properties, size) -> float:
 @register_pass("dofPost")
 class DOFPass(EffectPass):
     glsl = ("post/dof_split.frag", "post/dof_blur.frag", "post/dof_compose.frag")
+    glsl_variants = tuple((fragment, defines) for fragment in glsl for defines in (
+        {"DOF_NO_NEAR": True}, {"DOF_NO_FAR": True}, {"DOF_ONE_RADIUS": True},
+        {"DOF_NO_NEAR": True, "DOF_ONE_RADIUS": True}, {"DOF_TAPS": 9}))   # layer_defines, blur_kernel
     internal_uniforms = frozenset({"u_direction", "u_kernel", "u_atom_radius"})
 
     def __init__(self):

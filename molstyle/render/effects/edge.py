@@ -72,6 +72,7 @@ def line_opacity(properties, post) -> float:
 @register_pass("edgePost")
 class EdgePass(EffectPass):
     glsl = (SEED_FRAGMENT, SPREAD_FRAGMENT, EDGE_FRAGMENT)
+    glsl_variants = ((SEED_FRAGMENT, {"INK": True}),)   # a stride of one pixel: the seed draws the lines
     internal_uniforms = frozenset({"u_radius", "u_silhouette_radius", "u_centred_radius",
                                    "u_line_opacity"})
 
