@@ -15,10 +15,10 @@
 // Out: r = 0 on a silhouette (else FAR), g = the nearer depth there (else FAR),
 // b = 0 on a centred line (else FAR): squared distances, for the spread passes.
 // With INK (a stride of one pixel: lines two pixels wide, nothing to spread) the
-// pass draws the lines itself, on the pixels that start them.
+// pass draws the lines itself, on the pixels that start them, as points over the
+// tiles where a line can start (edge_tiles.vert, which encodes the line colour).
 precision highp float;
 precision highp int;
-#include "common/color.glsl"
 #include "common/depth.glsl"
 
 uniform sampler2D t_normal;
@@ -28,8 +28,8 @@ uniform float u_depth_threshold;
 uniform bool u_creases;
 #ifdef INK
 uniform sampler2D t_color;
-uniform vec3 u_edge_color;          // linear RGB
 uniform float u_line_opacity;       // 0..1, from the atoms' size on screen
+flat in vec3 v_ink;                 // u_edge_color sRGB-encoded once a tile (edge_tiles.vert)
 out vec4 o_color;
 #else
 out vec4 o_seed;
@@ -69,7 +69,7 @@ void main() {
 #ifdef INK
     float ink = float(silhouette || centred) * u_line_opacity;
     vec4 color = texelFetch(t_color, pixel, 0);
-    o_color = vec4(mix(color.rgb, linear_to_srgb(u_edge_color), ink), max(color.a, ink));
+    o_color = vec4(mix(color.rgb, v_ink, ink), max(color.a, ink));
 #else
     o_seed = vec4(silhouette ? 0.0 : FAR, silhouette ? nearer : FAR, centred ? 0.0 : FAR, 0.0);
 #endif

@@ -11,19 +11,32 @@ Three full-screen passes, inside the molecule's rectangle (render/region.py):
      line is as wide as the stride says, single and unbroken. A silhouette's
      ink lies on its far side (the object in front keeps its colour: small
      atoms and thin bonds stay atoms and bonds); a junction's on both sides.
+At a stride of one pixel the seed is drawn only on the 8x8 tiles where a pixel
+or its ring is covered (edge_tiles.frag marks them, a texel per tile; points
+drawn per tile, edge_tiles.vert); the other tiles keep their colour
+(edge_keep.frag, one fetch a pixel instead of the seed's eleven). On llvmpipe
+only geometry skips work: a discard or a branch leaves the live blocks'
+fetches masked and costs more than it saves.
 Lines are about 2 * stride pixels wide. The stride is in pixels of a
 768-pixel-high image and scales with the target, so a 2048-wide still has the
 lines of the 1024 one; a line is two pixels at least, so a small image keeps
 its outlines. Lines also fade with the drawn objects' size on screen
 (`fade_below`): line density control for proteins.
 """
+import moderngl
 import numpy as np
 
 from molstyle.render.effects import EffectPass, register_pass
+from molstyle.render.programs import set_uniforms
 
 EDGE_FRAGMENT = "post/edge.frag"
 SEED_FRAGMENT = "post/edge_seed.frag"
 SPREAD_FRAGMENT = "post/edge_spread.frag"
+TILES_FRAGMENT = "post/edge_tiles.frag"
+KEEP_FRAGMENT = "post/edge_keep.frag"
+TILES_VERTEX = "post/edge_tiles.vert"
+TILE = 8                           # pixels a side of a tile (edge_tiles.frag, .vert)
+SEED, COPY = 2, 1                  # the tiles' kinds (edge_tiles.frag, .vert); 0: nothing to draw
 REFERENCE_HEIGHT = 768.0
 
 
@@ -69,12 +82,39 @@ def line_opacity(properties, post) -> float:
     return float(t * t * (3.0 - 2.0 * t))
 
 
+def tile_area(post):
+    """(first tile x, y, tiles across, down) over the pass's region (or the target)."""
+    x, y, w, h = post.region or (0, 0, *post.size)
+    first = (x // TILE, y // TILE)
+    return (*first, -(-(x + w) // TILE) - first[0], -(-(y + h) // TILE) - first[1])
+
+
+def prefilled(post):
+    """The output's colour before the pass: the background as the chain fills it
+    outside the region (postchain._background), filled here where there is none."""
+    r, g, b = (c / 255.0 for c in post.camera.bgcolor)
+    if post.region is None:
+        post.output.clear(r, g, b, 0.0)
+    return r, g, b, 0.0
+
+
+def line_tiles(post, background):
+    """The tile target (edge_tiles.frag) over the pass's region."""
+    texture, fbo = post.scratch.get("edge-tiles", tuple(-(-n // TILE) for n in post.size), components=1)
+    post.draw(post.program(TILES_FRAGMENT), fbo, {"normal": post.normal, "color": post.color},
+              {"u_background": background}, grow=0)
+    return texture
+
+
 @register_pass("edgePost")
 class EdgePass(EffectPass):
-    glsl = (SEED_FRAGMENT, SPREAD_FRAGMENT, EDGE_FRAGMENT)
+    glsl = (SEED_FRAGMENT, SPREAD_FRAGMENT, EDGE_FRAGMENT, TILES_FRAGMENT, KEEP_FRAGMENT)
     glsl_variants = ((SEED_FRAGMENT, {"INK": True}),)   # a stride of one pixel: the seed draws the lines
     internal_uniforms = frozenset({"u_radius", "u_silhouette_radius", "u_centred_radius",
-                                   "u_line_opacity"})
+                                   "u_line_opacity", "u_first_tile", "u_across", "u_kind", "u_background"})
+
+    def __init__(self):
+        self._vaos = {}
 
     def reach(self, post, properties):
         # ink lies at most 2 * stride pixels outside a silhouette
@@ -86,8 +126,7 @@ class EdgePass(EffectPass):
         declared = {**self.uniforms(properties), "u_line_opacity": line_opacity(properties, post)}
         textures = {"normal": post.normal, "depth": post.depth}
         if radius == 0:   # a stride of one pixel: the lines are the pixels that start them
-            post.draw(post.program(SEED_FRAGMENT, {"INK": True}), post.output,
-                      {**textures, "color": post.color}, declared)
+            self.ink(post, {**textures, "color": post.color}, declared)
             return
         seed, seed_fbo = post.scratch.get("edge-seed", post.size, dtype="f4")
         post.draw(post.program(SEED_FRAGMENT), seed_fbo, textures, declared, grow=2 * radius + 1)
@@ -98,3 +137,35 @@ class EdgePass(EffectPass):
                   {"color": post.color, "depth": post.depth, "spread": spread},
                   {**declared, "u_radius": radius, "u_silhouette_radius": float(silhouette),
                    "u_centred_radius": float(centred)})
+
+    def ink(self, post, textures, declared) -> None:
+        """The seed with INK on the tiles where a line can start, the colour copied on the
+        others where the output does not hold it already."""
+        tiles = line_tiles(post, prefilled(post))
+        x, y, across, down = tile_area(post)
+        area = {"u_first_tile": (x, y), "u_across": across}
+        self.points(post, KEEP_FRAGMENT, {}, {"color": post.color, "tiles": tiles},
+                    {**area, "u_kind": COPY}, across * down)
+        self.points(post, SEED_FRAGMENT, {"INK": True}, {**textures, "tiles": tiles},
+                    {**declared, **area, "u_kind": SEED}, across * down)
+
+    def points(self, post, fragment, defines, textures, uniforms, count) -> None:
+        """`count` tile points (edge_tiles.vert) into the output, inside the region."""
+        program = post.programs.get(TILES_VERTEX, fragment, defines)
+        for unit, (name, texture) in enumerate(textures.items()):
+            texture.use(location=unit)
+            set_uniforms(program, {f"t_{name}": unit})
+        set_uniforms(program, {**post.common_uniforms(post.output.size), **uniforms})
+        if program.glo not in self._vaos:
+            self._vaos[program.glo] = post.ctx.vertex_array(program, [])
+        target, size = post.output, post.ctx.point_size
+        target.scissor = post.region
+        target.use()
+        post.ctx.point_size = TILE   # where the context leaves gl_PointSize off
+        self._vaos[program.glo].render(moderngl.POINTS, vertices=count)
+        post.ctx.point_size, target.scissor = size, None
+
+    def release(self) -> None:
+        for vao in self._vaos.values():
+            vao.release()
+        self._vaos.clear()
