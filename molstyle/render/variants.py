@@ -53,8 +53,8 @@ def effect_variants(name: str) -> Iterator[Variant]:
     effect = effect_passes()[name]
     for fragment in effect.glsl:
         yield FULLSCREEN, fragment, {}
-    for fragment, defines in effect.glsl_variants:
-        yield FULLSCREEN, fragment, defines
+    for variant in effect.glsl_variants:   # (fragment, defines), or (vertex, fragment, defines)
+        yield variant if len(variant) == 3 else (FULLSCREEN, *variant)
 
 
 # the renderer's own passes, whatever the style: shadows, hulls, anti-aliasing

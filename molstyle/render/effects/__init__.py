@@ -25,7 +25,8 @@ class EffectPass:
     name = ""                                   # set by register_pass
     declaration: Type[Shader] = Shader          # the declared effect, set by register_pass
     glsl: tuple = ()
-    # (fragment, defines) the passes also compile (render/variants.py validates them as GLSL ES 3.00)
+    # (fragment, defines) the passes also compile over the full-screen triangle, or (vertex,
+    # fragment, defines) over their own geometry (render/variants.py validates them as GLSL ES 3.00)
     glsl_variants: tuple = ()
     internal_uniforms: frozenset = frozenset()
 

@@ -90,11 +90,12 @@ def tile_area(post):
 
 
 def prefilled(post):
-    """The output's colour before the pass: the background as the chain fills it
-    outside the region (postchain._background), filled here where there is none."""
+    """The output filled with the background inside the region, as the chain fills it
+    outside (postchain._background): the tiles that need nothing keep that. Its colour."""
     r, g, b = (c / 255.0 for c in post.camera.bgcolor)
-    if post.region is None:
-        post.output.clear(r, g, b, 0.0)
+    post.output.scissor = post.region
+    post.output.clear(r, g, b, 0.0)
+    post.output.scissor = None
     return r, g, b, 0.0
 
 
@@ -108,8 +109,9 @@ def line_tiles(post, background):
 
 @register_pass("edgePost")
 class EdgePass(EffectPass):
-    glsl = (SEED_FRAGMENT, SPREAD_FRAGMENT, EDGE_FRAGMENT, TILES_FRAGMENT, KEEP_FRAGMENT)
-    glsl_variants = ((SEED_FRAGMENT, {"INK": True}),)   # a stride of one pixel: the seed draws the lines
+    glsl = (SEED_FRAGMENT, SPREAD_FRAGMENT, EDGE_FRAGMENT, TILES_FRAGMENT)
+    # a stride of one pixel: the seed draws the lines, on the tiles where they can start
+    glsl_variants = ((TILES_VERTEX, SEED_FRAGMENT, {"INK": True}), (TILES_VERTEX, KEEP_FRAGMENT, {}))
     internal_uniforms = frozenset({"u_radius", "u_silhouette_radius", "u_centred_radius",
                                    "u_line_opacity", "u_first_tile", "u_across", "u_kind", "u_background"})
 
