@@ -19,10 +19,19 @@ reads those texels at every pixel pays on this rasteriser:
   clear   the chain's fill of the output outside the region, and a glFinish: no pass;
   copy    the colour copied (one RGBA8 fetch a pixel);
   depth   the five depth texels of the seed's cross read (centre and 4 neighbours);
-  fetch   the old pass's texels (5 normal, 5 depth, the colour), nothing computed.
+  fetch   the old pass's texels (5 normal, 5 depth, the colour), nothing computed;
+  tiles-copy, tiles-depth   this pass with the seed's tiles given the copy or
+          the depth floor instead: the tiles' cost, and what is left to the seed.
 Prints the median milliseconds of each, their ratios to `new`, and the median of
 the ratios within a round (the machine's drift cancels), then each variant's
 draws (a glFinish after each, in a second run).
+
+With --frames, whole frames instead: one renderer (profile=True) per molecule
+renders the style with the edge pass of each variant in turn (new, old, ...), the
+view turning 3 degrees a round; per variant the median frame (wall, render_frame
+plus glFinish) and the median of the edge instance's GL-timer milliseconds
+(bench/passes.py's numbers: in a frame the query opens while the scene's work is
+in flight, so it measures the pass).
 """
 import argparse
 import dataclasses
@@ -114,6 +123,12 @@ class FloorPass:
         if self.fragment is not None:
             post.draw(post.program(self.fragment), post.output,
                       {name: getattr(post, name) for name in self.textures})
+
+
+def tiled_floor(fragment: str):
+    """This checkout's pass, its seed tiles drawn with a floor's fragment instead."""
+    cls = effects.effect_pass(EFFECT)
+    return type(f"Tiled{Path(fragment).stem}", (cls,), {"seed": (fragment, {})})()
 
 
 def _source(against: str, path: str) -> str:
@@ -238,6 +253,9 @@ def measure(ctx, path: Path, style, size, rounds: int, repeat: int, variants, fl
                   "copy": (FloorPass("post/copy.frag", ("color",)), floors),
                   "depth": (FloorPass("post/floor_depth.frag", ("depth",)), floors),
                   "fetch": (FloorPass("post/floor_fetch.frag", ("depth", "normal", "color")), floors)}
+        if hasattr(new, "seed"):
+            passes["tiles-copy"] = (tiled_floor("post/edge_keep.frag"), floors)
+            passes["tiles-depth"] = (tiled_floor("post/floor_depth.frag"), floors)
         times = {name: [] for name in passes}
         for index in range(rounds + 1):
             for name, (effect, programs) in passes.items():
@@ -255,6 +273,35 @@ def measure(ctx, path: Path, style, size, rounds: int, repeat: int, variants, fl
         renderer.release()
 
 
+def frames(ctx, path: Path, style, size, rounds: int, variants) -> dict:
+    """{variant: {"frame": wall ms, <edge instance>: GL ms}} over `rounds` frames each."""
+    from molstyle.bench.sampler import view_for
+    renderer = Renderer(ctx, read_molecule(path), style, size=size, profile=True)
+    try:
+        renderer.render_frame()
+        chain = renderer._chain
+        index = [r.shader.name for r in chain.resolved].index(EFFECT)
+        instance = chain.resolved[index].instance
+        passes = {"new": (chain.effects[index], chain.programs), **variants}
+        times = {name: [] for name in passes}
+        for round_index in range(rounds + 1):
+            renderer.set_view(view_for(round_index, 3.0))
+            for name, (effect, programs) in passes.items():
+                chain.effects[index], chain.programs = effect, programs
+                ctx.finish()
+                start = time.perf_counter()
+                renderer.render_frame()
+                ctx.finish()
+                wall = (time.perf_counter() - start) * 1e3
+                if round_index:
+                    times[name].append({"frame": wall, instance: renderer.timer.results_ms().get(instance) or 0.0})
+        chain.effects[index], chain.programs = passes["new"]
+        return {name: {k: statistics.median(run[k] for run in runs) for k in runs[0]}
+                for name, runs in times.items()}
+    finally:
+        renderer.release()
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("molecules", type=Path, nargs="+")
@@ -262,6 +309,7 @@ def main(argv=None):
     parser.add_argument("--size", default="1024x768")
     parser.add_argument("--rounds", type=int, default=15)
     parser.add_argument("--repeat", type=int, default=1, help="runs back to back per timing")
+    parser.add_argument("--frames", action="store_true", help="time whole frames (and the pass's GL timer)")
     parser.add_argument("--against", action="append", default=[],
                         help="a commit or checkout folder whose edgePost pass to time beside this one")
     args = parser.parse_args(argv)
@@ -274,6 +322,12 @@ def main(argv=None):
             variants["old" if index == 0 else f"old{index + 1}"] = old_pass(ctx, against, Path(scratch))
         floors = floor_programs(ctx, Path(scratch))
         for path in args.molecules:
+            if args.frames:
+                ms = frames(ctx, path, style, size, args.rounds, variants)
+                print(f"{path.name} {args.style} {args.size} frames (median of {args.rounds}): " + "; ".join(
+                    f"{name} " + ", ".join(f"{k} {v:.2f}" for k, v in parts.items()) for name, parts in ms.items()),
+                    flush=True)
+                continue
             ms = measure(ctx, path, style, size, args.rounds, args.repeat, variants, floors)
             region = ms.pop("region")
             total = {k: v["total"] for k, v in ms.items()}

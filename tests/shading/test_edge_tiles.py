@@ -126,3 +126,11 @@ def test_a_background_an_effect_before_changed_is_copied(gl_ctx):
     copied = (kinds > 0) & (kinds < 255)
     assert copied.sum() > 0.5 * kinds.size, "the vignette's background tiles are copied"
     assert (kinds == 255).sum() > 0, "the molecule's get the seed"
+
+
+def test_the_tile_size_is_one_constant():
+    from molstyle.resources import shaders_dir
+    assert edge.TILE == TILE
+    for name, text in (("edge_tiles.frag", f"const int TILE = {TILE};"),
+                       ("edge_tiles.vert", f"const float TILE = {TILE:.1f};")):
+        assert text in (shaders_dir() / "post" / name).read_text(), name

@@ -11,12 +11,14 @@ Three full-screen passes, inside the molecule's rectangle (render/region.py):
      line is as wide as the stride says, single and unbroken. A silhouette's
      ink lies on its far side (the object in front keeps its colour: small
      atoms and thin bonds stay atoms and bonds); a junction's on both sides.
-At a stride of one pixel the seed is drawn only on the 8x8 tiles where a pixel
-or its ring is covered (edge_tiles.frag marks them, a texel per tile; points
-drawn per tile, edge_tiles.vert); the other tiles keep their colour
-(edge_keep.frag, one fetch a pixel instead of the seed's eleven). On llvmpipe
-only geometry skips work: a discard or a branch leaves the live blocks'
-fetches masked and costs more than it saves.
+At a stride of one pixel the seed is drawn only where a line can start: a first
+pass (edge_tiles.frag, a texel per 8x8 tile) marks the tiles whose pixels or
+ring hold a covered pixel, and those whose colour is not the background the
+pass fills the output with; a point per tile (edge_tiles.vert) then draws the
+seed on the first kind and a copy on the second (edge_keep.frag); the others
+keep the fill. On llvmpipe only geometry skips work: a discard or a branch
+leaves the surviving blocks' fetches masked and costs more than it saves
+(bench/edge_cost.py).
 Lines are about 2 * stride pixels wide. The stride is in pixels of a
 768-pixel-high image and scales with the target, so a 2048-wide still has the
 lines of the 1024 one; a line is two pixels at least, so a small image keeps
@@ -115,6 +117,8 @@ class EdgePass(EffectPass):
     internal_uniforms = frozenset({"u_radius", "u_silhouette_radius", "u_centred_radius",
                                    "u_line_opacity", "u_first_tile", "u_across", "u_kind", "u_background"})
 
+    seed = (SEED_FRAGMENT, {"INK": True})   # what the tiles where a line can start get (bench: floors)
+
     def __init__(self):
         self._vaos = {}
 
@@ -148,7 +152,7 @@ class EdgePass(EffectPass):
         area = {"u_first_tile": (x, y), "u_across": across}
         self.points(post, KEEP_FRAGMENT, {}, {"color": post.color, "tiles": tiles},
                     {**area, "u_kind": COPY}, across * down)
-        self.points(post, SEED_FRAGMENT, {"INK": True}, {**textures, "tiles": tiles},
+        self.points(post, *self.seed, {**textures, "tiles": tiles},
                     {**declared, **area, "u_kind": SEED}, across * down)
 
     def points(self, post, fragment, defines, textures, uniforms, count) -> None:
