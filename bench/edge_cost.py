@@ -21,7 +21,10 @@ reads those texels at every pixel pays on this rasteriser:
   depth   the five depth texels of the seed's cross read (centre and 4 neighbours);
   fetch   the old pass's texels (5 normal, 5 depth, the colour), nothing computed;
   tiles-copy, tiles-depth   this pass with the seed's tiles given the copy or
-          the depth floor instead: the tiles' cost, and what is left to the seed.
+          the depth floor instead: the tiles' cost, and what is left to the seed;
+  discard the one-pass seed on every pixel of the region, discarding first where
+          the pixel's cross is background and its colour the output's fill (what
+          llvmpipe is said to skip by 4x4 blocks).
 Prints the median milliseconds of each, their ratios to `new`, and the median of
 the ratios within a round (the machine's drift cancels), then each variant's
 draws (a glFinish after each, in a second run).
@@ -96,6 +99,24 @@ void main() {""" + _CROSS + """
 }
 
 
+def discard_seed(seed: str) -> str:
+    """edge_seed.frag (INK) made a full-screen pass that discards background crosses."""
+    early = """
+    vec4 kept = texelFetch(t_color, pixel, 0);
+    float around = here.a;
+    for (int k = 0; k < 4; ++k) {
+        ivec2 step = k == 0 ? ivec2(1, 0) : k == 1 ? ivec2(-1, 0) : k == 2 ? ivec2(0, 1) : ivec2(0, -1);
+        around += texelFetch(t_normal, clamp(pixel + step, ivec2(0), last), 0).a;
+    }
+    if (around == 0.0 && all(lessThan(abs(kept - u_background), vec4(0.5 / 255.0)))) discard;
+"""
+    anchor = "    vec4 here = texelFetch(t_normal, pixel, 0);\n"
+    text = seed.replace(anchor, anchor + early)
+    text = text.replace("flat in vec3 v_ink;", "uniform vec3 u_edge_color;\nuniform vec4 u_background;")
+    text = text.replace("v_ink", "linear_to_srgb(u_edge_color)")
+    return text.replace('#include "common/depth.glsl"', '#include "common/depth.glsl"\n#include "common/color.glsl"')
+
+
 class RootedPrograms(ProgramCache):
     """A program cache that reads the shaders from another folder."""
 
@@ -113,16 +134,19 @@ class FloorPass:
     """A floor: one pass over the pass's region reading `textures` (PostFrame names);
     no fragment: the chain's fill outside the region only."""
 
-    def __init__(self, fragment=None, textures=()):
-        self.fragment, self.textures = fragment, textures
+    def __init__(self, fragment=None, textures=(), defines=None):
+        self.fragment, self.textures, self.defines = fragment, textures, defines
 
     def reach(self, post, properties):
         return effects.effect_pass(EFFECT)().reach(post, properties)   # the same region as the pass
 
     def run(self, post, properties):
         if self.fragment is not None:
-            post.draw(post.program(self.fragment), post.output,
-                      {name: getattr(post, name) for name in self.textures})
+            declared = effects.effect_pass(EFFECT).declaration.uniforms(properties)
+            r, g, b = (c / 255.0 for c in post.camera.bgcolor)
+            post.draw(post.program(self.fragment, self.defines), post.output,
+                      {name: getattr(post, name) for name in self.textures},
+                      {**declared, "u_line_opacity": 1.0, "u_background": (r, g, b, 0.0)})
 
 
 def tiled_floor(fragment: str):
@@ -153,6 +177,7 @@ def floor_programs(ctx, scratch: Path):
     shutil.copytree(shaders_dir(), root)
     for name, text in FLOORS.items():
         (root / "post" / f"floor_{name}.frag").write_text(text)
+    (root / "post" / "floor_discard.frag").write_text(discard_seed((root / "post" / "edge_seed.frag").read_text()))
     return RootedPrograms(ctx, root)
 
 
@@ -253,6 +278,8 @@ def measure(ctx, path: Path, style, size, rounds: int, repeat: int, variants, fl
                   "copy": (FloorPass("post/copy.frag", ("color",)), floors),
                   "depth": (FloorPass("post/floor_depth.frag", ("depth",)), floors),
                   "fetch": (FloorPass("post/floor_fetch.frag", ("depth", "normal", "color")), floors)}
+        passes["discard"] = (FloorPass("post/floor_discard.frag", ("depth", "normal", "color"), {"INK": True}),
+                             floors)
         if hasattr(new, "seed"):
             passes["tiles-copy"] = (tiled_floor("post/edge_keep.frag"), floors)
             passes["tiles-depth"] = (tiled_floor("post/floor_depth.frag"), floors)

@@ -15,10 +15,12 @@
 // Out: r = 0 on a silhouette (else FAR), g = the nearer depth there (else FAR),
 // b = 0 on a centred line (else FAR): squared distances, for the spread passes.
 // With INK (a stride of one pixel: lines two pixels wide, nothing to spread) the
-// pass draws the lines itself, on the pixels that start them, as points over the
-// tiles where a line can start (edge_tiles.vert, which encodes the line colour).
+// pass draws the lines itself, on the pixels that start them; with TILED as points
+// over the tiles where a line can start (edge_tiles.vert, which also encodes the
+// line colour once a tile), else over the whole region.
 precision highp float;
 precision highp int;
+#include "common/color.glsl"
 #include "common/depth.glsl"
 
 uniform sampler2D t_normal;
@@ -29,7 +31,12 @@ uniform bool u_creases;
 #ifdef INK
 uniform sampler2D t_color;
 uniform float u_line_opacity;       // 0..1, from the atoms' size on screen
+#ifdef TILED
 flat in vec3 v_ink;                 // u_edge_color sRGB-encoded once a tile (edge_tiles.vert)
+#else
+uniform vec3 u_edge_color;          // linear RGB
+#define v_ink linear_to_srgb(u_edge_color)
+#endif
 out vec4 o_color;
 #else
 out vec4 o_seed;

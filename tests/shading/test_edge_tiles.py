@@ -79,17 +79,11 @@ def test_the_seed_shades_only_the_tiles_where_a_line_can_start(gl_ctx, name):
 
 
 def rendered(ctx, name, sty, view, monkeypatch=None):
-    """The image, with the tiles as the pass finds them, or (given monkeypatch) every
-    tile given the seed: the seed on every pixel of the region."""
+    """The image, with the seed on the tiles as the pass finds them, or (given
+    monkeypatch) on every pixel of the region, as where points are smaller than a tile."""
     renderer = drawn_frame(ctx, name, sty, view, size=(203, 151))   # tiles past the far edges
     if monkeypatch is not None:
-        found = edge.line_tiles
-
-        def all_seed(post, background):
-            texture = found(post, background)
-            post.scratch.get("edge-tiles", texture.size, components=1)[1].clear(1.0, 1.0, 1.0, 1.0)
-            return texture
-        monkeypatch.setattr(edge, "line_tiles", all_seed)
+        monkeypatch.setattr(edge, "tiles_fit", lambda ctx: False)
     # stale pixels in the ping-pong target must not show where the pass draws nothing
     renderer.gbuffer.spare_fbo.clear(1.0, 0.0, 1.0, 1.0)
     image = renderer.render_image()
@@ -105,7 +99,7 @@ VIGNETTE = style("default", post=[("vignettePost", {"strength": 0.8, "radius": 0
 
 @pytest.mark.parametrize("name,sty", [("c60.xyz", "education"), ("water.xyz", "education"),
                                       ("caffeine.xyz", "illustrative"), ("c60.xyz", VIGNETTE)])
-def test_same_pixels_as_the_seed_on_every_tile(gl_ctx, monkeypatch, name, sty):
+def test_same_pixels_as_the_seed_on_every_pixel(gl_ctx, monkeypatch, name, sty):
     sty = load_style(sty) if isinstance(sty, str) else sty
     for view in (View(), View(rotation=rotation_matrix(30, 60, 0), zoom=0.6, pan=(0.5, -0.3))):
         tiled = rendered(gl_ctx, name, sty, view)

@@ -91,6 +91,11 @@ def tile_area(post):
     return (*first, -(-(x + w) // TILE) - first[0], -(-(y + h) // TILE) - first[1])
 
 
+def tiles_fit(ctx) -> bool:
+    """Whether the context draws points a tile wide (GL guarantees one pixel)."""
+    return ctx.info["GL_POINT_SIZE_RANGE"][1] >= TILE
+
+
 def prefilled(post):
     """The output filled with the background inside the region, as the chain fills it
     outside (postchain._background): the tiles that need nothing keep that. Its colour."""
@@ -112,12 +117,14 @@ def line_tiles(post, background):
 @register_pass("edgePost")
 class EdgePass(EffectPass):
     glsl = (SEED_FRAGMENT, SPREAD_FRAGMENT, EDGE_FRAGMENT, TILES_FRAGMENT)
-    # a stride of one pixel: the seed draws the lines, on the tiles where they can start
-    glsl_variants = ((TILES_VERTEX, SEED_FRAGMENT, {"INK": True}), (TILES_VERTEX, KEEP_FRAGMENT, {}))
+    # a stride of one pixel: the seed draws the lines, on the tiles where they can start, or
+    # everywhere where the context's points are smaller than a tile
+    glsl_variants = ((TILES_VERTEX, SEED_FRAGMENT, {"INK": True, "TILED": True}),
+                     (TILES_VERTEX, KEEP_FRAGMENT, {}), (SEED_FRAGMENT, {"INK": True}))
     internal_uniforms = frozenset({"u_radius", "u_silhouette_radius", "u_centred_radius",
                                    "u_line_opacity", "u_first_tile", "u_across", "u_kind", "u_background"})
 
-    seed = (SEED_FRAGMENT, {"INK": True})   # what the tiles where a line can start get (bench: floors)
+    seed = (SEED_FRAGMENT, {"INK": True, "TILED": True})   # the tiles where a line can start (bench: floors)
 
     def __init__(self):
         self._vaos = {}
@@ -132,7 +139,11 @@ class EdgePass(EffectPass):
         declared = {**self.uniforms(properties), "u_line_opacity": line_opacity(properties, post)}
         textures = {"normal": post.normal, "depth": post.depth}
         if radius == 0:   # a stride of one pixel: the lines are the pixels that start them
-            self.ink(post, {**textures, "color": post.color}, declared)
+            textures["color"] = post.color
+            if tiles_fit(post.ctx):
+                self.ink(post, textures, declared)
+            else:
+                post.draw(post.program(SEED_FRAGMENT, {"INK": True}), post.output, textures, declared)
             return
         seed, seed_fbo = post.scratch.get("edge-seed", post.size, dtype="f4")
         post.draw(post.program(SEED_FRAGMENT), seed_fbo, textures, declared, grow=2 * radius + 1)
