@@ -112,9 +112,7 @@ def discard_seed(seed: str) -> str:
 """
     anchor = "    vec4 here = texelFetch(t_normal, pixel, 0);\n"
     text = seed.replace(anchor, anchor + early)
-    text = text.replace("flat in vec3 v_ink;", "uniform vec3 u_edge_color;\nuniform vec4 u_background;")
-    text = text.replace("v_ink", "linear_to_srgb(u_edge_color)")
-    return text.replace('#include "common/depth.glsl"', '#include "common/depth.glsl"\n#include "common/color.glsl"')
+    return text.replace("void main() {", "uniform vec4 u_background;\n\nvoid main() {")
 
 
 class RootedPrograms(ProgramCache):
