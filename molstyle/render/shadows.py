@@ -10,7 +10,15 @@ sets how dark. Lights live in view space, so a movable light's shadow follows
 the camera and a fixed light's turns with the molecule.
 
 Maps are created only for casting lights (at most MAX_CASTERS), kept while the
-casters' sizes do not change, and bounded in memory by TEXEL_BUDGET.
+casters' sizes do not change, and bounded in memory by TEXEL_BUDGET. A map is
+drawn again only when what it holds would change: the light or the molecule moved
+relative to it (the light-space matrices), the geometry, the map or its offset. A
+still frame (the window redrawing, the accumulation's jittered frames) reuses them;
+a turning camera with a movable light redraws them every frame.
+
+While the view moves (`frame.interacting`) a soft shadow degrades, not vanishes:
+its map is drawn at INTERACTING_DETAIL of the size and read with one bilinear
+comparison (a 2x2 PCF) instead of the PCF_TAPS disc.
 """
 import math
 import warnings
@@ -33,6 +41,7 @@ FIRST_UNIT = 8                       # texture units of the maps, clear of the p
 SOFT_RADIUS = 0.005                  # PCF disc radius, a fraction of the map side, at most
 SOFT_ANGSTROM = 0.15                 # ... and no wider than this, unless 1.5 texels are wider
 SLOPE_OFFSET = (2.0, 4.0)            # glPolygonOffset(factor, units) of a hard shadow's pass
+PCF_TAPS = 8                         # the soft shadow's disc (common/shadows.glsl: PCF_TAPS)
 PCF_REACH = 1.15                     # the farthest PCF tap, in SOFT_RADIUS (common/shadows.glsl)
 RECEIVER_BIAS = 1e-4                 # in map depth; the back-face map does the real work
 MARGIN = 1.02                        # the map reaches a little past the bounding sphere
@@ -41,6 +50,10 @@ MARGIN = 1.02                        # the map reaches a little past the boundin
 # C60 at 1024x768 asked 1024 texels for a 700-pixel disc.
 TEXELS_PER_PIXEL = {"soft": 1.0, "hard": 2.0}
 MIN_MAP_SIZE = 256
+# While the view moves: the maps' share of their still size (on top of the renderer's
+# `detail`), and the PCF disc's radius scale (0: the single bilinear tap of a hard map)
+INTERACTING_DETAIL = 0.5
+INTERACTING_SOFTNESS = 0.0
 
 # Scene uniforms this module sets (beside the t_shadow<n> samplers).
 SHADOW_UNIFORMS = frozenset({"u_shadow_index", "u_shadow_matrix", "u_shadow_params"})
@@ -196,6 +209,9 @@ class ShadowPass:
         # its render scale while the view moves (a cheaper, blurrier shadow)
         self.detail = 1.0
         self._reach = 1.0
+        self._interacting = False
+        self._drawn = None        # what the maps hold (draw_key); None: nothing yet
+        self.redraws = 0          # maps drawn since created (a still frame adds none)
 
     def render(self, frame) -> None:
         """Draws every casting light's map for this frame's camera (render/frame.py)."""
@@ -205,27 +221,44 @@ class ShadowPass:
         self._casters, problems = casters(placed, center, bounds.radius)
         self._reach = bounds.radius * MARGIN   # the maps' half-width (light_matrices)
         self._warn(problems)
-        self._fit_maps([c.settings for c in self._casters], screen_span(camera, bounds.radius, frame.size))
+        self._interacting = bool(getattr(frame, "interacting", False))
+        scale = INTERACTING_DETAIL if self._interacting else 1.0   # of the texels across the molecule
+        span = screen_span(camera, bounds.radius, frame.size) * scale
+        self._fit_maps([c.settings for c in self._casters], span, self.detail * scale)
         if not self._casters:
             return
         self._build_vaos(drawables)
+        draws = [self._draw_key(caster, shadow_map, camera) for caster, shadow_map in zip(self._casters, self.maps)]
+        key = (drawables, drawables.cartoon, tuple(self.maps), tuple(draws))
+        if key == self._drawn:
+            return   # the maps already hold this: nothing moved relative to the lights
+        self._drawn = None
         self.ctx.enable(moderngl.DEPTH_TEST | moderngl.CULL_FACE)
         self.ctx.disable(moderngl.BLEND)
         self.ctx.cull_face = "front"           # back faces only: see the module docstring
-        for caster, shadow_map in zip(self._casters, self.maps):
-            self.ctx.polygon_offset = slope_offset(self._soft(caster, shadow_map), shadow_map.size)
-            shadow_map.fbo.use()
-            shadow_map.fbo.clear(depth=1.0)
-            view, projection = caster.matrices
-            object_to_light = (view @ camera.view).T.astype("f4").tobytes()
-            for vao, count, program in self._vaos:
-                program["u_view"].write(object_to_light)
-                program["u_projection"].write(projection.T.astype("f4").tobytes())
-                vao.render(moderngl.TRIANGLES, instances=count)
-            if drawables.cartoon is not None:
-                drawables.cartoon.draw_depth(object_to_light, projection.T.astype("f4").tobytes())
+        for shadow_map, (object_to_light, projection, offset) in zip(self.maps, draws):
+            self._draw_map(shadow_map, drawables, object_to_light, projection, offset)
         self.ctx.polygon_offset = (0.0, 0.0)
         self.ctx.cull_face = "back"
+        self._drawn = key
+
+    def _draw_key(self, caster: Caster, shadow_map: "ShadowMap", camera) -> Tuple[bytes, bytes, Tuple]:
+        """(object-to-light matrix, projection, polygon offset) a map is drawn with."""
+        view, projection = caster.matrices
+        return ((view @ camera.view).T.astype("f4").tobytes(), projection.T.astype("f4").tobytes(),
+                slope_offset(self._soft(caster, shadow_map), shadow_map.size))
+
+    def _draw_map(self, shadow_map, drawables, object_to_light: bytes, projection: bytes, offset) -> None:
+        self.ctx.polygon_offset = offset
+        shadow_map.fbo.use()
+        shadow_map.fbo.clear(depth=1.0)
+        for vao, count, program in self._vaos:
+            program["u_view"].write(object_to_light)
+            program["u_projection"].write(projection)
+            vao.render(moderngl.TRIANGLES, instances=count)
+        if drawables.cartoon is not None:
+            drawables.cartoon.draw_depth(object_to_light, projection)
+        self.redraws += 1
 
     def add_uniforms(self, values: Dict[str, object], blocks: Dict[str, bytes]) -> None:
         """The scene pass's shadow uniforms (and the maps bound to their units)."""
@@ -244,12 +277,18 @@ class ShadowPass:
         blocks.update({"u_shadow_index": index.tobytes(), "u_shadow_matrix": matrices.tobytes(),
                        "u_shadow_params": params.tobytes()})
 
-    def _soft(self, caster: Caster, shadow_map: ShadowMap) -> float:
-        return soft_radius(caster.settings.shadow, shadow_map.size, self._reach)
+    def taps(self) -> List[int]:
+        """Comparisons (bilinear taps) the scene's shader makes per fragment for each
+        map this frame: the PCF disc where the radius is above 0, else one."""
+        return [PCF_TAPS if self._soft(c, m) > 0.0 else 1 for c, m in zip(self._casters, self.maps)]
 
-    def _fit_maps(self, settings: Sequence[LightSettings], span: float = math.inf) -> None:
+    def _soft(self, caster: Caster, shadow_map: ShadowMap) -> float:
+        radius = soft_radius(caster.settings.shadow, shadow_map.size, self._reach)
+        return radius * (INTERACTING_SOFTNESS if self._interacting else 1.0)
+
+    def _fit_maps(self, settings: Sequence[LightSettings], span: float = math.inf, detail: float = 1.0) -> None:
         max_size = int(self.ctx.info.get("GL_MAX_TEXTURE_SIZE", MAX_MAP_SIZE))
-        sizes = map_sizes([seen_size(s, span, self.detail) for s in settings], max_size)
+        sizes = map_sizes([seen_size(s, span, detail) for s in settings], max_size)
         if sizes != [m.size for m in self.maps]:
             self._release_maps()
             self.maps = [ShadowMap(self.ctx, size) for size in sizes]
@@ -285,6 +324,7 @@ class ShadowPass:
         for shadow_map in self.maps:
             shadow_map.release()
         self.maps = []
+        self._drawn = None
 
     def release(self) -> None:
         self._release_vaos()
