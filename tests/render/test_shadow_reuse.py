@@ -52,37 +52,26 @@ def image_of(renderer):
     return renderer.render_image().astype(int)
 
 
-def test_a_still_frame_reuses_the_maps_and_looks_the_same(gl_ctx, map_draws):
+def test_the_maps_are_drawn_again_only_when_something_moved(gl_ctx, map_draws):
     renderer = renderer_for(gl_ctx)
     first = image_of(renderer)
-    drawn = len(map_draws)
-    assert drawn == 1, "the first frame draws its one map"
-    second = image_of(renderer)
-    assert len(map_draws) == drawn, "a still frame drew its shadow map again"
-    assert np.array_equal(first, second)
-    renderer.release()
-
-
-def test_a_turned_view_redraws_the_maps_as_a_fresh_renderer_would(gl_ctx, map_draws):
+    assert len(map_draws) == 1, "the first frame draws its one map"
+    assert np.array_equal(first, image_of(renderer))
+    assert len(map_draws) == 1, "a still frame drew its shadow map again"
+    # a movable light's map follows a turning camera, and shows what a fresh renderer shows
     turned = View(rotation=rotation_matrix(0, 25, 0))
-    renderer = renderer_for(gl_ctx)
-    image_of(renderer)
     renderer.set_view(turned)
     moved = image_of(renderer)
-    assert len(map_draws) == 2, "a movable light's map must follow a turning camera"
+    assert len(map_draws) == 2, "the turned view did not redraw the map"
     fresh = renderer_for(gl_ctx)
     fresh.set_view(turned)
     assert np.array_equal(moved, image_of(fresh))
-    for r in (renderer, fresh):
-        r.release()
-
-
-def test_new_shadow_settings_redraw_the_maps(gl_ctx, map_draws):
-    renderer = renderer_for(gl_ctx, kind="hard")
+    fresh.release()
+    # new shadow settings (hard: another polygon offset) redraw it too
+    count = len(map_draws)
+    renderer.set_style(style(lights=[light(FROM, shadow="hard", strength=1.0)], atom_scale=0.7))
     hard = image_of(renderer)
-    renderer.set_style(style(lights=[light(FROM, shadow="soft", strength=1.0)], atom_scale=0.7))
-    soft = image_of(renderer)
-    assert len(map_draws) == 2 and not np.array_equal(hard, soft)
+    assert len(map_draws) == count + 1 and not np.array_equal(hard, moved)
     renderer.release()
 
 
@@ -95,17 +84,24 @@ def moving_render(renderer):
         del renderer.frame
 
 
+def sizes_and_taps(shadow_pass):
+    sizes = [m.size for m in shadow_pass.maps]
+    return sizes, shadow_pass.taps() if hasattr(shadow_pass, "taps") else None
+
+
 def test_a_moving_view_keeps_its_shadow_with_fewer_taps_and_texels(gl_ctx):
     # big enough that the still map is above MIN_MAP_SIZE
     plain = Renderer(gl_ctx, PAIR, style(lights=[light(FROM)], atom_scale=0.7), size=LARGE)
     unshadowed = image_of(plain)
     renderer = renderer_for(gl_ctx, size=LARGE)
     still = image_of(renderer)
-    still_taps, still_sizes = renderer.shadows.taps(), [m.size for m in renderer.shadows.maps]
+    still_sizes, still_taps = sizes_and_taps(renderer.shadows)
     moving = moving_render(renderer)
-    moving_taps, moving_sizes = renderer.shadows.taps(), [m.size for m in renderer.shadows.maps]
-    assert still_taps == [shadows.PCF_TAPS] and moving_taps == [1], (still_taps, moving_taps)
+    moving_sizes, moving_taps = sizes_and_taps(renderer.shadows)
     assert moving_sizes[0] < still_sizes[0], (still_sizes, moving_sizes)
+    assert still_taps == [shadows.PCF_TAPS] and moving_taps == [1], (still_taps, moving_taps)
+    glsl = (shaders_dir() / "common" / "shadows.glsl").read_text()
+    assert f"#define PCF_TAPS {shadows.PCF_TAPS}" in glsl, "the taps counted are not the shader's"
     shadowed = {name: ((unshadowed - image).mean(axis=2) > 30).sum()
                 for name, image in (("still", still), ("moving", moving))}
     assert shadowed["still"] > 100, shadowed
@@ -114,8 +110,3 @@ def test_a_moving_view_keeps_its_shadow_with_fewer_taps_and_texels(gl_ctx):
     assert np.array_equal(image_of(renderer), still)
     for r in (plain, renderer):
         r.release()
-
-
-def test_pcf_taps_match_the_shader():
-    text = (shaders_dir() / "common" / "shadows.glsl").read_text()
-    assert f"#define PCF_TAPS {shadows.PCF_TAPS}" in text
