@@ -33,11 +33,23 @@ class Shader:
     def defaults(cls) -> Dict[str, object]:
         return {name: prop.default for name, prop in cls.properties().items()}
 
+    # Uniforms computed from the properties once per draw (derive()), not per fragment:
+    # llvmpipe repeats uniform-only arithmetic for every fragment it shades.
+    derived_uniforms: frozenset = frozenset()
+
+    @classmethod
+    def derive(cls, values: Mapping[str, object]) -> Dict[str, object]:
+        """derived_uniforms' values from the properties' (all of them, defaults filled in)."""
+        return {}
+
     @classmethod
     def uniforms(cls, values: Mapping[str, object]) -> Dict[str, object]:
-        """Uniform name -> GL value for every property that is a uniform."""
-        return {prop.uniform_name: prop.to_uniform(values[name])
-                for name, prop in cls.properties().items() if prop.uniform}
+        """Uniform name -> GL value for every property that is a uniform, and the derived ones."""
+        found = {prop.uniform_name: prop.to_uniform(values[name])
+                 for name, prop in cls.properties().items() if prop.uniform}
+        if cls.derived_uniforms:
+            found.update(cls.derive(values))
+        return found
 
 
 class ObjectShader(Shader):

@@ -14,31 +14,34 @@
 uniform float u_smoothness;
 uniform float u_metallic;
 uniform float u_ambient;
+// Per draw, from smoothness and metallic (molstyle/shading/basic.py: Basic.derive):
+// alpha^2, Smith-Schlick k, the studio reflection's half-width, 1 - metallic.
+uniform vec4 u_basic_terms;
 
 const float PI = 3.14159265;
-const float LIGHT_SIZE = 0.07;        // the softbox's size, in GGX alpha
+const float LIGHT_SIZE = 0.07;        // the softbox's size, in GGX alpha (basic.py: LIGHT_SIZE)
 const float ENVIRONMENT_GAIN = 3.2;   // reflected environment per unit ambient
 
 // Radiance of the studio seen along a view-space direction (mean about 1),
-// a gradient from floor to ceiling, the softer the rougher the surface.
-vec3 studio(vec3 direction, float roughness) {
-    float width = 0.25 + roughness;
+// a gradient from floor to ceiling over +-width (0.25 + roughness): the softer
+// the rougher the surface.
+vec3 studio(vec3 direction, float width) {
     float up = smoothstep(-width, width, direction.y + 0.15);
     return vec3(mix(0.18, 1.45, up));
 }
 
 vec3 shade(Surface s) {
-    float roughness = clamp(1.0 - u_smoothness, 0.0, 1.0);
-    float alpha = min(roughness * roughness + LIGHT_SIZE, 1.0);
-    float a2 = alpha * alpha;
-    float k = (roughness + 1.0) * (roughness + 1.0) / 8.0;
+    float a2 = u_basic_terms.x;
+    float k = u_basic_terms.y;
+    float dielectric = u_basic_terms.w;
     vec3 f0 = mix(vec3(0.04), s.base, u_metallic);
     float nv = max(dot(s.normal, s.to_eye), 1e-4);
-    // ambient: the studio's irradiance (hemisphere) and its reflection
-    vec3 irradiance = studio(s.normal, 1.0);
-    vec3 reflection = studio(reflect(-s.to_eye, s.normal), roughness);
-    vec3 color = u_ambient * ((1.0 - u_metallic) * s.base * irradiance
+    // ambient: the studio's irradiance (hemisphere, roughness 1) and its reflection
+    vec3 irradiance = studio(s.normal, 1.25);
+    vec3 reflection = studio(reflect(-s.to_eye, s.normal), u_basic_terms.z);
+    vec3 color = u_ambient * (dielectric * s.base * irradiance
                               + ENVIRONMENT_GAIN * f0 * reflection);
+    float gv = nv / (nv * (1.0 - k) + k);
     for (int i = 0; i < MAX_LIGHTS; ++i) {
         if (i >= u_light_count) break;
         vec3 l = light_direction(i, s.position);
@@ -46,12 +49,16 @@ vec3 shade(Surface s) {
         if (nl <= 0.0) continue;
         vec3 h = normalize(l + s.to_eye);
         float nh = max(dot(s.normal, h), 0.0);
-        float d = a2 / (PI * pow(nh * nh * (a2 - 1.0) + 1.0, 2.0));
-        float g = (nl / (nl * (1.0 - k) + k)) * (nv / (nv * (1.0 - k) + k));
-        vec3 f = f0 + (1.0 - f0) * pow(1.0 - max(dot(h, s.to_eye), 0.0), 5.0);
-        vec3 specular = d * g * f / (4.0 * nl * nv + 1e-4);
-        vec3 diffuse = (1.0 - f) * (1.0 - u_metallic) * s.base / PI;
-        color += light_visibility(i, s.position) * (diffuse + specular) * u_light_color[i] * PI * nl;
+        // pi D G / (4 n.l n.v) in one division: the light's pi cancels D's and the
+        // diffuse 1/pi (radiance * pi, see the top)
+        float q = nh * nh * (a2 - 1.0) + 1.0;
+        float lobe = a2 * nl * gv / (q * q * (nl * (1.0 - k) + k) * (4.0 * nl * nv + 1e-4));
+        // Schlick's (1 - h.v)^5 as products: pow() is an exp2 and a log2 per fragment
+        float m = 1.0 - max(dot(h, s.to_eye), 0.0);
+        float m2 = m * m;
+        vec3 f = f0 + (1.0 - f0) * (m2 * m2 * m);
+        vec3 lit = (1.0 - f) * dielectric * s.base + lobe * f;
+        color += light_visibility(i, s.position) * lit * u_light_color[i] * nl;
     }
     return color;
 }

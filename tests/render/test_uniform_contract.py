@@ -29,7 +29,8 @@ def active_uniforms(program):
 
 
 def declared(shader):
-    return {prop.uniform_name for prop in shader.properties().values() if prop.uniform}
+    """The properties' uniforms and those derived from them once per draw (Shader.derive)."""
+    return {prop.uniform_name for prop in shader.properties().values() if prop.uniform} | shader.derived_uniforms
 
 
 @pytest.mark.parametrize("shader", SHADERS, ids=[s.name for s in SHADERS])
@@ -66,4 +67,7 @@ def test_every_declared_uniform_is_read(gl_ctx):
         for prop in shader.properties().values():
             if prop.uniform:
                 assert prop.uniform_name in read, f"{shader.name}.{prop.name} is declared as a uniform but no shader reads it"
+        for name in shader.derived_uniforms:
+            assert name in read, f"{shader.name} derives {name} but no shader reads it"
+            assert name in shader.uniforms(shader.defaults()), f"{shader.name} declares {name} but derive() gives none"
     cache.release()
