@@ -87,15 +87,16 @@ MUTANTS = (
            "box_weight = np.where(np.abs(box) == half, 0.5, 1.0)", "box_weight = (box == 0) * 1.0",
            SSAO_TESTS),
     # -- toon ---------------------------------------------------------------------------
-    Mutant("toon: no gamma in (a+b)^g", TOON,
-           "pow(max(u_scale + u_bias, 1e-6), u_exponent)", "max(u_scale + u_bias, 1e-6)", TOON_TESTS),
+    Mutant("toon: no gamma in (a+b)^g", "molstyle/shading/toon.py",   # derived once per draw
+           'max(float(values["scale"]) + float(values["bias"]), 1e-6) ** float(values["exponent"])',
+           'max(float(values["scale"]) + float(values["bias"]), 1e-6)', TOON_TESTS),
     Mutant("toon: no gamma on the term", TOON,
            "pow(max(u_scale * nl + u_bias, 0.0), u_exponent)", "max(u_scale * nl + u_bias, 0.0)",
            TOON_TESTS),
     Mutant("toon: light colour ignored", TOON,
            "u_light_color[i] * s.base * band", "s.base * band", TOON_TESTS),
     Mutant("toon: floor -> round in the band", TOON,
-           "floor(steps * term / top)", "round(steps * term / top)", TOON_TESTS),
+           "floor(steps * term / u_toon_top)", "round(steps * term / u_toon_top)", TOON_TESTS),
     # -- depth of field -------------------------------------------------------------------
     Mutant("dof: near transition swapped (TR1, TR0)", DOF,
            "ramp(u_layers.x, u_layers.y, t)", "ramp(u_layers.y, u_layers.x, t)", DOF_TESTS),

@@ -4,6 +4,8 @@ The banding and the dot-product outline live in shaders/shading/toon.glsl; the
 hull outline is an extra pass (molstyle/render/hull.py) that reads `hull_size`
 and `outline_color` from here. docs/styles.md compares the outline methods.
 """
+import numpy as np
+
 from molstyle.shading.outline import HullOutline
 from molstyle.shading.rim import RimLight
 from molstyle.shading.properties import Color, Float, Int
@@ -25,6 +27,21 @@ class Toon(RimLight, HullOutline, ObjectShader):
         "dot-product outline where dot(view, normal) <= this (0 disables in practice, 0.5 is a clear rim, as in education-dot); "
         "on bonds the dot is divided by the sine of the view-to-axis angle, so the rim is the same "
         "fraction of the bond's width at every angle and a bond seen end-on does not turn dark"))
+
+    # the banding's per-draw terms (toon.glsl: toon_band), computed once here
+    derived_uniforms = frozenset({"u_toon_top", "u_toon_levels"})
+    TOON_GAMMA = 2.2       # band k shows (k+1)/s of the light in display brightness
+    MAX_STEPS = 32         # toon.glsl: TOON_MAX_STEPS (steps' maximum)
+
+    @classmethod
+    def derive(cls, values):
+        """u_toon_top = (a+b)^g, the term a fully lit surface reaches; u_toon_levels[k]
+        = (a+b)^g ((k+1)/s)^TOON_GAMMA, band k's diffuse factor (0 past s)."""
+        top = max(float(values["scale"]) + float(values["bias"]), 1e-6) ** float(values["exponent"])
+        steps = int(values["steps"])
+        levels = np.zeros(cls.MAX_STEPS, "f4")
+        levels[:steps] = top * ((np.arange(steps) + 1.0) / steps) ** cls.TOON_GAMMA
+        return {"u_toon_top": float(np.float32(top)), "u_toon_levels": tuple(float(v) for v in levels)}
 
     @classmethod
     def unseen(cls, values):

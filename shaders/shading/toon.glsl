@@ -5,9 +5,10 @@
 // per light, times its colour and intensity, plus ambient. v is the light's
 // shadow visibility, taken inside the banding: a shadow (soft or not) drops the
 // term by whole bands, so a toon style's shadows are banded too. Band k shows
-// (k+1)/s of the light in display brightness (TOON_GAMMA undoes the sRGB curve),
+// (k+1)/s of the light in display brightness (toon.py: TOON_GAMMA, 2.2, undoes the sRGB curve),
 // so the s bands are evenly spaced on screen and the brightest band is the full
 // colour: `steps` 1 is flat colour, not ambient only.
+#define TOON_MAX_STEPS 32   // toon.py: steps' maximum
 uniform float u_scale;
 uniform float u_bias;
 uniform float u_exponent;
@@ -15,15 +16,17 @@ uniform int u_steps;
 uniform float u_ambient;
 uniform vec3 u_outline_color;
 uniform float u_outline_bias;
-
-const float TOON_GAMMA = 2.2;
+// Per draw (molstyle/shading/toon.py: Toon.derive): (a+b)^g, and each band's
+// diffuse factor (a+b)^g ((k+1)/s)^TOON_GAMMA (TOON_GAMMA = 2.2), so a fragment
+// computes one pow, not three.
+uniform float u_toon_top;
+uniform float u_toon_levels[TOON_MAX_STEPS];
 
 float toon_band(float nl, float visibility) {
     float steps = float(u_steps);
-    float top = pow(max(u_scale + u_bias, 1e-6), u_exponent);
     float term = visibility * pow(max(u_scale * nl + u_bias, 0.0), u_exponent);
-    float band = clamp(floor(steps * term / top), 0.0, steps - 1.0);
-    return top * pow((band + 1.0) / steps, TOON_GAMMA);
+    float band = clamp(floor(steps * term / u_toon_top), 0.0, steps - 1.0);
+    return u_toon_levels[int(band)];
 }
 
 // How far the fragment is from its silhouette, as dot(view, normal) is for a
