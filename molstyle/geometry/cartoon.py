@@ -9,7 +9,7 @@ residues' values, except at an arrow, which starts wide at once and narrows to t
 tube at the strand's last (C-terminal) residue, so arrows point N to C.
 Segment ends are capped so the surface is closed (the hull pass extrudes it).
 """
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -68,6 +68,11 @@ class CartoonMesh:
     helices: int = 0          # helix and strand elements drawn
     strands: int = 0
     segments: int = 0
+    # the tube's layout: `ring` vertices per path sample (sample i's ring at i * ring),
+    # segment j from sample starts[j] to ends[j] - 1; the caps' vertices follow
+    ring: int = 0
+    starts: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int32))
+    ends: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int32))
 
     def interleaved(self, colors: np.ndarray) -> np.ndarray:
         """(V, 9) position, normal, colour rows; colors is (R, 3) per residue."""
@@ -110,7 +115,8 @@ def build_cartoon(residues: Residues, positions: np.ndarray, drawn: np.ndarray,
         residue=vertex_residue, triangles=triangles,
         triangle_residue=vertex_residue[triangles[:, 0]] if len(triangles) else np.zeros(0, np.int32),
         helices=_elements(*drawn_ss, HELIX), strands=_elements(*drawn_ss, STRAND),
-        segments=len(path.starts))
+        segments=len(path.starts), ring=ring, starts=np.asarray(path.starts, np.int32),
+        ends=np.asarray(path.ends, np.int32))
 
 
 def _elements(ss, element, code) -> int:
