@@ -30,9 +30,9 @@ import numpy as np
 
 from molstyle.providers.camera import orthographic, perspective
 from molstyle.providers.lights import LightProvider, MAX_LIGHTS, PlacedLight, shadow_problem
-from molstyle.render.cartoon import MESH_SHADOW_PROGRAM
 from molstyle.render.programs import ProgramCache
 from molstyle.render.scene import Drawables, vertex_array
+from molstyle.render.shadow_cartoon import CartoonShadow
 from molstyle.style.model import LightSettings
 
 MAX_CASTERS = 4                      # samplers t_shadow0..3 in common/shadows.glsl
@@ -55,12 +55,6 @@ MIN_MAP_SIZE = 256
 # `detail`), and the PCF disc's radius scale (0: the single bilinear tap of a hard map)
 INTERACTING_DETAIL = 0.5
 INTERACTING_SOFTNESS = 0.0
-
-# The cartoon is drawn into the maps with every CARTOON_SAMPLE_STEP-th ring of its
-# tube (and each segment's last): 4HHB's 82k triangles cost 12 ms of vertex work in
-# a map of any size on llvmpipe. The chords cut a helix's curve by under 0.1 A
-# (6 samples a residue become 3), within a soft shadow's 0.15 A penumbra.
-CARTOON_SAMPLE_STEP = 2
 
 # Scene uniforms this module sets (beside the t_shadow<n> samplers).
 SHADOW_UNIFORMS = frozenset({"u_shadow_index", "u_shadow_matrix", "u_shadow_params"})
@@ -149,50 +143,6 @@ def seen_size(settings: LightSettings, span: float, detail: float = 1.0) -> int:
         return asked
     seen = math.ceil(span * TEXELS_PER_PIXEL.get(settings.shadow, 2.0) / 64.0) * 64
     return min(asked, max(MIN_MAP_SIZE, seen))
-
-
-def coarse_tube(mesh, step: int = CARTOON_SAMPLE_STEP) -> np.ndarray:
-    """(T, 3) triangles over the cartoon mesh's own vertices (geometry/cartoon.py):
-    its tube through every `step`-th sample ring of each segment and the segment's
-    last, full rings, same winding; then its caps as they are."""
-    ring = int(mesh.ring)
-    sides = []
-    for start, end in zip(mesh.starts, mesh.ends):
-        kept = np.unique(np.r_[np.arange(start, end, step), end - 1])
-        if len(kept) < 2:
-            continue
-        i, j = kept[:-1], kept[1:]
-        k = np.arange(ring)
-        k1 = (k + 1) % ring
-        a = (i[:, None] * ring + k).reshape(-1)
-        b = (j[:, None] * ring + k).reshape(-1)
-        c = (i[:, None] * ring + k1).reshape(-1)
-        d = (j[:, None] * ring + k1).reshape(-1)
-        sides += [np.stack([a, b, c], 1), np.stack([c, b, d], 1)]
-    caps = mesh.triangles[mesh.triangles.min(axis=1) >= int(mesh.ends[-1]) * ring] if len(mesh.ends) else None
-    parts = sides + ([caps] if caps is not None else [])
-    return np.vstack(parts).astype(np.int32) if parts else np.zeros((0, 3), np.int32)
-
-
-class CartoonShadow:
-    """The cartoon's depth-only draw for the maps: the coarse tube over its vertex buffer."""
-
-    def __init__(self, ctx, programs: ProgramCache, cartoon):
-        triangles = coarse_tube(cartoon.mesh) if cartoon.mesh.ring else cartoon.mesh.triangles
-        self.triangles = len(triangles)
-        self.indices = ctx.buffer(triangles.astype("i4").tobytes())
-        self.program = programs.get(*MESH_SHADOW_PROGRAM)
-        self.vao = ctx.vertex_array(self.program, [(cartoon.vertices, "3f 24x", "a_position")],
-                                    index_buffer=self.indices, index_element_size=4)
-
-    def draw(self, view: bytes, projection: bytes) -> None:
-        self.program["u_view"].write(view)
-        self.program["u_projection"].write(projection)
-        self.vao.render(moderngl.TRIANGLES)
-
-    def release(self) -> None:
-        self.vao.release()
-        self.indices.release()
 
 
 @dataclass(frozen=True)

@@ -1,11 +1,11 @@
 """The cartoon is drawn into the shadow maps with half its tube's sample rings
-(render/shadows.py: coarse_tube): about half the triangles, the same shadow."""
+(render/shadow_cartoon.py: coarse_tube): about half the triangles, the same shadow."""
 import json
 
 import numpy as np
 
 from molstyle.molecule import read_molecule
-from molstyle.render import shadows
+from molstyle.render import shadow_cartoon
 from molstyle.render.renderer import Renderer
 from molstyle.style.loader import load_style_data
 from tests.conftest import REPO
@@ -38,7 +38,7 @@ def test_the_cartoon_casts_its_shadow_with_half_the_triangles(gl_ctx, monkeypatc
     drawn = shadow_primitives(gl_ctx, renderer)
     assert drawn <= 0.55 * len(mesh.triangles), (drawn, len(mesh.triangles))
     # the full tube's shadow (every ring) is the same picture but for a few contour pixels
-    monkeypatch.setattr(shadows, "coarse_tube", lambda mesh: mesh.triangles)
+    monkeypatch.setattr(shadow_cartoon, "coarse_tube", lambda mesh: mesh.triangles)
     full = Renderer(gl_ctx, molecule, cartoon_only_education(), size=SIZE)
     full_image = full.render_image().astype(int)
     assert shadow_primitives(gl_ctx, full) >= len(mesh.triangles)
