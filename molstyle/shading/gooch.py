@@ -16,9 +16,21 @@ class Gooch(RimLight, HullOutline, ObjectShader):
     summary = "cool-to-warm technical illustration shading (Gooch et al. 1998): hue, not darkness, shows the shape"
     glsl = "shading/gooch.glsl"
 
-    cool = Color((0, 0, 102), help="k_blue: the colour surfaces facing away from the light take (the paper's (0, 0, b), b = 0.4)")
-    warm = Color((102, 102, 0), help="k_yellow: the colour surfaces facing the light take (the paper's (y, y, 0), y = 0.4)")
+    # the shader mixes display (sRGB) values: it reads them as derived uniforms
+    cool = Color((0, 0, 102), uniform=False,
+                 help="k_blue: the colour surfaces facing away from the light take (the paper's (0, 0, b), b = 0.4)")
+    warm = Color((102, 102, 0), uniform=False,
+                 help="k_yellow: the colour surfaces facing the light take (the paper's (y, y, 0), y = 0.4)")
     alpha = Float(0.2, min=0.0, max=1.0, help="how much of the atom colour the cool side keeps: k_cool = k_blue + alpha k_d")
     beta = Float(0.6, min=0.0, max=1.0, help="how much of the atom colour the warm side keeps: k_warm = k_yellow + beta k_d")
     specular = Float(0.5, min=0.0, max=1.0, help="strength of the white Phong highlight")
     shininess = Float(32.0, min=1.0, max=512.0, help="Phong exponent of the highlight: higher is smaller and sharper")
+
+    # k_blue and k_yellow as display values, once per draw: the shader took them back
+    # from linear light per fragment (six pow() calls)
+    derived_uniforms = frozenset({"u_cool_srgb", "u_warm_srgb"})
+
+    @classmethod
+    def derive(cls, values):
+        return {"u_cool_srgb": tuple(c / 255.0 for c in values["cool"]),
+                "u_warm_srgb": tuple(c / 255.0 for c in values["warm"])}

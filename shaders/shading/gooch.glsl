@@ -6,8 +6,8 @@
 // so surfaces facing the light are warm, those facing away cool, and the hue
 // shift, not darkening, shows the shape; then white Phong highlights. The paper
 // mixes display colours, so this runs on sRGB values and returns linear light.
-uniform vec3 u_cool;        // k_blue, linear RGB
-uniform vec3 u_warm;        // k_yellow, linear RGB
+uniform vec3 u_cool_srgb;   // k_blue, display (sRGB) values (gooch.py: Gooch.derive)
+uniform vec3 u_warm_srgb;   // k_yellow, display values
 uniform float u_alpha;
 uniform float u_beta;
 uniform float u_specular;
@@ -15,8 +15,8 @@ uniform float u_shininess;
 
 vec3 shade(Surface s) {
     vec3 kd = linear_to_srgb(s.base);
-    vec3 k_cool = linear_to_srgb(u_cool) + u_alpha * kd;
-    vec3 k_warm = linear_to_srgb(u_warm) + u_beta * kd;
+    vec3 k_cool = u_cool_srgb + u_alpha * kd;
+    vec3 k_warm = u_warm_srgb + u_beta * kd;
     vec3 tone = vec3(0.0);
     vec3 highlight = vec3(0.0);
     float weight = 0.0;

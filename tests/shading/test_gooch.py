@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from molstyle.shading.properties import srgb_to_linear
+from molstyle.resources import shaders_dir
 from tests.scenes import foreground
 from tests.shading.probe import FRONT_LIGHT, SPHERE, halves, luminance, render, stylesheet
 
@@ -71,8 +71,12 @@ def test_shininess_narrows_the_highlight(gl_ctx, low, high):
     assert bright(low) > 2 * bright(high) > 0
 
 
-def test_colour_values_are_linear_in_the_uniforms():
-    # the paper's k_blue (0, 0, 0.4) reaches the shader as linear light
+def test_colour_values_reach_the_shader_as_display_values():
+    # the paper mixes display colours: k_blue (0, 0, 0.4) reaches the shader as 0.4, once
+    # per draw (Gooch.derive), not as linear light it turned back per fragment
     from molstyle.shading.registry import get
     uniforms = get("gooch").uniforms(get("gooch").defaults())
-    assert uniforms["u_cool"][2] == pytest.approx(srgb_to_linear(102))
+    assert uniforms["u_cool_srgb"] == pytest.approx((0.0, 0.0, 0.4))
+    assert uniforms["u_warm_srgb"] == pytest.approx((0.4, 0.4, 0.0))
+    assert "u_cool" not in uniforms and "linear_to_srgb(u_" not in (
+        shaders_dir() / "shading" / "gooch.glsl").read_text()
