@@ -12,6 +12,9 @@ from molstyle.render.programs import ProgramCache
 # (6 samples a residue become 3; 0.15 A at a ribbon's outer edge): the width of a
 # soft shadow's penumbra (shadows.SOFT_ANGSTROM).
 CARTOON_SAMPLE_STEP = 2
+# While the view moves (shadows.ShadowPass: interacting), every fourth ring: a
+# quarter of the triangles, chords up to about 0.5 A off a helix ribbon's edge
+INTERACTING_SAMPLE_STEP = 4
 
 
 def coarse_tube(mesh, step: int = CARTOON_SAMPLE_STEP) -> np.ndarray:
@@ -38,21 +41,32 @@ def coarse_tube(mesh, step: int = CARTOON_SAMPLE_STEP) -> np.ndarray:
 
 
 class CartoonShadow:
-    """The cartoon's depth-only draw for the maps: the coarse tube over its vertex buffer."""
+    """The cartoon's depth-only draws for the maps: coarse tubes over its vertex buffer,
+    one for still frames and one, made when first asked for, for a moving view."""
 
     def __init__(self, ctx, programs: ProgramCache, cartoon):
-        triangles = coarse_tube(cartoon.mesh) if cartoon.mesh.ring else cartoon.mesh.triangles
-        self.triangles = len(triangles)
-        self.indices = ctx.buffer(triangles.astype("i4").tobytes())
+        self.ctx, self.mesh, self.vertices = ctx, cartoon.mesh, cartoon.vertices
         self.program = programs.get(*MESH_SHADOW_PROGRAM)
-        self.vao = ctx.vertex_array(self.program, [(cartoon.vertices, "3f 24x", "a_position")],
-                                    index_buffer=self.indices, index_element_size=4)
+        self._draws = {}   # moving (bool) -> (vertex array, index buffer, triangles)
+        self.triangles = self._draw(False)[2]
 
-    def draw(self, view: bytes, projection: bytes) -> None:
+    def _draw(self, moving: bool):
+        if moving not in self._draws:
+            step = INTERACTING_SAMPLE_STEP if moving else CARTOON_SAMPLE_STEP
+            triangles = coarse_tube(self.mesh, step) if self.mesh.ring else self.mesh.triangles
+            indices = self.ctx.buffer(triangles.astype("i4").tobytes())
+            vao = self.ctx.vertex_array(self.program, [(self.vertices, "3f 24x", "a_position")],
+                                        index_buffer=indices, index_element_size=4)
+            self._draws[moving] = (vao, indices, len(triangles))
+        return self._draws[moving]
+
+    def draw(self, view: bytes, projection: bytes, moving: bool = False) -> None:
         self.program["u_view"].write(view)
         self.program["u_projection"].write(projection)
-        self.vao.render(moderngl.TRIANGLES)
+        self._draw(moving)[0].render(moderngl.TRIANGLES)
 
     def release(self) -> None:
-        self.vao.release()
-        self.indices.release()
+        for vao, indices, _ in self._draws.values():
+            vao.release()
+            indices.release()
+        self._draws.clear()

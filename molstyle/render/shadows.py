@@ -18,7 +18,8 @@ a turning camera with a movable light redraws them every frame.
 
 While the view moves (`frame.interacting`) a soft shadow degrades, not vanishes:
 its map is drawn at INTERACTING_DETAIL of the size and read with one bilinear
-comparison (a 2x2 PCF) instead of the PCF_TAPS disc.
+comparison (a 2x2 PCF) instead of the PCF_TAPS disc, and the cartoon casts it
+through a coarser tube (render/shadow_cartoon.py).
 """
 import math
 import warnings
@@ -260,7 +261,7 @@ class ShadowPass:
             program["u_projection"].write(projection)
             vao.render(moderngl.TRIANGLES, instances=count)
         if self._cartoon is not None:
-            self._cartoon.draw(object_to_light, projection)
+            self._cartoon.draw(object_to_light, projection, self._interacting)
         self.redraws += 1
 
     def add_uniforms(self, values: Dict[str, object], blocks: Dict[str, bytes]) -> None:

@@ -1,5 +1,6 @@
 """The cartoon is drawn into the shadow maps with half its tube's sample rings
-(render/shadow_cartoon.py: coarse_tube): about half the triangles, the same shadow."""
+(render/shadow_cartoon.py: coarse_tube): about half the triangles, the same shadow;
+a quarter while the view moves."""
 import json
 
 import numpy as np
@@ -9,6 +10,7 @@ from molstyle.render import shadow_cartoon
 from molstyle.render.renderer import Renderer
 from molstyle.style.loader import load_style_data
 from tests.conftest import REPO
+from tests.render.test_shadow_reuse import Moving
 
 SIZE = (320, 240)
 
@@ -20,9 +22,9 @@ def cartoon_only_education():
     return load_style_data(data, name="education-cartoon")
 
 
-def shadow_primitives(gl_ctx, renderer) -> int:
+def shadow_primitives(gl_ctx, renderer, moving=False) -> int:
     """Primitives the shadow pass draws for the renderer's current frame."""
-    frame = renderer.frame()
+    frame = Moving(renderer.frame()) if moving else renderer.frame()
     renderer.shadows._drawn = None   # as after a move
     query = gl_ctx.query(primitives=True)
     with query:
@@ -37,8 +39,10 @@ def test_the_cartoon_casts_its_shadow_with_half_the_triangles(gl_ctx, monkeypatc
     mesh = renderer._drawables.cartoon.mesh
     drawn = shadow_primitives(gl_ctx, renderer)
     assert drawn <= 0.55 * len(mesh.triangles), (drawn, len(mesh.triangles))
+    moving = shadow_primitives(gl_ctx, renderer, moving=True)
+    assert moving <= 0.3 * len(mesh.triangles), ("a moving view's cartoon shadow", moving)
     # the full tube's shadow (every ring) is the same picture but for a few contour pixels
-    monkeypatch.setattr(shadow_cartoon, "coarse_tube", lambda mesh: mesh.triangles)
+    monkeypatch.setattr(shadow_cartoon, "coarse_tube", lambda mesh, step: mesh.triangles)
     full = Renderer(gl_ctx, molecule, cartoon_only_education(), size=SIZE)
     full_image = full.render_image().astype(int)
     assert shadow_primitives(gl_ctx, full) >= len(mesh.triangles)
