@@ -6,7 +6,6 @@ import json
 import numpy as np
 
 from molstyle.molecule import read_molecule
-from molstyle.render import shadow_cartoon
 from molstyle.render.renderer import Renderer
 from molstyle.style.loader import load_style_data
 from tests.conftest import REPO
@@ -42,7 +41,7 @@ def test_the_cartoon_casts_its_shadow_with_half_the_triangles(gl_ctx, monkeypatc
     moving = shadow_primitives(gl_ctx, renderer, moving=True)
     assert moving <= 0.3 * len(mesh.triangles), ("a moving view's cartoon shadow", moving)
     # the full tube's shadow (every ring) is the same picture but for a few contour pixels
-    monkeypatch.setattr(shadow_cartoon, "coarse_tube", lambda mesh, step: mesh.triangles)
+    monkeypatch.setattr("molstyle.render.shadow_cartoon.coarse_tube", lambda mesh, step: mesh.triangles)
     full = Renderer(gl_ctx, molecule, cartoon_only_education(), size=SIZE)
     full_image = full.render_image().astype(int)
     assert shadow_primitives(gl_ctx, full) >= len(mesh.triangles)
