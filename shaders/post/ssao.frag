@@ -11,6 +11,7 @@ precision highp float;
 precision highp int;
 
 #define MAX_SAMPLES 32
+#define NOISE_SIZE 4      // t_noise's side, a power of two (render/effects/ssao.py)
 
 uniform highp sampler2D t_surface;  // post/ssao_geometry.frag: normal, view z (0: background)
 uniform highp sampler2D t_noise;
@@ -25,13 +26,17 @@ uniform vec3 u_kernel[MAX_SAMPLES];
 
 out vec4 o_ao;
 
+// Per pixel, once: the reciprocals view_position multiplies by (a division per
+// tap and coordinate cost llvmpipe more than the rest of a tap's arithmetic).
+vec2 to_ndc;          // 2 / u_full_size
+vec2 inverse_focal;   // 1 / (projection[0][0], projection[1][1])
+
 // The view position at full-resolution pixel `pixel` with view z `z`, inverting
 // the projection (no skew: x and y depend on x, y, z; a jitter sits in [2] and [3]).
 vec3 view_position(ivec2 pixel, float z) {
-    vec2 ndc = (vec2(pixel) + 0.5) / u_full_size * 2.0 - 1.0;
+    vec2 ndc = (vec2(pixel) + 0.5) * to_ndc - 1.0;
     float w = u_projection[2][3] * z + u_projection[3][3];
-    vec2 xy = (ndc * w - u_projection[2].xy * z - u_projection[3].xy)
-              / vec2(u_projection[0][0], u_projection[1][1]);
+    vec2 xy = (ndc * w - u_projection[2].xy * z - u_projection[3].xy) * inverse_focal;
     return vec3(xy, z);
 }
 
@@ -50,15 +55,17 @@ void main() {
         o_ao = vec4(1.0, 0.0, 0.0, 0.0);
         return;
     }
+    to_ndc = 2.0 / u_full_size;
+    inverse_focal = 1.0 / vec2(u_projection[0][0], u_projection[1][1]);
     vec3 n = surface.xyz;
     vec3 p = view_position(min(low * 2, full_last), surface.w);
     float extent = max(u_depth_range.y - u_depth_range.x, 1e-4);
     float depth = clamp((-p.z - u_depth_range.x) / extent, 0.0, 1.0);
     float reach = u_radius / (1.0 + depth);              // of the screen height
-    float reach_view = max(reach * view_height(p), 1e-6); // the same in ångström
+    float per_reach = 1.0 / max(reach * view_height(p), 1e-6); // 1 / the same in ångström
     vec2 size = vec2(isize);
     vec2 to_uv = vec2(size.y / size.x, 1.0) * reach;
-    vec3 random_normal = texelFetch(t_noise, low % textureSize(t_noise, 0), 0).xyz;
+    vec3 random_normal = texelFetch(t_noise, low & (NOISE_SIZE - 1), 0).xyz;
 
     float ao = 0.0;
     for (int i = 0; i < MAX_SAMPLES; ++i) {
@@ -69,12 +76,13 @@ void main() {
         float z = texelFetch(t_surface, at, 0).w;
         if (z == 0.0) continue;   // background occludes nothing
         vec3 v = view_position(min(at * 2, full_last), z) - p;
-        float distance = length(v);
-        if (distance < 1e-6) continue;
-        float d = distance / reach_view;
+        float square = dot(v, v);
+        if (square < 1e-12) continue;
+        float per_distance = inversesqrt(square);
+        float d = square * per_distance * per_reach;
         // an occluder several reaches away (across a depth gap) does not count
         float in_range = 1.0 - smoothstep(2.0, 4.0, d);
-        ao += max(0.0, dot(n, v / distance)) / (1.0 + d) * in_range;
+        ao += max(0.0, dot(n, v) * per_distance) / (1.0 + d) * in_range;
     }
     o_ao = vec4(1.0 - clamp(u_intensity * ao / float(u_samples), 0.0, 1.0), p.z, n.xy);
 }
