@@ -45,10 +45,11 @@ void main() {
     float weights = 0.0;
     for (int i = -u_reach; i <= u_reach; ++i) {
         vec4 other = texelFetch(t_ao, clamp(pixel + stride * i, ivec2(0), last), 0);
-        if (other.y == 0.0) continue;
-        if (dot(unpacked_normal(other.zw), n) < NORMAL_TOLERANCE) continue;
-        if (abs(other.y - centre.y) > tolerance) continue;
-        float w = u_weights[abs(i)];
+        // one test for the three rejections, no branch: llvmpipe masks a branch's
+        // lanes rather than jumping, so each `continue` cost its mask bookkeeping
+        bool near = other.y != 0.0 && abs(other.y - centre.y) <= tolerance
+                    && dot(unpacked_normal(other.zw), n) >= NORMAL_TOLERANCE;
+        float w = near ? u_weights[abs(i)] : 0.0;
         sum += w * other.x;
         weights += w;
     }

@@ -72,17 +72,19 @@ void main() {
         if (i >= u_samples) break;
         vec2 offset = reflect(u_kernel[i], random_normal).xy * to_uv;
         ivec2 at = ivec2(vec2(low) + 0.5 + offset * size);
-        if (any(lessThan(at, ivec2(0))) || any(greaterThanEqual(at, isize))) continue;
-        float z = texelFetch(t_surface, at, 0).w;
-        if (z == 0.0) continue;   // background occludes nothing
+        float z = texelFetch(t_surface, clamp(at, ivec2(0), isize - 1), 0).w;
         vec3 v = view_position(min(at * 2, full_last), z) - p;
         float square = dot(v, v);
-        if (square < 1e-12) continue;
-        float per_distance = inversesqrt(square);
+        float per_distance = inversesqrt(max(square, 1e-12));
         float d = square * per_distance * per_reach;
         // an occluder several reaches away (across a depth gap) does not count
         float in_range = 1.0 - smoothstep(2.0, 4.0, d);
-        ao += max(0.0, dot(n, v) * per_distance) / (1.0 + d) * in_range;
+        float occluded = max(0.0, dot(n, v) * per_distance) / (1.0 + d) * in_range;
+        // off the texture, on the background (z = 0) or on the pixel itself: nothing.
+        // A select, not a branch: llvmpipe runs a branch's both sides under masks anyway
+        bool counts = all(greaterThanEqual(at, ivec2(0))) && all(lessThan(at, isize))
+                      && z != 0.0 && square >= 1e-12;
+        ao += counts ? occluded : 0.0;
     }
     o_ao = vec4(1.0 - clamp(u_intensity * ao / float(u_samples), 0.0, 1.0), p.z, n.xy);
 }

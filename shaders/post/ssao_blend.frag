@@ -35,12 +35,12 @@ float upsampled_ao(ivec2 pixel, float depth) {
     vec2 c = texelFetch(t_ao, min(lower + ivec2(0, odd.y), last), 0).xy;
     vec2 d = texelFetch(t_ao, min(lower + odd, last), 0).xy;
     vec4 gaps = abs(vec4(a.y, b.y, c.y, d.y) - z);   // the background's z = 0 is never near
-    if (all(lessThanEqual(gaps, vec4(tolerance)))) return (a.x + b.x + c.x + d.x) * 0.25;
+    // selects, not branches (llvmpipe would run both sides under masks anyway)
     float nearest = a.x, gap = gaps.x;
-    if (gaps.y < gap) { nearest = b.x; gap = gaps.y; }
-    if (gaps.z < gap) { nearest = c.x; gap = gaps.z; }
-    if (gaps.w < gap) { nearest = d.x; }
-    return nearest;
+    nearest = gaps.y < gap ? b.x : nearest; gap = min(gap, gaps.y);
+    nearest = gaps.z < gap ? c.x : nearest; gap = min(gap, gaps.z);
+    nearest = gaps.w < gap ? d.x : nearest;
+    return all(lessThanEqual(gaps, vec4(tolerance))) ? (a.x + b.x + c.x + d.x) * 0.25 : nearest;
 }
 
 // encode(decode(c) * g) without decoding and encoding (six powers per pixel, a third
@@ -62,10 +62,7 @@ void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     vec4 c = texelFetch(t_color, pixel, 0);
     float depth = texelFetch(t_depth, pixel, 0).r;
-    if (u_ssao_factor == 0.0 || depth >= 1.0) {   // the background (one fetch fewer than its normal)
-        o_color = c;
-        return;
-    }
     float ao = upsampled_ao(pixel, depth);
-    o_color = vec4(darkened(c.rgb, clamp(ao, 0.0, 1.0), u_ssao_factor), c.a);
+    bool untouched = u_ssao_factor == 0.0 || depth >= 1.0;   // the background
+    o_color = untouched ? c : vec4(darkened(c.rgb, clamp(ao, 0.0, 1.0), u_ssao_factor), c.a);
 }

@@ -22,7 +22,7 @@ from molstyle.render.effects import EffectPass, register_pass
 from molstyle.render.targets import half_size
 from molstyle.shading.ssao import MAX_SAMPLES
 
-NOISE_SIZE = 4            # the tiled random-normal texture is NOISE_SIZE^2 texels
+NOISE_SIZE = 4            # the tiled random-normal texture is NOISE_SIZE^2 texels (as in post/ssao.frag)
 MAX_BLUR_REACH = 32       # MAX_RADIUS in post/blur_bilateral.frag
 NEGLIGIBLE = 1e-3         # a blur weight below this share of the centre's is not read
 SEED = 1234               # fixed: the same image on every run and machine
@@ -73,6 +73,12 @@ def random_normals(size: int = NOISE_SIZE, seed: int = SEED) -> np.ndarray:
     return normals.astype(np.float32)
 
 
+def moving_samples(samples: int) -> int:
+    """The kernel's samples while the view moves: half, but no fewer than 4 (or the
+    declared count, if that is fewer)."""
+    return max(min(samples, 4), samples // 2)
+
+
 @register_pass("ssaoPost")
 class SSAOPass(EffectPass):
     glsl = ("post/ssao_geometry.frag", "post/ssao.frag", "post/blur_bilateral.frag",
@@ -89,19 +95,27 @@ class SSAOPass(EffectPass):
         return 2   # the blend darkens covered pixels only; 2 for the upsample's rounding
 
     def run(self, post, properties) -> None:
+        """Occlusion, blur, blend. While the view moves (the frame's `interacting`),
+        the same with half the kernel's samples (moving_samples): a little noisier,
+        never gone. Leaving out the blur instead, or the per-pixel turn of the kernel
+        with it, saved more but put black specks at every contact (the samples of
+        neighbouring pixels coincide, and `intensity` saturates them)."""
         ao = post.color  # unused by the blend when ssao_factor is 0
         if properties["ssao_factor"] > 0.0:
+            moving = bool(getattr(post.frame, "interacting", False))
             blur = round(properties["blur_size"] * post.pixel_scale)
             # the first blur reads +-(blur + NOISE_SIZE) pixels around what it covers
-            ao = self._occlusion(post, properties, grow=2 * (blur + NOISE_SIZE) + 8)
+            ao = self._occlusion(post, properties, grow=2 * (blur + NOISE_SIZE) + 8, moving=moving)
             ao = self._blur(post, ao, blur)
         blend = post.program("post/ssao_blend.frag")
         post.draw(blend, post.output, {"color": post.color, "ao": ao, "depth": post.depth},
                   {"u_ssao_factor": float(properties["ssao_factor"])})
 
-    def _occlusion(self, post, properties, grow):
+    def _occlusion(self, post, properties, grow, moving=False):
         program = post.program("post/ssao.frag")
         samples = int(np.clip(properties["samples"], 1, MAX_SAMPLES))
+        if moving:
+            samples = moving_samples(samples)
         if samples not in self._kernels:
             self._kernels[samples] = sample_kernel(samples).tobytes()
         program["u_kernel"].write(self._kernels[samples])
