@@ -16,6 +16,9 @@ and half that on its back, whatever the molecule's size or the zoom. Distances
 between a pixel and its samples are measured in units of that reach in view
 space, for the same reason.
 """
+from typing import Optional
+
+import moderngl
 import numpy as np
 
 from molstyle.render.effects import EffectPass, register_pass
@@ -73,6 +76,65 @@ def random_normals(size: int = NOISE_SIZE, seed: int = SEED) -> np.ndarray:
     return normals.astype(np.float32)
 
 
+class SurfaceMask:
+    """A half-resolution depth buffer that marks the background, so that llvmpipe
+    skips its texels in the occlusion and the blur.
+
+    A branch does not: llvmpipe runs both sides of a branch under lane masks, so a
+    background texel that returned at once cost a full one (water, a third of its
+    region covered, cost as much as C60). A texel that fails the early depth test
+    is never shaded. post/ssao_geometry.frag writes depth 0 on the surface and 1 on
+    the background; the passes after it draw at depth 0.5 with the test `>` and no
+    depth writes, into targets cleared to what the background texels held before."""
+
+    def __init__(self):
+        self._depth = {}          # size -> renderbuffer
+        self._fbos = {}           # (texture glo, own mask) -> (texture, depth, framebuffer)
+
+    def target(self, ctx, texture, depth=None) -> moderngl.Framebuffer:
+        """`texture` behind the mask (or behind `depth`: the scene's, for the blend).
+        Cached by the objects themselves: GL reuses a released texture's name."""
+        key = (texture.glo, depth is None)
+        if depth is None:
+            if texture.size not in self._depth:
+                self._depth[texture.size] = ctx.depth_renderbuffer(texture.size)
+            depth = self._depth[texture.size]
+        cached = self._fbos.get(key)
+        if cached is None or cached[0] is not texture or cached[1] is not depth:
+            if cached is not None:
+                cached[2].release()
+            cached = self._fbos[key] = (texture, depth, ctx.framebuffer(color_attachments=[texture],
+                                                                       depth_attachment=depth))
+        return cached[2]
+
+    @staticmethod
+    def write(ctx, fbo) -> None:
+        """State for the pass that lays the mask out: every texel writes its depth."""
+        ctx.enable(moderngl.DEPTH_TEST)
+        ctx.depth_func = "1"
+        fbo.depth_mask = True
+
+    @staticmethod
+    def test(ctx, fbo) -> None:
+        """State for a pass that shades the surface's texels only."""
+        ctx.enable(moderngl.DEPTH_TEST)
+        ctx.depth_func = ">"
+        fbo.depth_mask = False
+
+    @staticmethod
+    def done(ctx) -> None:
+        ctx.disable(moderngl.DEPTH_TEST)   # as the post chain runs (renderer._gl_state)
+        ctx.depth_func = "<"               # the scene's default (impostors.py restores it too)
+
+    def release(self) -> None:
+        for _, _, fbo in self._fbos.values():
+            fbo.release()
+        for depth in self._depth.values():
+            depth.release()
+        self._fbos.clear()
+        self._depth.clear()
+
+
 def moving_samples(samples: int) -> int:
     """The kernel's samples while the view moves: half, but no fewer than 4 (or the
     declared count, if that is fewer)."""
@@ -83,11 +145,14 @@ def moving_samples(samples: int) -> int:
 class SSAOPass(EffectPass):
     glsl = ("post/ssao_geometry.frag", "post/ssao.frag", "post/blur_bilateral.frag",
             "post/ssao_blend.frag")
+    # the blend on the molecule only (_blend_target): the full-screen triangle at depth 1
+    glsl_variants = (("post/ssao_blend.frag", {"FAR_PLANE": True}),)
     internal_uniforms = frozenset({"u_kernel", "u_full_size", "u_direction",
                                    "u_reach", "u_weights"})
 
     def __init__(self):
         self._noise = None
+        self._mask = SurfaceMask()
         self._kernels = {}
         self._weights = {}
 
@@ -105,11 +170,32 @@ class SSAOPass(EffectPass):
             moving = bool(getattr(post.frame, "interacting", False))
             blur = round(properties["blur_size"] * post.pixel_scale)
             # the first blur reads +-(blur + NOISE_SIZE) pixels around what it covers
-            ao = self._occlusion(post, properties, grow=2 * (blur + NOISE_SIZE) + 8, moving=moving)
-            ao = self._blur(post, ao, blur)
-        blend = post.program("post/ssao_blend.frag")
-        post.draw(blend, post.output, {"color": post.color, "ao": ao, "depth": post.depth},
-                  {"u_ssao_factor": float(properties["ssao_factor"])})
+            try:
+                ao = self._occlusion(post, properties, grow=2 * (blur + NOISE_SIZE) + 8, moving=moving)
+                ao = self._blur(post, ao, blur)
+            finally:
+                self._mask.done(post.ctx)
+        target = self._blend_target(post) if properties["ssao_factor"] > 0.0 else None
+        try:
+            blend = post.program("post/ssao_blend.frag", None if target is None else {"FAR_PLANE": True})
+            post.draw(blend, target or post.output, {"color": post.color, "ao": ao, "depth": post.depth},
+                      {"u_ssao_factor": float(properties["ssao_factor"])}, grow=0)
+        finally:
+            self._mask.done(post.ctx)
+
+    def _blend_target(self, post) -> Optional[moderngl.Framebuffer]:
+        """The output behind the scene's depth, tested so that the blend shades the
+        molecule's pixels only, or None where that would change the picture.
+
+        The blend leaves a background pixel (depth 1) as its input has it; skipped,
+        it keeps what the output holds. That is the same where the chain has filled
+        the output with the background colour (a region) and this effect reads the
+        scene's colour, which is that colour wherever the scene left depth at 1."""
+        if post.region is None or post.color is not post.gbuffer.color:
+            return None
+        fbo = self._mask.target(post.ctx, post.output.color_attachments[0], post.depth)
+        self._mask.test(post.ctx, fbo)
+        return fbo
 
     def _occlusion(self, post, properties, grow, moving=False):
         program = post.program("post/ssao.frag")
@@ -120,12 +206,15 @@ class SSAOPass(EffectPass):
             self._kernels[samples] = sample_kernel(samples).tobytes()
         program["u_kernel"].write(self._kernels[samples])
         size = half_size(post.size)
-        surface, surface_fbo = post.scratch.get("ssao-surface", size, components=4, dtype="f4")
+        surface, _ = post.scratch.get("ssao-surface", size, components=4, dtype="f4")
+        surface_fbo = self._mask.target(post.ctx, surface)
         # the occlusion's samples reach radius * the screen height past what it covers
         reach = float(properties["radius"]) * post.size[1] + 4
+        self._mask.write(post.ctx, surface_fbo)
         post.draw(post.program("post/ssao_geometry.frag"), surface_fbo,
                   {"depth": post.depth, "normal": post.normal}, grow=grow + reach)
-        texture, fbo = post.scratch.get("ssao", size, components=4, dtype="f4")
+        fbo = self._masked(post, "ssao", size, 4)
+        texture = fbo.color_attachments[0]
         post.draw(program, fbo, {"surface": surface, "noise": self._noise_texture(post.ctx)},
                   {**self.uniforms(properties), "u_samples": samples,
                    "u_full_size": tuple(float(v) for v in post.size)}, grow=grow)
@@ -137,9 +226,10 @@ class SSAOPass(EffectPass):
             return ao
         program = post.program("post/blur_bilateral.frag")
         size = half_size(post.size)
-        across, across_fbo = post.scratch.get("ssao-blur", size, components=4, dtype="f4")
+        across_fbo = self._masked(post, "ssao-blur", size, 4)
         # the blend reads (ao, z) only
-        blurred, blurred_fbo = post.scratch.get("ssao-blurred", size, components=2, dtype="f4")
+        blurred_fbo = self._masked(post, "ssao-blurred", size, 2)
+        across, blurred = across_fbo.color_attachments[0], blurred_fbo.color_attachments[0]
         if radius not in self._weights:
             weights = blur_weights(radius)
             self._weights[radius] = (weights.tobytes(), blur_reach(weights))
@@ -152,6 +242,15 @@ class SSAOPass(EffectPass):
                       {"u_direction": direction, "u_reach": reach}, grow=grow)
         return blurred
 
+    def _masked(self, post, key, size, components) -> moderngl.Framebuffer:
+        """A scratch target behind the surface mask, holding what a background texel
+        holds, (ao 1, z 0), wherever the pass that writes it next skips."""
+        texture, plain = post.scratch.get(key, size, components=components, dtype="f4")
+        plain.clear(1.0, 0.0, 0.0, 0.0)   # colour only: this framebuffer has no depth
+        fbo = self._mask.target(post.ctx, texture)
+        self._mask.test(post.ctx, fbo)
+        return fbo
+
     def _noise_texture(self, ctx):
         if self._noise is None:
             self._noise = ctx.texture((NOISE_SIZE, NOISE_SIZE), 3, random_normals().tobytes(), dtype="f4")
@@ -159,6 +258,7 @@ class SSAOPass(EffectPass):
         return self._noise
 
     def release(self) -> None:
+        self._mask.release()
         if self._noise is not None:
             self._noise.release()
             self._noise = None
