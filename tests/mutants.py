@@ -79,9 +79,9 @@ MUTANTS = (
            "o_ao = vec4(weights > 0.0 ? sum / weights : centre.x, centre.yzw);", "o_ao = centre;",
            SSAO_TESTS),
     Mutant("ssao: blur not bilateral (no depth or normal test)", BLUR,
-           "        if (dot(unpacked_normal(other.zw), n) < NORMAL_TOLERANCE) continue;\n"
-           "        if (abs(other.y - centre.y) > tolerance) continue;\n",
-           "", SSAO_TESTS),
+           "other.y != 0.0 && abs(other.y - centre.y) <= tolerance\n"
+           "                    && dot(unpacked_normal(other.zw), n) >= NORMAL_TOLERANCE;",
+           "other.y != 0.0;", SSAO_TESTS),
     Mutant("ssao: blur does not cancel the noise tile (no box, Gaussian alone)",
            "molstyle/render/effects/ssao.py",
            "box_weight = np.where(np.abs(box) == half, 0.5, 1.0)", "box_weight = (box == 0) * 1.0",
