@@ -188,11 +188,16 @@ class SSAOPass(EffectPass):
         molecule's pixels only, or None where that would change the picture.
 
         The blend leaves a background pixel (depth 1) as its input has it; skipped,
-        it keeps what the output holds. That is the same where the chain has filled
-        the output with the background colour (a region) and this effect reads the
-        scene's colour, which is that colour wherever the scene left depth at 1."""
-        if post.region is None or post.color is not post.gbuffer.color:
+        it keeps what the output holds. That is the same where the output holds the
+        background colour (the chain fills it outside a region; without one, a
+        clear here) and this effect reads the scene's colour, which is that colour
+        wherever the scene left depth at 1 (GBuffer.clear). After an effect that may
+        have drawn on the background, the blend shades every pixel as before."""
+        if post.color is not post.gbuffer.color:
             return None
+        if post.region is None:
+            r, g, b = (c / 255.0 for c in post.camera.bgcolor)
+            post.output.clear(r, g, b, 0.0)   # as GBuffer.clear and the chain's fill
         fbo = self._mask.target(post.ctx, post.output.color_attachments[0], post.depth)
         self._mask.test(post.ctx, fbo)
         return fbo
