@@ -9,6 +9,13 @@ run at half resolution (a quarter of the fill; occlusion is smooth) on float
 texels that carry the surface along, so every tap is one read; the blend
 upsamples depth-aware, so no occlusion crosses a silhouette.
 
+Every pass after the first shades the molecule only (SurfaceMask and the blend's
+test against the scene's depth): llvmpipe pays for a branch's skipped side, not
+for a fragment that fails the early depth test. While the view moves the
+occlusion takes half the samples (moving_samples). Costs per pass, beside an
+older commit's and the floors (a copy, a half-resolution depth read):
+bench/ssao_cost.py.
+
 The depth in `radius / (1 + depth)` is the linear depth normalised over the
 molecule's own depth extent (u_depth_range: 0 at its front, 1 at its back), so
 `radius` 0.03 reaches 3 % of the screen height on the molecule's front surface
@@ -90,9 +97,10 @@ class SurfaceMask:
     def __init__(self):
         self._depth = {}          # size -> renderbuffer
         self._fbos = {}           # (texture glo, own mask) -> (texture, depth, framebuffer)
+        self._copies = {}         # size -> framebuffer of a copy of the scene's normal and depth
 
     def target(self, ctx, texture, depth=None) -> moderngl.Framebuffer:
-        """`texture` behind the mask (or behind `depth`: the scene's, for the blend).
+        """`texture` behind the mask (or behind `depth`: the scene's copy, for the blend).
         Cached by the objects themselves: GL reuses a released texture's name."""
         key = (texture.glo, depth is None)
         if depth is None:
@@ -106,6 +114,18 @@ class SurfaceMask:
             cached = self._fbos[key] = (texture, depth, ctx.framebuffer(color_attachments=[texture],
                                                                        depth_attachment=depth))
         return cached[2]
+
+    def scene_depth(self, ctx, gbuffer) -> moderngl.Texture:
+        """A copy of the scene's depth for the blend to test against: it samples the
+        scene's own, and GL leaves a texture sampled while attached undefined even
+        with depth writes off (a feedback loop). One blit of the normal target and
+        its depth, as the impostors' pre-pass copies them (about 1 ms on llvmpipe)."""
+        copy = self._copies.get(gbuffer.size)
+        if copy is None:
+            copy = self._copies[gbuffer.size] = ctx.framebuffer(
+                color_attachments=[ctx.texture(gbuffer.size, 4)], depth_attachment=ctx.depth_texture(gbuffer.size))
+        ctx.copy_framebuffer(copy, gbuffer.normal_fbo)
+        return copy.depth_attachment
 
     @staticmethod
     def write(ctx, fbo) -> None:
@@ -129,6 +149,10 @@ class SurfaceMask:
     def release(self) -> None:
         for _, _, fbo in self._fbos.values():
             fbo.release()
+        for copy in self._copies.values():
+            for part in (copy, *copy.color_attachments, copy.depth_attachment):
+                part.release()
+        self._copies.clear()
         for depth in self._depth.values():
             depth.release()
         self._fbos.clear()
@@ -184,8 +208,8 @@ class SSAOPass(EffectPass):
             self._mask.done(post.ctx)
 
     def _blend_target(self, post) -> Optional[moderngl.Framebuffer]:
-        """The output behind the scene's depth, tested so that the blend shades the
-        molecule's pixels only, or None where that would change the picture.
+        """The output behind a copy of the scene's depth, tested so that the blend
+        shades the molecule's pixels only, or None where that would change the picture.
 
         The blend leaves a background pixel (depth 1) as its input has it; skipped,
         it keeps what the output holds. That is the same where the output holds the
@@ -198,7 +222,8 @@ class SSAOPass(EffectPass):
         if post.region is None:
             r, g, b = (c / 255.0 for c in post.camera.bgcolor)
             post.output.clear(r, g, b, 0.0)   # as GBuffer.clear and the chain's fill
-        fbo = self._mask.target(post.ctx, post.output.color_attachments[0], post.depth)
+        fbo = self._mask.target(post.ctx, post.output.color_attachments[0],
+                                self._mask.scene_depth(post.ctx, post.gbuffer))
         self._mask.test(post.ctx, fbo)
         return fbo
 
