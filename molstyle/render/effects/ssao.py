@@ -29,6 +29,7 @@ import moderngl
 import numpy as np
 
 from molstyle.render.effects import EffectPass, register_pass
+from molstyle.render.region import grown, scaled
 from molstyle.render.targets import half_size
 from molstyle.shading.ssao import MAX_SAMPLES
 
@@ -243,7 +244,7 @@ class SSAOPass(EffectPass):
         self._mask.write(post.ctx, surface_fbo)
         post.draw(post.program("post/ssao_geometry.frag"), surface_fbo,
                   {"depth": post.depth, "normal": post.normal}, grow=grow + reach)
-        fbo = self._masked(post, "ssao", size, 4)
+        fbo = self._masked(post, "ssao", size, 4, grow)
         texture = fbo.color_attachments[0]
         post.draw(program, fbo, {"surface": surface, "noise": self._noise_texture(post.ctx)},
                   {**self.uniforms(properties), "u_samples": samples,
@@ -256,27 +257,32 @@ class SSAOPass(EffectPass):
             return ao
         program = post.program("post/blur_bilateral.frag")
         size = half_size(post.size)
-        across_fbo = self._masked(post, "ssao-blur", size, 4)
+        # inside the region, each pass covers what the next reads (+-radius, then the blend)
+        grows = (full_radius + NOISE_SIZE + 6, 4)
+        across_fbo = self._masked(post, "ssao-blur", size, 4, grows[0])
         # the blend reads (ao, z) only
-        blurred_fbo = self._masked(post, "ssao-blurred", size, 2)
+        blurred_fbo = self._masked(post, "ssao-blurred", size, 2, grows[1])
         across, blurred = across_fbo.color_attachments[0], blurred_fbo.color_attachments[0]
         if radius not in self._weights:
             weights = blur_weights(radius)
             self._weights[radius] = (weights.tobytes(), blur_reach(weights))
         data, reach = self._weights[radius]
         program["u_weights"].write(data)
-        # inside the region, each pass covers what the next reads (+-radius, then the blend)
-        for direction, source, target, grow in (((1, 0), ao, across_fbo, full_radius + NOISE_SIZE + 6),
-                                                ((0, 1), across, blurred_fbo, 4)):
+        for direction, source, target, grow in (((1, 0), ao, across_fbo, grows[0]),
+                                                ((0, 1), across, blurred_fbo, grows[1])):
             post.draw(program, target, {"ao": source},
                       {"u_direction": direction, "u_reach": reach}, grow=grow)
         return blurred
 
-    def _masked(self, post, key, size, components) -> moderngl.Framebuffer:
+    def _masked(self, post, key, size, components, grow) -> moderngl.Framebuffer:
         """A scratch target behind the surface mask, holding what a background texel
-        holds, (ao 1, z 0), wherever the pass that writes it next skips."""
+        holds, (ao 1, z 0), wherever the pass that writes it next (inside the region
+        grown by `grow`, as post.draw scissors it) skips."""
         texture, plain = post.scratch.get(key, size, components=components, dtype="f4")
-        plain.clear(1.0, 0.0, 0.0, 0.0)   # colour only: this framebuffer has no depth
+        area = grown(post.region, grow, post.size)
+        # colour only: this framebuffer has no depth; the pass's area only (a float
+        # target's clear costs llvmpipe about a copy)
+        plain.clear(1.0, 0.0, 0.0, 0.0, viewport=None if area is None else scaled(area, post.size, size))
         fbo = self._mask.target(post.ctx, texture)
         self._mask.test(post.ctx, fbo)
         return fbo
