@@ -4,8 +4,11 @@
 
 One renderer per molecule renders the style once (advertisement by default);
 then only the occlusion effect runs, many times, with the same input, output and
-region the post chain gives it, each run timed by a GL timer query together with
-the chain's fill of the output outside the region (bench/dof_cost.py: timed).
+region the post chain gives it, each run with the chain's fill of the output
+outside the region, from a finished GL to a finished GL: its wall milliseconds
+(`total`: draws, clears and copies) and its GL timer query ("GL query"; the
+query ends after ctx.finish(), see DrawTimes). Then each draw alone, by fragment
+shader (a second run).
 Variants, round-robin in every round so the machine's drift hits all:
   new     the pass as it is in this checkout, as a still frame;
   moving  the same while the view moves (`frame.interacting`: fewer taps);
@@ -15,8 +18,9 @@ Variants, round-robin in every round so the machine's drift hits all:
           that only fetches depth (what any half-resolution surface layout pays);
   copy    the floor: one full-resolution copy of the input over the region into
           the output, what any full-resolution post effect (the blend) pays.
-Prints the median milliseconds of each, the ratios to `new`, and each variant's
-draws by fragment shader (timed in a second run, a query per draw).
+Prints the median milliseconds of each, the ratios to `new` (of the medians, and
+the median of the ratios within a round), and each variant's draws. The machine
+is shared: read ratios within one run.
 """
 import argparse
 import dataclasses

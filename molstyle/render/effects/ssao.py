@@ -98,7 +98,7 @@ class SurfaceMask:
     def __init__(self):
         self._depth = {}          # size -> renderbuffer
         self._fbos = {}           # (texture glo, own mask) -> (texture, depth, framebuffer)
-        self._copies = {}         # size -> framebuffer of a copy of the scene's normal and depth
+        self._copies = {}         # size -> framebuffer of a copy of the scene's depth
 
     def target(self, ctx, texture, depth=None) -> moderngl.Framebuffer:
         """`texture` behind the mask (or behind `depth`: the scene's copy, for the blend).
@@ -116,16 +116,17 @@ class SurfaceMask:
                                                                        depth_attachment=depth))
         return cached[2]
 
-    def scene_depth(self, ctx, gbuffer) -> moderngl.Texture:
-        """A copy of the scene's depth for the blend to test against: it samples the
-        scene's own, and GL leaves a texture sampled while attached undefined even
-        with depth writes off (a feedback loop). One blit of the normal target and
-        its depth, as the impostors' pre-pass copies them (about 1 ms on llvmpipe)."""
-        copy = self._copies.get(gbuffer.size)
+    def scene_depth(self, post) -> moderngl.Texture:
+        """A copy of the scene's depth over the blend's area, for the blend to test
+        against: it samples the scene's own, and GL leaves a texture sampled while
+        attached undefined even with depth writes off (a feedback loop). One pass
+        (post/ssao_depth.frag), not a blit: the chain makes no full-screen copies."""
+        size = post.gbuffer.size
+        copy = self._copies.get(size)
         if copy is None:
-            copy = self._copies[gbuffer.size] = ctx.framebuffer(
-                color_attachments=[ctx.texture(gbuffer.size, 4)], depth_attachment=ctx.depth_texture(gbuffer.size))
-        ctx.copy_framebuffer(copy, gbuffer.normal_fbo)
+            copy = self._copies[size] = post.ctx.framebuffer(depth_attachment=post.ctx.depth_texture(size))
+        self.write(post.ctx, copy)
+        post.draw(post.program("post/ssao_depth.frag"), copy, {"depth": post.depth}, grow=0)
         return copy.depth_attachment
 
     @staticmethod
@@ -151,8 +152,9 @@ class SurfaceMask:
         for _, _, fbo in self._fbos.values():
             fbo.release()
         for copy in self._copies.values():
-            for part in (copy, *copy.color_attachments, copy.depth_attachment):
-                part.release()
+            depth = copy.depth_attachment
+            copy.release()
+            depth.release()
         self._copies.clear()
         for depth in self._depth.values():
             depth.release()
@@ -169,7 +171,7 @@ def moving_samples(samples: int) -> int:
 @register_pass("ssaoPost")
 class SSAOPass(EffectPass):
     glsl = ("post/ssao_geometry.frag", "post/ssao.frag", "post/blur_bilateral.frag",
-            "post/ssao_blend.frag")
+            "post/ssao_depth.frag", "post/ssao_blend.frag")
     # the blend on the molecule only (_blend_target): the full-screen triangle at depth 1
     glsl_variants = (("post/ssao_blend.frag", {"FAR_PLANE": True}),)
     internal_uniforms = frozenset({"u_kernel", "u_full_size", "u_direction",
@@ -187,9 +189,10 @@ class SSAOPass(EffectPass):
     def run(self, post, properties) -> None:
         """Occlusion, blur, blend. While the view moves (the frame's `interacting`),
         the same with half the kernel's samples (moving_samples): a little noisier,
-        never gone. Leaving out the blur instead, or the per-pixel turn of the kernel
-        with it, saved more but put black specks at every contact (the samples of
-        neighbouring pixels coincide, and `intensity` saturates them)."""
+        never gone. Leaving out the blur shows the 4x4 noise tile; leaving out the
+        per-pixel turn of the kernel with it (nothing left to blur) put black specks
+        at every contact (neighbouring pixels' samples coincide, `intensity`
+        saturates them)."""
         ao = post.color  # unused by the blend when ssao_factor is 0
         if properties["ssao_factor"] > 0.0:
             moving = bool(getattr(post.frame, "interacting", False))
@@ -223,8 +226,7 @@ class SSAOPass(EffectPass):
         if post.region is None:
             r, g, b = (c / 255.0 for c in post.camera.bgcolor)
             post.output.clear(r, g, b, 0.0)   # as GBuffer.clear and the chain's fill
-        fbo = self._mask.target(post.ctx, post.output.color_attachments[0],
-                                self._mask.scene_depth(post.ctx, post.gbuffer))
+        fbo = self._mask.target(post.ctx, post.output.color_attachments[0], self._mask.scene_depth(post))
         self._mask.test(post.ctx, fbo)
         return fbo
 
