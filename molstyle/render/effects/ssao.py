@@ -9,9 +9,10 @@ run at half resolution (a quarter of the fill; occlusion is smooth) on float
 texels that carry the surface along, so every tap is one read; the blend
 upsamples depth-aware, so no occlusion crosses a silhouette.
 
-Every pass after the first shades the molecule only (SurfaceMask and the blend's
-test against the scene's depth): llvmpipe pays for a branch's skipped side, not
-for a fragment that fails the early depth test. While the view moves the
+Every pass after the first shades the molecule only (SurfaceMask, and the blend's
+test against a copy of the scene's depth drawn by post/ssao_depth.frag): llvmpipe
+pays for a branch's skipped side, not for a fragment that fails the early depth
+test. While the view moves the
 occlusion takes half the samples (moving_samples). Costs per pass, beside an
 older commit's and the floors (a copy, a half-resolution depth read):
 bench/ssao_cost.py.
