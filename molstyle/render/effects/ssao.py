@@ -9,6 +9,14 @@ run at half resolution (a quarter of the fill; occlusion is smooth) on float
 texels that carry the surface along, so every tap is one read; the blend
 upsamples depth-aware, so no occlusion crosses a silhouette.
 
+Every pass after the first shades the molecule only (SurfaceMask, and the blend's
+test against a copy of the scene's depth drawn by post/ssao_depth.frag): llvmpipe
+pays for a branch's skipped side, not for a fragment that fails the early depth
+test. While the view moves the
+occlusion takes half the samples (moving_samples). Costs per pass, beside an
+older commit's and the floors (a copy, a half-resolution depth read):
+bench/ssao_cost.py.
+
 The depth in `radius / (1 + depth)` is the linear depth normalised over the
 molecule's own depth extent (u_depth_range: 0 at its front, 1 at its back), so
 `radius` 0.03 reaches 3 % of the screen height on the molecule's front surface
@@ -16,13 +24,17 @@ and half that on its back, whatever the molecule's size or the zoom. Distances
 between a pixel and its samples are measured in units of that reach in view
 space, for the same reason.
 """
+from typing import Optional
+
+import moderngl
 import numpy as np
 
 from molstyle.render.effects import EffectPass, register_pass
+from molstyle.render.region import grown, scaled
 from molstyle.render.targets import half_size
 from molstyle.shading.ssao import MAX_SAMPLES
 
-NOISE_SIZE = 4            # the tiled random-normal texture is NOISE_SIZE^2 texels
+NOISE_SIZE = 4            # the tiled random-normal texture is NOISE_SIZE^2 texels (as in post/ssao.frag)
 MAX_BLUR_REACH = 32       # MAX_RADIUS in post/blur_bilateral.frag
 NEGLIGIBLE = 1e-3         # a blur weight below this share of the centre's is not read
 SEED = 1234               # fixed: the same image on every run and machine
@@ -73,15 +85,102 @@ def random_normals(size: int = NOISE_SIZE, seed: int = SEED) -> np.ndarray:
     return normals.astype(np.float32)
 
 
+class SurfaceMask:
+    """A half-resolution depth buffer that marks the background, so that llvmpipe
+    skips its texels in the occlusion and the blur.
+
+    A branch does not: llvmpipe runs both sides of a branch under lane masks, so a
+    background texel that returned at once cost a full one (water, a third of its
+    region covered, cost as much as C60). A texel that fails the early depth test
+    is never shaded. post/ssao_geometry.frag writes depth 0 on the surface and 1 on
+    the background; the passes after it draw at depth 0.5 with the test `>` and no
+    depth writes, into targets cleared to what the background texels held before."""
+
+    def __init__(self):
+        self._depth = {}          # size -> renderbuffer
+        self._fbos = {}           # (texture glo, own mask) -> (texture, depth, framebuffer)
+        self._copies = {}         # size -> framebuffer of a copy of the scene's depth
+
+    def target(self, ctx, texture, depth=None) -> moderngl.Framebuffer:
+        """`texture` behind the mask (or behind `depth`: the scene's copy, for the blend).
+        Cached by the objects themselves: GL reuses a released texture's name."""
+        key = (texture.glo, depth is None)
+        if depth is None:
+            if texture.size not in self._depth:
+                self._depth[texture.size] = ctx.depth_renderbuffer(texture.size)
+            depth = self._depth[texture.size]
+        cached = self._fbos.get(key)
+        if cached is None or cached[0] is not texture or cached[1] is not depth:
+            if cached is not None:
+                cached[2].release()
+            cached = self._fbos[key] = (texture, depth, ctx.framebuffer(color_attachments=[texture],
+                                                                       depth_attachment=depth))
+        return cached[2]
+
+    def scene_depth(self, post) -> moderngl.Texture:
+        """A copy of the scene's depth over the blend's area, for the blend to test
+        against: it samples the scene's own, and GL leaves a texture sampled while
+        attached undefined even with depth writes off (a feedback loop). One pass
+        (post/ssao_depth.frag), not a blit: the chain makes no full-screen copies."""
+        size = post.gbuffer.size
+        copy = self._copies.get(size)
+        if copy is None:
+            copy = self._copies[size] = post.ctx.framebuffer(depth_attachment=post.ctx.depth_texture(size))
+        self.write(post.ctx, copy)
+        post.draw(post.program("post/ssao_depth.frag"), copy, {"depth": post.depth}, grow=0)
+        return copy.depth_attachment
+
+    @staticmethod
+    def write(ctx, fbo) -> None:
+        """State for the pass that lays the mask out: every texel writes its depth."""
+        ctx.enable(moderngl.DEPTH_TEST)
+        ctx.depth_func = "1"
+        fbo.depth_mask = True
+
+    @staticmethod
+    def test(ctx, fbo) -> None:
+        """State for a pass that shades the surface's texels only."""
+        ctx.enable(moderngl.DEPTH_TEST)
+        ctx.depth_func = ">"
+        fbo.depth_mask = False
+
+    @staticmethod
+    def done(ctx) -> None:
+        ctx.disable(moderngl.DEPTH_TEST)   # as the post chain runs (renderer._gl_state)
+        ctx.depth_func = "<"               # the scene's default (impostors.py restores it too)
+
+    def release(self) -> None:
+        for _, _, fbo in self._fbos.values():
+            fbo.release()
+        for copy in self._copies.values():
+            depth = copy.depth_attachment
+            copy.release()
+            depth.release()
+        self._copies.clear()
+        for depth in self._depth.values():
+            depth.release()
+        self._fbos.clear()
+        self._depth.clear()
+
+
+def moving_samples(samples: int) -> int:
+    """The kernel's samples while the view moves: half, but no fewer than 4 (or the
+    declared count, if that is fewer)."""
+    return max(min(samples, 4), samples // 2)
+
+
 @register_pass("ssaoPost")
 class SSAOPass(EffectPass):
     glsl = ("post/ssao_geometry.frag", "post/ssao.frag", "post/blur_bilateral.frag",
-            "post/ssao_blend.frag")
+            "post/ssao_depth.frag", "post/ssao_blend.frag")
+    # the blend on the molecule only (_blend_target): the full-screen triangle at depth 1
+    glsl_variants = (("post/ssao_blend.frag", {"FAR_PLANE": True}),)
     internal_uniforms = frozenset({"u_kernel", "u_full_size", "u_direction",
                                    "u_reach", "u_weights"})
 
     def __init__(self):
         self._noise = None
+        self._mask = SurfaceMask()
         self._kernels = {}
         self._weights = {}
 
@@ -89,29 +188,67 @@ class SSAOPass(EffectPass):
         return 2   # the blend darkens covered pixels only; 2 for the upsample's rounding
 
     def run(self, post, properties) -> None:
+        """Occlusion, blur, blend. While the view moves (the frame's `interacting`),
+        the same with half the kernel's samples (moving_samples): a little noisier,
+        never gone. Leaving out the blur shows the 4x4 noise tile; leaving out the
+        per-pixel turn of the kernel with it (nothing left to blur) put black specks
+        at every contact (neighbouring pixels' samples coincide, `intensity`
+        saturates them)."""
         ao = post.color  # unused by the blend when ssao_factor is 0
         if properties["ssao_factor"] > 0.0:
+            moving = bool(getattr(post.frame, "interacting", False))
             blur = round(properties["blur_size"] * post.pixel_scale)
             # the first blur reads +-(blur + NOISE_SIZE) pixels around what it covers
-            ao = self._occlusion(post, properties, grow=2 * (blur + NOISE_SIZE) + 8)
-            ao = self._blur(post, ao, blur)
-        blend = post.program("post/ssao_blend.frag")
-        post.draw(blend, post.output, {"color": post.color, "ao": ao, "depth": post.depth},
-                  {"u_ssao_factor": float(properties["ssao_factor"])})
+            try:
+                ao = self._occlusion(post, properties, grow=2 * (blur + NOISE_SIZE) + 8, moving=moving)
+                ao = self._blur(post, ao, blur)
+            finally:
+                self._mask.done(post.ctx)
+        target = self._blend_target(post) if properties["ssao_factor"] > 0.0 else None
+        try:
+            blend = post.program("post/ssao_blend.frag", None if target is None else {"FAR_PLANE": True})
+            post.draw(blend, target or post.output, {"color": post.color, "ao": ao, "depth": post.depth},
+                      {"u_ssao_factor": float(properties["ssao_factor"])}, grow=0)
+        finally:
+            self._mask.done(post.ctx)
 
-    def _occlusion(self, post, properties, grow):
+    def _blend_target(self, post) -> Optional[moderngl.Framebuffer]:
+        """The output behind a copy of the scene's depth, tested so that the blend
+        shades the molecule's pixels only, or None where that would change the picture.
+
+        The blend leaves a background pixel (depth 1) as its input has it; skipped,
+        it keeps what the output holds. That is the same where the output holds the
+        background colour (the chain fills it outside a region; without one, a
+        clear here) and this effect reads the scene's colour, which is that colour
+        wherever the scene left depth at 1 (GBuffer.clear). After an effect that may
+        have drawn on the background, the blend shades every pixel as before."""
+        if post.color is not post.gbuffer.color:
+            return None
+        if post.region is None:
+            r, g, b = (c / 255.0 for c in post.camera.bgcolor)
+            post.output.clear(r, g, b, 0.0)   # as GBuffer.clear and the chain's fill
+        fbo = self._mask.target(post.ctx, post.output.color_attachments[0], self._mask.scene_depth(post))
+        self._mask.test(post.ctx, fbo)
+        return fbo
+
+    def _occlusion(self, post, properties, grow, moving=False):
         program = post.program("post/ssao.frag")
         samples = int(np.clip(properties["samples"], 1, MAX_SAMPLES))
+        if moving:
+            samples = moving_samples(samples)
         if samples not in self._kernels:
             self._kernels[samples] = sample_kernel(samples).tobytes()
         program["u_kernel"].write(self._kernels[samples])
         size = half_size(post.size)
-        surface, surface_fbo = post.scratch.get("ssao-surface", size, components=4, dtype="f4")
+        surface, _ = post.scratch.get("ssao-surface", size, components=4, dtype="f4")
+        surface_fbo = self._mask.target(post.ctx, surface)
         # the occlusion's samples reach radius * the screen height past what it covers
         reach = float(properties["radius"]) * post.size[1] + 4
+        self._mask.write(post.ctx, surface_fbo)
         post.draw(post.program("post/ssao_geometry.frag"), surface_fbo,
                   {"depth": post.depth, "normal": post.normal}, grow=grow + reach)
-        texture, fbo = post.scratch.get("ssao", size, components=4, dtype="f4")
+        fbo = self._masked(post, "ssao", size, 4, grow)
+        texture = fbo.color_attachments[0]
         post.draw(program, fbo, {"surface": surface, "noise": self._noise_texture(post.ctx)},
                   {**self.uniforms(properties), "u_samples": samples,
                    "u_full_size": tuple(float(v) for v in post.size)}, grow=grow)
@@ -123,20 +260,35 @@ class SSAOPass(EffectPass):
             return ao
         program = post.program("post/blur_bilateral.frag")
         size = half_size(post.size)
-        across, across_fbo = post.scratch.get("ssao-blur", size, components=4, dtype="f4")
+        # inside the region, each pass covers what the next reads (+-radius, then the blend)
+        grows = (full_radius + NOISE_SIZE + 6, 4)
+        across_fbo = self._masked(post, "ssao-blur", size, 4, grows[0])
         # the blend reads (ao, z) only
-        blurred, blurred_fbo = post.scratch.get("ssao-blurred", size, components=2, dtype="f4")
+        blurred_fbo = self._masked(post, "ssao-blurred", size, 2, grows[1])
+        across, blurred = across_fbo.color_attachments[0], blurred_fbo.color_attachments[0]
         if radius not in self._weights:
             weights = blur_weights(radius)
             self._weights[radius] = (weights.tobytes(), blur_reach(weights))
         data, reach = self._weights[radius]
         program["u_weights"].write(data)
-        # inside the region, each pass covers what the next reads (+-radius, then the blend)
-        for direction, source, target, grow in (((1, 0), ao, across_fbo, full_radius + NOISE_SIZE + 6),
-                                                ((0, 1), across, blurred_fbo, 4)):
+        for direction, source, target, grow in (((1, 0), ao, across_fbo, grows[0]),
+                                                ((0, 1), across, blurred_fbo, grows[1])):
             post.draw(program, target, {"ao": source},
                       {"u_direction": direction, "u_reach": reach}, grow=grow)
         return blurred
+
+    def _masked(self, post, key, size, components, grow) -> moderngl.Framebuffer:
+        """A scratch target behind the surface mask, holding what a background texel
+        holds, (ao 1, z 0), wherever the pass that writes it next (inside the region
+        grown by `grow`, as post.draw scissors it) skips."""
+        texture, plain = post.scratch.get(key, size, components=components, dtype="f4")
+        area = grown(post.region, grow, post.size)
+        # colour only: this framebuffer has no depth; the pass's area only (a float
+        # target's clear costs llvmpipe about a copy)
+        plain.clear(1.0, 0.0, 0.0, 0.0, viewport=None if area is None else scaled(area, post.size, size))
+        fbo = self._mask.target(post.ctx, texture)
+        self._mask.test(post.ctx, fbo)
+        return fbo
 
     def _noise_texture(self, ctx):
         if self._noise is None:
@@ -145,6 +297,7 @@ class SSAOPass(EffectPass):
         return self._noise
 
     def release(self) -> None:
+        self._mask.release()
         if self._noise is not None:
             self._noise.release()
             self._noise = None
