@@ -28,6 +28,10 @@ layout(location = 0) out vec4 o_color;
 layout(location = 1) out vec4 o_normal;
 layout(location = 2) out vec4 o_id;      // only where the G-buffer has an ID target
 flat in vec3 v_object_key;
+#ifdef CONNECTOR
+flat in vec4 v_color_end;         // a bond row past its split: the end atom's colour and object
+flat in vec3 v_object_key_end;
+#endif
 
 void main() {
     Hit hit = cast_ray(false);
@@ -40,7 +44,14 @@ void main() {
     if (!hit.found || !inside) discard;   // atoms' shading takes no derivatives
 #endif
     Surface s;
+    vec3 key = v_object_key;
     s.base = v_color;
+#ifdef CONNECTOR
+    if (hit.along > v_color_end.w) {   // the end atom's half of a whole bond
+        key = v_object_key_end;
+        s.base = v_color_end.rgb;
+    }
+#endif
     s.normal = hit.normal;
     s.to_eye = hit.to_eye;
     s.position = hit.position;
@@ -52,7 +63,7 @@ void main() {
     gl_FragDepth = depth;
 #endif
     o_color = vec4(linear_to_srgb(color), 1.0);
-    o_id = object_id(v_object_key);
+    o_id = object_id(key);
 #ifdef CONNECTOR
     o_normal = vec4(s.normal * 0.5 + 0.5, 0.5);
 #else

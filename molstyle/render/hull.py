@@ -7,9 +7,9 @@ scene keeps the hull behind the molecule's front surfaces, so only a rim around
 each silhouette shows. The hull writes colour, normal and depth like the scene
 pass, so the post effects treat it as part of the object it outlines.
 
-Bonds get their hull as one cylinder from atom to atom, not the two half-bonds
-the scene draws: two halves meet in the middle of the bond, where their hulls
-would draw a line across it. The cylinder mesh is open, so only its side is
+Bonds get their hull as one cylinder from atom to atom (the impostors' own bond
+rows; the mesh's two half-cylinders would draw a line across the bond where they
+meet), half a bond only where another instance draws the other half. The cylinder mesh is open, so only its side is
 extruded: no caps to show through where bonds overlap at an atom.
 
 The push is `hull_size` in clip space (DESIGN.md §3), capped at a fraction of a
@@ -35,7 +35,7 @@ import numpy as np
 from molstyle.molecule.model import Molecule
 from molstyle.providers.camera import Camera
 from molstyle.render.hull_gaps import HullGaps
-from molstyle.render.instances import atom_radii, hull_bond_rows
+from molstyle.render.instances import atom_radii
 from molstyle.render.programs import ProgramCache, set_uniforms
 from molstyle.render.scene import Drawables, Group, vertex_array
 from molstyle.shading.outline import HullOutline
@@ -88,13 +88,6 @@ def hull_uniforms(camera: Camera, size: float, atom_radius: float,
             "u_hull_limit": float(limit_fraction(size) * atom_radius * p[1, 1])}
 
 
-def whole_bonds(molecule: Molecule, rep: Representation, frame: int) -> np.ndarray:
-    """One instance per bond, atom to atom (instances.hull_bond_rows)."""
-    positions = molecule.positions(frame).astype(np.float32)
-    a, b = molecule.bonds[:, 0], molecule.bonds[:, 1]
-    return hull_bond_rows(positions[a], positions[b], np.full(len(a), rep.bond_radius, np.float32))
-
-
 @dataclass
 class HullGroup:
     source: Group                       # the scene group whose shader and properties it follows
@@ -124,8 +117,7 @@ class HullPass:
             if "hull_size" not in group.shader.shader.properties():
                 continue
             if group.connector:  # the group's own bonds (style rules split them by instance)
-                bonds = group.outline if group.outline is not None else whole_bonds(molecule, rep, frame)
-                self._add_bonds(programs, drawables, group, bonds)
+                self._add_bonds(programs, drawables, group, group.outline)
             else:
                 self._add_atoms(programs, drawables, group)
 
@@ -135,12 +127,16 @@ class HullPass:
         self.groups.append(HullGroup(group, vao, program, group.count, None, self._radius(group)))
 
     def _add_bonds(self, programs, drawables, group, bonds) -> None:
-        if len(bonds) == 0:
+        """`bonds`: rows of their own (the mesh's halves are not what the hull
+        outlines), or None: the group's rows, whole bonds already (impostors)."""
+        if bonds is not None and len(bonds) == 0:
             return
         program = programs.get(*drawables.hull_programs[1])
-        buffer = self.ctx.buffer(bonds.tobytes())
-        vao = vertex_array(self.ctx, program, drawables.cylinder, buffer, True, colour=False)
-        self.groups.append(HullGroup(group, vao, program, len(bonds), buffer, self._radius(group)))
+        buffer = None if bonds is None else self.ctx.buffer(bonds.tobytes())
+        rows = group.instances if buffer is None else buffer
+        vao = vertex_array(self.ctx, program, drawables.cylinder, rows, True, colour=False)
+        count = group.count if bonds is None else len(bonds)
+        self.groups.append(HullGroup(group, vao, program, count, buffer, self._radius(group)))
 
     def _radius(self, group) -> float:
         return self.group_radius.get(group.shader.instance, self.atom_radius)

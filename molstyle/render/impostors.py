@@ -101,11 +101,11 @@ class ImpostorDrawables(Drawables):
         for name, atoms in geometry.atoms.items():
             self._add(programs, shaders[name], False, atoms.interleaved(), SPHERE_IMPOSTOR_VERTEX)
         for name, bonds in geometry.bonds.items():
-            self._add(programs, shaders[name], True, bonds.interleaved(), CYLINDER_IMPOSTOR_VERTEX,
-                      geometry.outlines.get(name))
+            # the hull outlines the group's own rows (whole bonds, halves drawn alone)
+            self._add(programs, shaders[name], True, bonds.interleaved(), CYLINDER_IMPOSTOR_VERTEX)
 
-    def _add(self, programs, shader, connector, data, vertex, outline=None):
-        group = self._group(self.ctx, shader, connector, data, outline)
+    def _add(self, programs, shader, connector, data, vertex):
+        group = self._group(self.ctx, shader, connector, data, None)
         if group is None:
             return
         self.proxy_area += proxy_area(data, connector)

@@ -1,5 +1,6 @@
-"""Per-instance arrays for ball-and-stick: one sphere per atom, one cylinder per half-bond;
-and the cartoon's vertex rows (build_mesh, over geometry/cartoon.py).
+"""Per-instance arrays for ball-and-stick: one sphere per atom, one cylinder per bond
+(or per half-bond, where two shader instances share it); and the cartoon's vertex
+rows (build_mesh, over geometry/cartoon.py).
 
 Pure numpy, built once per molecule and frame (never per draw), grouped by the
 shader instance that draws them so that different atom sets can use different
@@ -7,10 +8,11 @@ shaders. Colours are converted from sRGB 0-255 to linear floats here, once.
 
 The style rules (docs/rules.md) decide per atom which instance draws it, which
 draws the half-bond at it, its colour, radius and visibility (AtomStyling, made
-once per molecule and style); a bond between atoms of two groups is drawn half
-by each. A bond touching a hidden atom is hidden.
+once per molecule and style); a bond within one group is one row whose shader
+colours each half after its atom, a bond between atoms of two groups is drawn
+half by each. A bond touching a hidden atom is hidden.
 """
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Dict, Optional, Sequence, Tuple
 
 import numpy as np
@@ -27,20 +29,36 @@ from molstyle.style.model import MODES, Representation, Rule
 BALL_AND_STICK, SPACEFILL, LICORICE, CARTOON, HIDDEN = range(len(MODES))
 
 
-# The instance rows below as vertex attributes: (connector, colour) -> moderngl buffer
-# format and names. Passes that need no colour (depth, shadow, hull) skip it (12x).
-# Atoms: centre, radius, colour; half-bonds and hull bonds: start, end, radius, colour.
-INSTANCE_LAYOUTS = {
-    (False, True): ("3f 1f 3f/i", "a_center", "a_radius", "a_color"),
-    (True, True): ("3f 3f 1f 3f/i", "a_start", "a_end", "a_radius", "a_color"),
-    (False, False): ("3f 1f 12x/i", "a_center", "a_radius"),
-    (True, False): ("3f 3f 1f 12x/i", "a_start", "a_end", "a_radius"),
-}
-ATOM_COLUMNS, BOND_COLUMNS = 7, 10
+# The instance rows below as vertex attributes: (format, name) per column group.
+# Atoms: centre, radius, colour. Bonds: start, end, radius, split, colour at the
+# start, colour at the end (a whole bond: atom to atom, split 0.5; a half-bond whose
+# other half another instance draws: atom to midpoint, split 1, both colours its
+# atom's); hull bonds are laid out the same, colour 0.
+ATOM_ATTRIBUTES = (("3f", "a_center"), ("1f", "a_radius"), ("3f", "a_color"))
+BOND_ATTRIBUTES = (("3f", "a_start"), ("3f", "a_end"), ("1f", "a_radius"), ("1f", "a_split"),
+                   ("3f", "a_color"), ("3f", "a_color_end"))
+SHADING_ATTRIBUTES = frozenset({"a_color", "a_split", "a_color_end"})
+ATOM_COLUMNS, BOND_COLUMNS = 7, 14
+WHOLE, HALF = 0.5, 1.0          # a bond row's split: where its end's colour and object begin
 
 
-def instance_layout(connector: bool, colour: bool = True) -> tuple:
-    return INSTANCE_LAYOUTS[(bool(connector), bool(colour))]
+def instance_layout(connector: bool, colour: bool = True, program=None) -> tuple:
+    """moderngl buffer format and attribute names for instance rows. Passes that need no
+    colour (depth, shadow, hull) skip the shading columns; so are the attributes the
+    program lacks (the mesh cylinder reads one colour)."""
+    formats, names, skipped = [], [], 0
+    for fmt, name in BOND_ATTRIBUTES if connector else ATOM_ATTRIBUTES:
+        if (not colour and name in SHADING_ATTRIBUTES) or (program is not None and name not in program):
+            skipped += 4 * int(fmt[0])
+            continue
+        if skipped:
+            formats.append(f"{skipped}x")
+            skipped = 0
+        formats.append(fmt)
+        names.append(name)
+    if skipped:
+        formats.append(f"{skipped}x")
+    return (" ".join(formats) + "/i", *names)
 
 
 @dataclass(frozen=True)
@@ -55,13 +73,36 @@ class AtomInstances:
 
 @dataclass(frozen=True)
 class BondInstances:
-    starts: np.ndarray    # (m, 3) float32: the atom end
-    ends: np.ndarray      # (m, 3) float32: the bond's midpoint
+    """One shader instance's bond rows (BOND_ATTRIBUTES): whole bonds where it draws
+    both halves (one impostor quad a bond), and the halves it draws alone."""
+    starts: np.ndarray    # (m, 3) float32: an atom
+    ends: np.ndarray      # (m, 3) float32: the other atom (whole) or the bond's midpoint (half)
     radii: np.ndarray     # (m,) float32
-    colors: np.ndarray    # (m, 3) float32 linear
+    colors: np.ndarray    # (m, 3) float32 linear, from the start to the split
+    splits: np.ndarray = None       # (m,) float32: WHOLE or HALF (None: all HALF)
+    end_colors: np.ndarray = None   # (m, 3) float32 linear, from the split to the end (None: colors)
+
+    def __post_init__(self):
+        if self.splits is None:
+            object.__setattr__(self, "splits", np.full(len(self.radii), HALF, np.float32))
+        if self.end_colors is None:
+            object.__setattr__(self, "end_colors", self.colors)
 
     def interleaved(self) -> np.ndarray:
-        return np.column_stack([self.starts, self.ends, self.radii, self.colors]).astype(np.float32)
+        return np.column_stack([self.starts, self.ends, self.radii, self.splits, self.colors,
+                                self.end_colors]).astype(np.float32)
+
+    def halves(self) -> "BondInstances":
+        """Every row as half-bonds (the mesh back-end draws each half as its own
+        cylinder): the start halves of all rows, then the end halves of the whole ones."""
+        whole = self.splits < HALF
+        middle = (self.starts[whole] + self.ends[whole]) / np.float32(2.0)
+        ends = self.ends.copy()
+        ends[whole] = middle
+        return BondInstances(np.concatenate([self.starts, self.ends[whole]]),
+                             np.concatenate([ends, middle]),
+                             np.concatenate([self.radii, self.radii[whole]]),
+                             np.concatenate([self.colors, self.end_colors[whole]]))
 
 
 def srgb_to_linear(rgb_0_255: np.ndarray) -> np.ndarray:
@@ -203,14 +244,17 @@ def mode_radii(molecule: Molecule, rep: Representation, mode: np.ndarray) -> np.
 @dataclass(frozen=True)
 class SceneGeometry:
     atoms: Dict[str, AtomInstances]       # shader instance name -> its atoms
-    bonds: Dict[str, BondInstances]       # shader instance name -> its half-bonds
+    bonds: Dict[str, BondInstances]       # shader instance name -> its bond rows
     bounds: Bounds
-    # shader instance name -> the bonds its hull outlines, (k, BOND_COLUMNS) start, end,
-    # radius, colour (unused, 0): whole bonds where the instance draws both halves (no
-    # seam mid-bond), else its half
-    outlines: Dict[str, np.ndarray] = field(default_factory=dict)
     atom_radii: Optional[np.ndarray] = None   # (N,) every atom's sphere radius, hidden ones too
     cartoon: Optional[tuple] = None           # build_mesh's (CartoonMesh, (V, 9) vertex rows)
+
+    def outline(self, name: str) -> np.ndarray:
+        """The bonds instance `name`'s hull outlines: its rows (hull_bond_rows), whole
+        bonds where it draws both halves (no seam mid-bond), else its half (a whole
+        bond would reach into the other group)."""
+        bonds = self.bonds[name]
+        return hull_bond_rows(bonds.starts, bonds.ends, bonds.radii)
 
 
 def build_geometry(molecule: Molecule, rep: Representation, atom_shader: str,
@@ -225,61 +269,60 @@ def build_geometry(molecule: Molecule, rep: Representation, atom_shader: str,
         mask = (styling.atom_group == index) & spheres
         if mask.any():
             atoms[name] = AtomInstances(positions[mask], styling.radii[mask], styling.colors[mask])
-    bonds, outlines = {}, {}
+    bonds = {}
     if rep.bond_radius > 0 and molecule.n_bonds:
-        bonds, outlines = _bond_groups(positions, molecule.bonds, styling, rep)
+        bonds = _bond_groups(positions, molecule.bonds, styling, rep)
     cartoon = build_mesh(molecule, styling, rep, frame)
     return SceneGeometry(atoms, bonds, bounds(molecule, styling.radii, styling.spheres(), cartoon),
-                         outlines, styling.radii, cartoon)
+                         styling.radii, cartoon)
 
 
 def _bond_groups(positions, pairs, styling: AtomStyling, rep: Representation):
-    """Half-bonds grouped by the instance at their atom; hull outlines per group."""
-    halves = half_bonds(positions, pairs, styling.colors, rep)
+    """Bond rows per instance (BondInstances): a whole bond where one instance draws
+    both halves, else each half by the instance at its atom."""
     a, b = pairs[:, 0], pairs[:, 1]
     sticks = styling.sticks()
     # a bond needs both atoms as spheres; each half shows where its atom has sticks
     spheres = styling.spheres()
     shown = spheres[a] & spheres[b] & sticks[a] & sticks[b]
     group_a, group_b = styling.bond_group[a], styling.bond_group[b]
-    half_group = np.concatenate([group_a, group_b])
-    half_shown = np.concatenate([shown, shown])
-    whole = hull_bond_rows(positions[a], positions[b], np.full(len(a), rep.bond_radius))
-    bonds, outlines = {}, {}
+    colors = bond_colors(styling.colors, rep)
+    start, end = positions[a], positions[b]
+    middle = (start + end) / np.float32(2.0)
+    radius = np.float32(rep.bond_radius)
+    bonds = {}
     for index, name in enumerate(styling.names):
-        mask = (half_group == index) & half_shown
-        if not mask.any():
+        at_a, at_b = shown & (group_a == index), shown & (group_b == index)
+        if not (at_a.any() or at_b.any()):
             continue
-        bonds[name] = BondInstances(halves.starts[mask], halves.ends[mask], halves.radii[mask],
-                                    halves.colors[mask])
-        both = (group_a == index) & (group_b == index) & shown
-        alone = mask & ~np.concatenate([both, both])
-        half_rows = hull_bond_rows(halves.starts[alone], halves.ends[alone], halves.radii[alone])
-        outlines[name] = np.vstack([whole[both], half_rows]).astype(np.float32)
-    return bonds, outlines
+        # rows: the bonds whose first atom is here (whole where the second is too),
+        # then the second halves drawn here alone; as the halves were ordered
+        whole_a = (group_b == index)[at_a]
+        alone_b = at_b & ~at_a
+        starts = np.concatenate([start[at_a], end[alone_b]])
+        ends = np.concatenate([np.where(whole_a[:, None], end[at_a], middle[at_a]), middle[alone_b]])
+        splits = np.concatenate([np.where(whole_a, WHOLE, HALF), np.full(alone_b.sum(), HALF)])
+        row_colors = np.concatenate([colors[a][at_a], colors[b][alone_b]])
+        end_colors = np.concatenate([np.where(whole_a[:, None], colors[b][at_a], colors[a][at_a]),
+                                     colors[b][alone_b]])
+        radii = np.full(len(starts), radius, np.float32)
+        bonds[name] = BondInstances(starts, ends.astype(np.float32), radii, row_colors,
+                                    splits.astype(np.float32), end_colors)
+    return bonds
+
+
+def bond_colors(colors: np.ndarray, rep: Representation) -> np.ndarray:
+    """(N, 3) linear: each atom's half-bond colour (its own, or the uniform bond_color)."""
+    if rep.bond_coloring == "uniform":
+        return np.repeat(srgb_to_linear(rep.bond_color)[None, :], len(colors), axis=0)
+    return colors.astype(np.float32)
 
 
 def hull_bond_rows(starts, ends, radii) -> np.ndarray:
-    """Bond rows for the hull pass, laid out as half-bonds are (the colour left 0)."""
+    """Bond rows for the hull pass, laid out as the scene's bonds are (the colour left 0)."""
     rows = np.zeros((len(radii), BOND_COLUMNS), np.float32)
     rows[:, 0:3], rows[:, 3:6], rows[:, 6] = starts, ends, radii
     return rows
-
-
-def half_bonds(positions: np.ndarray, pairs: np.ndarray, colors: np.ndarray,
-               rep: Representation) -> BondInstances:
-    """Each bond as two half-cylinders, each coloured after the atom at its end."""
-    a, b = pairs[:, 0], pairs[:, 1]
-    middle = (positions[a] + positions[b]) / 2.0
-    starts = np.concatenate([positions[a], positions[b]])
-    ends = np.concatenate([middle, middle])
-    if rep.bond_coloring == "uniform":
-        half_colors = np.repeat(srgb_to_linear(rep.bond_color)[None, :], len(starts), axis=0)
-    else:
-        half_colors = np.concatenate([colors[a], colors[b]])
-    radius = np.full(len(starts), rep.bond_radius, np.float32)
-    return BondInstances(starts.astype(np.float32), ends.astype(np.float32), radius,
-                         half_colors.astype(np.float32))
 
 
 def build_mesh(molecule, styling: AtomStyling, rep: Representation, frame: int):

@@ -73,9 +73,9 @@ class Mesh:
 
 def vertex_array(ctx: moderngl.Context, program, mesh: Mesh, instances: moderngl.Buffer,
                  connector: bool, colour: bool = True) -> moderngl.VertexArray:
-    """The unit mesh instanced over instance rows (instances.INSTANCE_LAYOUTS)."""
+    """The unit mesh instanced over instance rows (instances.instance_layout)."""
     return ctx.vertex_array(program, [(mesh.vertices, "3f", "a_position"),
-                                      (instances, *instance_layout(connector, colour))],
+                                      (instances, *instance_layout(connector, colour, program))],
                             index_buffer=mesh.indices, index_element_size=4)
 
 
@@ -89,14 +89,16 @@ class Draw:
 
 @dataclass
 class Group:
-    """The atoms or half-bonds one shader instance draws."""
+    """The atoms or bonds one shader instance draws."""
     shader: ResolvedShader
     connector: bool
     count: int
     instances: moderngl.Buffer
     data: np.ndarray                       # the instance rows on the CPU (culling.py compacts them)
     draws: Dict[str, Draw] = field(default_factory=dict)
-    outline: Optional[np.ndarray] = None   # half-bond groups: the bonds their hull outlines
+    # bond groups: the bonds their hull outlines (instances.SceneGeometry.outline); None:
+    # the group's own rows
+    outline: Optional[np.ndarray] = None
 
 
 def object_group(instance: str) -> int:
@@ -131,7 +133,7 @@ class Drawables:
     gap_programs = ()            # the hull's gap passes: impostors only (render/hull_gaps.py)
     shadow_programs = SHADOW_PROGRAMS
     sphere: Mesh              # the atom's unit mesh (an impostor's quad)
-    cylinder: Mesh            # the half-bond's
+    cylinder: Mesh            # the bond's
     groups: List[Group]
     cartoon = None            # cartoon.CartoonDrawables: drawn first, then the atoms
 
@@ -179,7 +181,8 @@ class Drawables:
 
 
 class SceneDrawables(Drawables):
-    """Atoms as icospheres, half-bonds as open cylinders, one draw each."""
+    """Atoms as icospheres, half-bonds as open cylinders (each bond row drawn as its
+    halves, instances.BondInstances.halves), one draw each."""
 
     geometry = "mesh"
 
@@ -196,8 +199,8 @@ class SceneDrawables(Drawables):
         for name, atoms in geometry.atoms.items():
             self._add(programs, shaders[name], False, atoms.interleaved(), SPHERE_VERTEX)
         for name, bonds in geometry.bonds.items():
-            self._add(programs, shaders[name], True, bonds.interleaved(), CYLINDER_VERTEX,
-                      geometry.outlines.get(name))
+            self._add(programs, shaders[name], True, bonds.halves().interleaved(), CYLINDER_VERTEX,
+                      geometry.outline(name))
 
     def _add(self, programs, shader, connector, data, vertex, outline=None):
         group = self._group(self.ctx, shader, connector, data, outline)

@@ -1,6 +1,8 @@
 #version 300 es
 // A ray-cast open cylinder (geometry/impostor_raycast.glsl) on one quad per
-// half-bond. The quad is laid out on the image: a rectangle along the projected
+// bond row (instances.BondInstances): a whole bond, atom to atom, whose fragments
+// take the colour and object of the atom at their half (a_split), or a half-bond
+// whose other half another instance draws. The quad is laid out on the image: a rectangle along the projected
 // axis holding a circle around each end that bounds the end's disc, so it holds
 // the cylinder's whole image in perspective and orthographic alike (two
 // triangles, where a bounding box would take twelve). Its corners are put at the
@@ -25,11 +27,13 @@ precision highp float;
 #define FRONT_PLANE
 #endif
 
-in vec3 a_position;      // quad corner: x -1 at the atom end, +1 at the midpoint; y across
-in vec3 a_start;         // per half-bond: the atom end (the whole bond for the hull)
-in vec3 a_end;           // the bond's midpoint (the other atom for the hull)
+in vec3 a_position;      // quad corner: x -1 at the start, +1 at the end; y across
+in vec3 a_start;         // per row: an atom
+in vec3 a_end;           // the other atom (a whole bond) or the bond's midpoint (a half)
 in float a_radius;
-in vec3 a_color;         // linear RGB
+in float a_split;        // the share of the axis in a_color: 0.5 whole, 1 half
+in vec3 a_color;         // linear RGB, from the start to the split
+in vec3 a_color_end;     // from the split to the end
 
 #ifdef HULL
 uniform float u_hull_size;    // as in geometry/hull_cylinder.vert
@@ -49,7 +53,9 @@ out vec3 v_position;
 out vec3 v_offset;
 flat out vec4 v_axis_radius;
 flat out vec3 v_color;
-flat out vec3 v_object_key;   // the atom's position: its object ID (common/object_id.glsl)
+flat out vec4 v_color_end;        // colour after the split, and the split
+flat out vec3 v_object_key;       // the start atom's position: its object ID (common/object_id.glsl)
+flat out vec3 v_object_key_end;   // after the split: the end atom's
 
 // In perspective the image plane is "tan space" (x/depth, y/depth); in
 // orthographic plain view-space x, y. A sphere of radius r around p stays within
@@ -116,7 +122,9 @@ void main() {
     v_offset = point - start;
     v_axis_radius = vec4(end - start, radius);
     v_color = a_color;
+    v_color_end = vec4(a_color_end, a_split);
     v_object_key = a_start;
+    v_object_key_end = a_end;
     gl_Position = visible ? u_projection * vec4(point, 1.0) : vec4(0.0, 0.0, 2.0, 1.0);
 #ifdef FRONT_PLANE
     // in front of the near plane the quad would be clipped away though its object

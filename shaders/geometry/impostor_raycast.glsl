@@ -1,7 +1,7 @@
 // Ray casting for the impostors (molstyle/render/impostors.py), in the space of
 // u_view (the camera's view space, or a light's in the shadow pass).
 //
-// Each fragment of the proxy (a quad for an atom, a box for a half-bond) casts
+// Each fragment of the proxy (a quad for an atom or a bond row) casts
 // one ray: from the eye through the fragment in perspective, straight down -z in
 // orthographic (told apart by the projection itself, so the light's projection
 // works too). The ray starts at the fragment's point q on the proxy and the
@@ -10,8 +10,8 @@
 uniform mat4 u_projection;
 
 in vec3 v_position;              // q: the proxy's point, view space
-in vec3 v_offset;                // q minus the sphere's centre / the half-bond's atom end
-flat in vec4 v_axis_radius;      // half-bond axis (atom end to midpoint), and the radius
+in vec3 v_offset;                // q minus the sphere's centre / the bond row's start
+flat in vec4 v_axis_radius;      // bond row's axis (start to end), and the radius
 flat in vec3 v_color;
 
 struct Hit {
@@ -19,6 +19,7 @@ struct Hit {
     vec3 position;     // view space
     vec3 normal;       // unit, view space
     vec3 to_eye;       // unit, toward the viewer
+    float along;       // connector: the hit's share of the axis from its start (0..1)
 };
 
 bool orthographic_projection() {
@@ -46,8 +47,10 @@ Hit cast_ray(bool far_side) {
     float t = (-k1 + side * sqrt(max(h, 0.0))) / max(k2, 1e-12);
     float y = baoc + t * bard;
     hit.found = h >= 0.0 && k2 > 1e-9 * baba && y >= 0.0 && y <= baba;
-    hit.normal = normalize(oc + t * d - ba * clamp(y / baba, 0.0, 1.0) + vec3(0.0, 0.0, 1e-12));
+    hit.along = y / baba;
+    hit.normal = normalize(oc + t * d - ba * clamp(hit.along, 0.0, 1.0) + vec3(0.0, 0.0, 1e-12));
 #else
+    hit.along = 0.0;
     float b = dot(oc, d);
     float h = b * b - (dot(oc, oc) - r * r);
     float t = -b + side * sqrt(max(h, 0.0));

@@ -67,7 +67,7 @@ def test_licorice_atoms_are_as_thick_as_the_bonds(hemoglobin):
     _, styling, geometry = geometry_of(hemoglobin, '{"representation": {"mode": "licorice", "bond_radius": 0.3}}')
     radii = np.concatenate([a.radii for a in geometry.atoms.values()])
     assert np.allclose(radii, 0.3) and drawn_spheres(geometry) == hemoglobin.n_atoms
-    assert sum(len(b.radii) for b in geometry.bonds.values()) == 2 * hemoglobin.n_bonds
+    assert sum(len(b.radii) for b in geometry.bonds.values()) == hemoglobin.n_bonds   # one row a bond
 
 
 def test_ball_and_stick_is_as_before(hemoglobin):

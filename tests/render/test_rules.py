@@ -62,15 +62,17 @@ def heme_footprint(ctx, mol):
 
 # -- grouping (no GL) -----------------------------------------------------------------------
 
-def test_each_rule_instance_gets_its_own_atoms_and_half_bonds(hemoglobin):
+def test_each_rule_instance_gets_its_own_atoms_and_bonds(hemoglobin):
     rules = (Rule(select=HEME, atom="heme", connector="heme"),)
     geometry = build_geometry(hemoglobin, Representation(), "protein", "protein", rules=rules)
     assert {k: len(v.radii) for k, v in geometry.atoms.items()} == {"protein": 4779 - 172, "heme": 172}
-    halves = {k: len(v.radii) for k, v in geometry.bonds.items()}
-    assert sum(halves.values()) == 2 * hemoglobin.n_bonds
+    rows = {k: len(v.radii) for k, v in geometry.bonds.items()}
     heme = np.isin(np.char.strip(hemoglobin.residue_names.astype(str)), ["HEM"])
     a, b = hemoglobin.bonds.T
-    assert halves["heme"] == heme[a].sum() + heme[b].sum()
+    across = heme[a] != heme[b]     # the heme-iron bonds to the histidines: a half in each
+    assert across.sum() == 4
+    assert sum(rows.values()) == hemoglobin.n_bonds + across.sum()
+    assert rows["heme"] == (heme[a] & heme[b]).sum() + across.sum()
 
 
 def test_a_bond_between_two_groups_is_drawn_half_by_each():
@@ -83,7 +85,7 @@ def test_a_bond_between_two_groups_is_drawn_half_by_each():
     assert np.allclose(geometry.bonds["b"].ends, [[0.7, 0, 0]])
     assert np.allclose(geometry.bonds["b"].colors, [[1, 0, 0]])     # after its atom's new colour
     # each group's hull outlines only its own half (a whole bond would reach into the other group)
-    assert np.allclose(geometry.outlines["b"][:, :7], [[1.4, 0, 0, 0.7, 0, 0, 0.15]])
+    assert np.allclose(geometry.outline("b")[:, :7], [[1.4, 0, 0, 0.7, 0, 0, 0.15]])
 
 
 def test_visibility_and_radius_scale():
@@ -94,7 +96,7 @@ def test_visibility_and_radius_scale():
     geometry = build_geometry(mol, Representation(), "a", "a", rules=rules)
     assert len(geometry.atoms["a"].radii) == 2
     assert geometry.atoms["a"].radii[0] == pytest.approx(2 * base.atoms["a"].radii[0])
-    assert len(geometry.bonds["a"].radii) == 2          # the bond to the hidden atom is gone
+    assert len(geometry.bonds["a"].radii) == 1          # one row: the bond to the hidden atom is gone
 
 
 def test_later_rules_win():
