@@ -41,7 +41,6 @@ from molstyle.molecule import read_molecule  # noqa: E402
 from molstyle.render.context import headless_context, renderer_name  # noqa: E402
 from molstyle.render.impostors import (CYLINDER_IMPOSTOR_VERTEX, IMPOSTOR_FRAGMENT,  # noqa: E402
                                        SPHERE_IMPOSTOR_VERTEX, TESTED)
-from molstyle.render.impostors import prepass_pays  # noqa: E402
 from molstyle.render.region import grown  # noqa: E402
 from molstyle.render.renderer import Renderer  # noqa: E402
 from molstyle.render.scene import (CYLINDER_VERTEX, SCENE_FRAGMENT, SPHERE_VERTEX,  # noqa: E402
@@ -142,7 +141,8 @@ def make(ctx, molecule, style, size, variant: str) -> Renderer:
         renderer = Renderer(ctx, molecule, style, size=size)
     drawables = renderer._drawables
     if variant == "main" and hasattr(drawables, "use_prepass"):
-        drawables.use_prepass = prepass_pays(size, sum(group.count for group in drawables.groups))
+        # that main's rule: the pre-pass wherever there are more pixels than quads
+        drawables.use_prepass = size[0] * size[1] >= sum(group.count for group in drawables.groups)
     if variant == "all-maps":
         all_shadow_maps(renderer)
     elif variant == "region-clear":

@@ -129,9 +129,7 @@ class ImpostorDrawables(Drawables):
         `culled` (culling.SceneCulling) draws only the instances that can be seen.
         """
         gbuffer = frame.gbuffer
-        prepass = self.use_prepass if self.use_prepass is not None else prepass_pays(
-            gbuffer.size, sum(group.count for group in self.groups), self.overdraw(frame),
-            shadowed=bool(self.shadow_maps))
+        prepass = self.use_prepass if self.use_prepass is not None else self.prepass_pays(frame)
         if not prepass:
             self._draw_groups("single", values, blocks, culled)
             return
@@ -152,14 +150,26 @@ class ImpostorDrawables(Drawables):
             gbuffer.fbo.depth_mask = True
             self.ctx.depth_func = "<"
 
+    def prepass_pays(self, frame) -> bool:
+        """The pre-pass's choice for this frame (prepass_pays, over this scene's quads)."""
+        return prepass_pays(self.quad_pixels(frame), self.overdraw(frame), shadowed=bool(self.shadow_maps))
+
     def overdraw(self, frame) -> float:
         """About how many quads cover each pixel of the molecule's rectangle (all
         quads at the scale of the molecule's centre)."""
         width, height = frame.gbuffer.size
-        pixels_per_unit = height / max(frame.camera.viewport_height, 1e-9)
         region = frame.region
         area = width * height if region is None else max(region[2] * region[3], 1)
-        return self.proxy_area * pixels_per_unit ** 2 / area
+        return self.proxy_area * self._pixels_per_unit(frame) ** 2 / area
+
+    def quad_pixels(self, frame) -> float:
+        """The quads' mean area in pixels (at the scale of the molecule's centre)."""
+        quads = sum(group.count for group in self.groups)
+        return self.proxy_area * self._pixels_per_unit(frame) ** 2 / max(quads, 1)
+
+    @staticmethod
+    def _pixels_per_unit(frame) -> float:
+        return frame.gbuffer.size[1] / max(frame.camera.viewport_height, 1e-9)
 
     def _prepass_targets(self, gbuffer) -> "PrepassTargets":
         key = id(gbuffer)   # PrepassTargets holds the G-buffer: its id is not reused
@@ -179,23 +189,27 @@ class ImpostorDrawables(Drawables):
         self._release_targets()
 
 
-# Measured (bench/interactive.py, llvmpipe): the pre-pass costs a second vertex pass
-# and saves fill. 4HHB (15k quads) gains at every scale; 9BHH (280k quads) gains
-# 2.3x at 1024x768 and loses 1.7x at a quarter of it, where vertices dominate.
-PREPASS_PIXELS_PER_QUAD = 1.0
-# Measured (bench/fixed_cost.py, no-prepass against the frame): on water, whose quads
-# hardly overlap, the pre-pass and its depth copy cost 1.2x of the one-pass frame;
-# it pays where quads cover pixels several times over (hidden atoms behind the front).
-PREPASS_MIN_OVERDRAW = 1.45
-# Measured (/tmp A/B, pre-pass forced on and off, interleaved, 1024x768): a shader that
-# reads shadow maps costs so much per fragment (llvmpipe shades the discarded corners of
-# every quad too) that the pre-pass pays at any overdraw: C60 education 1.15x, advertisement
-# 1.27x faster with it; water and anthracene 0.98-1.07x. Unshadowed scenes keep the rule.
+# The pre-pass ray-casts every fragment once more and draws every quad twice; it
+# saves the shading of hidden fragments. Measured (bench/prepass.py: one pass and
+# pre-pass interleaved, llvmpipe 1024x768, pre-pass / one-pass frame time):
+# - unshadowed shading (default) loses at every size the reference set has: water
+#   1.43 (0.6 quads a pixel), C60 1.09 (1.2), NaCl 1.02-1.04 (1.9), 4HHB ball-and-stick
+#   1.16 (1.3), 9BHH 1.32 (1.4); 9BHH zoomed 2x 1.15 (5.7); it pays from about ten
+#   quads a pixel (9BHH zoomed 4x: 0.95 at 10.9)
+# - shading that reads shadow maps (education) gains wherever quads overlap: C60 0.89,
+#   NaCl 0.79, 4HHB 0.86, 9BHH 0.95, zoomed 0.76 and 0.59; water (0.6) breaks even;
+#   but not with quads of 4 pixels (9BHH as two quads a bond: 1.17), where the
+#   second pass over the quads costs more than the shading it saves.
+PREPASS_MIN_QUAD_PIXELS = 5.0
+PREPASS_MIN_OVERDRAW = 8.0              # unshadowed
+PREPASS_MIN_OVERDRAW_SHADOWED = 1.0
 
 
-def prepass_pays(size, quads: int, overdraw: float = float("inf"), shadowed: bool = False) -> bool:
-    enough_pixels = size[0] * size[1] >= PREPASS_PIXELS_PER_QUAD * quads
-    return enough_pixels and (shadowed or overdraw >= PREPASS_MIN_OVERDRAW)
+def prepass_pays(quad_pixels: float, overdraw: float, shadowed: bool = False) -> bool:
+    """Draw the depth pre-pass? `quad_pixels`: the quads' mean area in pixels;
+    `overdraw`: how many quads cover a pixel of the molecule's rectangle."""
+    least = PREPASS_MIN_OVERDRAW_SHADOWED if shadowed else PREPASS_MIN_OVERDRAW
+    return quad_pixels >= PREPASS_MIN_QUAD_PIXELS and overdraw >= least
 
 
 def proxy_area(rows: np.ndarray, connector: bool) -> float:

@@ -287,8 +287,6 @@ def _bond_groups(positions, pairs, styling: AtomStyling, rep: Representation):
     shown = spheres[a] & spheres[b] & sticks[a] & sticks[b]
     group_a, group_b = styling.bond_group[a], styling.bond_group[b]
     colors = bond_colors(styling.colors, rep)
-    start, end = positions[a], positions[b]
-    middle = (start + end) / np.float32(2.0)
     radius = np.float32(rep.bond_radius)
     bonds = {}
     for index, name in enumerate(styling.names):
@@ -296,18 +294,19 @@ def _bond_groups(positions, pairs, styling: AtomStyling, rep: Representation):
         if not (at_a.any() or at_b.any()):
             continue
         # rows: the bonds whose first atom is here (whole where the second is too),
-        # then the second halves drawn here alone; as the halves were ordered
-        whole_a = (group_b == index)[at_a]
-        alone_b = at_b & ~at_a
-        starts = np.concatenate([start[at_a], end[alone_b]])
-        ends = np.concatenate([np.where(whole_a[:, None], end[at_a], middle[at_a]), middle[alone_b]])
-        splits = np.concatenate([np.where(whole_a, WHOLE, HALF), np.full(alone_b.sum(), HALF)])
-        row_colors = np.concatenate([colors[a][at_a], colors[b][alone_b]])
-        end_colors = np.concatenate([np.where(whole_a[:, None], colors[b][at_a], colors[a][at_a]),
-                                     colors[b][alone_b]])
-        radii = np.full(len(starts), radius, np.float32)
-        bonds[name] = BondInstances(starts, ends.astype(np.float32), radii, row_colors,
-                                    splits.astype(np.float32), end_colors)
+        # then the second halves drawn here alone; in the order the halves had
+        first, second = a[at_a], b[at_a]
+        whole = (group_b == index)[at_a]
+        alone = b[at_b & ~at_a]                      # a second atom whose first is elsewhere
+        other = a[at_b & ~at_a]
+        middle = (positions[first] + positions[second]) / np.float32(2.0)
+        ends = np.where(whole[:, None], positions[second], middle)
+        starts = np.concatenate([positions[first], positions[alone]])
+        ends = np.concatenate([ends, (positions[alone] + positions[other]) / np.float32(2.0)])
+        splits = np.concatenate([np.where(whole, WHOLE, HALF), np.full(len(alone), HALF)]).astype(np.float32)
+        end_colors = np.concatenate([np.where(whole[:, None], colors[second], colors[first]), colors[alone]])
+        bonds[name] = BondInstances(starts, ends.astype(np.float32), np.full(len(starts), radius, np.float32),
+                                    np.concatenate([colors[first], colors[alone]]), splits, end_colors)
     return bonds
 
 
@@ -315,7 +314,7 @@ def bond_colors(colors: np.ndarray, rep: Representation) -> np.ndarray:
     """(N, 3) linear: each atom's half-bond colour (its own, or the uniform bond_color)."""
     if rep.bond_coloring == "uniform":
         return np.repeat(srgb_to_linear(rep.bond_color)[None, :], len(colors), axis=0)
-    return colors.astype(np.float32)
+    return np.asarray(colors, np.float32)
 
 
 def hull_bond_rows(starts, ends, radii) -> np.ndarray:
