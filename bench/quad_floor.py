@@ -3,7 +3,7 @@
     python bench/quad_floor.py [--atoms 1000000] [--style ball-and-stick] [--frames 3]
 
 In one run, alternating: the renderer's frame of 1CRN tiled to --atoms (impostors:
-one quad per atom and per half-bond, render_frame() + ctx.finish()), and the same
+one quad per atom and per bond, render_frame() + ctx.finish()), and the same
 number of quads, each a few pixels big, drawn instanced by a program that only
 places them and writes a constant (no ray cast, no shading, no G-buffer). What
 the second costs is llvmpipe's vertex and primitive work per quad: no renderer
