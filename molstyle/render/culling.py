@@ -7,7 +7,7 @@ view, the projection and the target size, each instance's proxy (the impostor's
 quad exactly as its vertex shader lays it out, or a ball around the mesh) gets a
 screen box. GL rasterises a fragment only at a pixel centre inside a triangle,
 so a box holding no pixel centre of the target (outside the frustum, or between
-centres: a small or distant atom, most half-bonds at a reduced render scale)
+centres: a small or distant atom, many bonds at a reduced render scale)
 draws nothing. (An occlusion test after the depth pre-pass was tried and
 removed: on llvmpipe it cost what it saved; docs/benchmark.md, history.)
 
@@ -65,7 +65,7 @@ def sphere_proxies(data: np.ndarray, view, orthographic: bool, impostor: bool) -
 
 
 def bond_proxies(data: np.ndarray, view, orthographic: bool, impostor: bool) -> Proxies:
-    """Half-bonds (rows: start, end, radius, ...). Impostor: the rectangle of
+    """Bond rows (start, end, radius, ...). Impostor: the rectangle of
     geometry/cylinder_impostor.vert; mesh: the ball around the open cylinder."""
     start, end = _view_points(data[:, 0:3], view), _view_points(data[:, 3:6], view)
     r = data[:, 6]
@@ -96,7 +96,7 @@ def bond_proxies(data: np.ndarray, view, orthographic: bool, impostor: bool) -> 
     box = (np.minimum(ax, bx) - grow, np.maximum(ax, bx) + grow,
            np.minimum(ay, by) - grow, np.maximum(ay, by) + grow)
     mean = -(start[:, 2] + end[:, 2]) * np.float32(0.5)
-    # the shader moves a half-bond with an end at or behind the eye out of clip space
+    # the shader moves a bond row with an end at or behind the eye out of clip space
     gone = np.zeros(len(r), bool) if orthographic else ~(near_end > r)
     return Proxies(box, np.zeros(len(r), bool), (nearest, mean), gone)
 

@@ -1,10 +1,11 @@
 """GPU side of ball-and-stick as ray-cast impostors, parallel to scene.SceneDrawables.
 
-Each atom and each half-bond is one quad; the fragment shader casts a
+Each atom and each bond is one quad (a half-bond where two shader instances
+share the bond: instances.BondInstances); the fragment shader casts a
 ray against the exact sphere or cylinder and writes its depth through
 gl_FragDepth and its exact normal into the G-buffer (shaders/scene_impostor.frag).
 On a CPU renderer the cost of a mesh is its vertices (80+ triangles an atom, on
-one thread); an impostor has 4 vertices (two triangles) an atom or half-bond and
+one thread); an impostor has 4 vertices (two triangles) an atom or bond and
 costs fill rate, which the adaptive resolution and culling can cut.
 
 The groups have the same shape as the mesh's (scene.Group), over the same
@@ -35,7 +36,7 @@ IMPOSTOR_HULL_PROGRAMS = (
 # the hull's gap passes (render/hull_gaps.py): atoms, then bonds
 IMPOSTOR_GAP_PROGRAMS = tuple((vertex, fragment, {**defines, "HULL_GAPS": True})
                               for vertex, fragment, defines in IMPOSTOR_HULL_PROGRAMS)
-# the shadow pass: atoms, then half-bonds (scene.SHADOW_PROGRAMS' order)
+# the shadow pass: atoms, then bonds (scene.SHADOW_PROGRAMS' order)
 IMPOSTOR_SHADOW_PROGRAMS = (
     (SPHERE_IMPOSTOR_VERTEX, IMPOSTOR_DEPTH_FRAGMENT, {"FAR_SIDE": True}),
     (CYLINDER_IMPOSTOR_VERTEX, IMPOSTOR_DEPTH_FRAGMENT, {"FAR_SIDE": True, "CONNECTOR": True}))
@@ -213,8 +214,8 @@ def prepass_pays(quad_pixels: float, overdraw: float, shadowed: bool = False) ->
 
 
 def proxy_area(rows: np.ndarray, connector: bool) -> float:
-    """The area of the group's quads (instance rows, instances.INSTANCE_LAYOUTS): an
-    atom's square of side 2r; a half-bond's rectangle, 2r across its length plus r."""
+    """The area of the group's quads (instance rows, instances.instance_layout): an
+    atom's square of side 2r; a bond row's rectangle, 2r across its length plus r."""
     if connector:
         radii = rows[:, 6].astype(float)
         lengths = np.linalg.norm(rows[:, 3:6] - rows[:, 0:3], axis=1)

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from molstyle.molecule import read_molecule
-from molstyle.providers.camera import View, rotation_matrix
+from molstyle.providers.camera import View
 from molstyle.render.renderer import Renderer
 from molstyle.style.model import Rule
 from molstyle.style.rules import freeze
