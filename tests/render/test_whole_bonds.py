@@ -91,8 +91,10 @@ def test_the_mesh_still_draws_two_half_cylinders_a_bond(gl_ctx):
 
 # -- colours and object IDs on both sides of the midpoint ---------------------------------
 
-def test_each_half_of_one_quad_takes_its_atoms_colour_up_to_the_midpoint(gl_ctx):
+@pytest.mark.parametrize("prepass", [False, True])   # one pass; depth pre-pass, then depth-tested shading
+def test_each_half_of_one_quad_takes_its_atoms_colour_up_to_the_midpoint(gl_ctx, prepass):
     renderer = renderer_for(gl_ctx, LINE, line_style(), geometry="impostor")
+    renderer._drawables.use_prepass = prepass
     try:
         assert quads(renderer) == 3, "two atoms and one bond quad"
         image = renderer.render_image().astype(int)
@@ -111,9 +113,11 @@ def test_each_half_of_one_quad_takes_its_atoms_colour_up_to_the_midpoint(gl_ctx)
         renderer.release()
 
 
-def test_each_half_of_one_quad_carries_its_atoms_object_id(gl_ctx):
+@pytest.mark.parametrize("prepass", [False, True])
+def test_each_half_of_one_quad_carries_its_atoms_object_id(gl_ctx, prepass):
     lined = line_style(post=(("outlinePost", {"width": 1.0}),))
     renderer = renderer_for(gl_ctx, LINE, lined, geometry="impostor")
+    renderer._drawables.use_prepass = prepass
     try:
         assert quads(renderer) == 3
         renderer.render_image()
