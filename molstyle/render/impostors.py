@@ -197,9 +197,10 @@ class ImpostorDrawables(Drawables):
 #   1.43 (0.6 quads a pixel), C60 1.09 (1.2), NaCl 1.02-1.04 (1.9), 4HHB ball-and-stick
 #   1.16 (1.3), 9BHH 1.32 (1.4); 9BHH zoomed 2x 1.15 (5.7); it pays from about ten
 #   quads a pixel (9BHH zoomed 4x: 0.95 at 10.9)
-# - shading that reads shadow maps (education) gains wherever quads overlap: C60 0.89,
-#   NaCl 0.79, 4HHB 0.86, 9BHH 0.95, zoomed 0.76 and 0.59; water (0.6) breaks even;
-#   but not with quads of 4 pixels (9BHH as two quads a bond: 1.17), where the
+# - shading that reads shadow maps (education) gains wherever quads overlap and are
+#   not tiny: C60 0.85-0.89, NaCl 0.79-1.00, 4HHB 0.84-0.86, 9BHH zoomed 2x and 4x 0.76
+#   and 0.59; water (0.6 quads a pixel) 1.02-1.12; 9BHH's quads of 4-6 pixels break
+#   even (0.95-1.08 as one quad a bond, 0.83-1.17 as two: two runs), below which the
 #   second pass over the quads costs more than the shading it saves.
 PREPASS_MIN_QUAD_PIXELS = 5.0
 PREPASS_MIN_OVERDRAW = 8.0              # unshadowed
