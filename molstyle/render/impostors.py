@@ -1,10 +1,11 @@
 """GPU side of ball-and-stick as ray-cast impostors, parallel to scene.SceneDrawables.
 
-Each atom and each half-bond is one quad; the fragment shader casts a
+Each atom and each bond is one quad (a half-bond where two shader instances
+share the bond: instances.BondInstances); the fragment shader casts a
 ray against the exact sphere or cylinder and writes its depth through
 gl_FragDepth and its exact normal into the G-buffer (shaders/scene_impostor.frag).
 On a CPU renderer the cost of a mesh is its vertices (80+ triangles an atom, on
-one thread); an impostor has 4 vertices (two triangles) an atom or half-bond and
+one thread); an impostor has 4 vertices (two triangles) an atom or bond and
 costs fill rate, which the adaptive resolution and culling can cut.
 
 The groups have the same shape as the mesh's (scene.Group), over the same
@@ -35,7 +36,7 @@ IMPOSTOR_HULL_PROGRAMS = (
 # the hull's gap passes (render/hull_gaps.py): atoms, then bonds
 IMPOSTOR_GAP_PROGRAMS = tuple((vertex, fragment, {**defines, "HULL_GAPS": True})
                               for vertex, fragment, defines in IMPOSTOR_HULL_PROGRAMS)
-# the shadow pass: atoms, then half-bonds (scene.SHADOW_PROGRAMS' order)
+# the shadow pass: atoms, then bonds (scene.SHADOW_PROGRAMS' order)
 IMPOSTOR_SHADOW_PROGRAMS = (
     (SPHERE_IMPOSTOR_VERTEX, IMPOSTOR_DEPTH_FRAGMENT, {"FAR_SIDE": True}),
     (CYLINDER_IMPOSTOR_VERTEX, IMPOSTOR_DEPTH_FRAGMENT, {"FAR_SIDE": True, "CONNECTOR": True}))
@@ -101,11 +102,11 @@ class ImpostorDrawables(Drawables):
         for name, atoms in geometry.atoms.items():
             self._add(programs, shaders[name], False, atoms.interleaved(), SPHERE_IMPOSTOR_VERTEX)
         for name, bonds in geometry.bonds.items():
-            self._add(programs, shaders[name], True, bonds.interleaved(), CYLINDER_IMPOSTOR_VERTEX,
-                      geometry.outlines.get(name))
+            # the hull outlines the group's own rows (whole bonds, halves drawn alone)
+            self._add(programs, shaders[name], True, bonds.interleaved(), CYLINDER_IMPOSTOR_VERTEX)
 
-    def _add(self, programs, shader, connector, data, vertex, outline=None):
-        group = self._group(self.ctx, shader, connector, data, outline)
+    def _add(self, programs, shader, connector, data, vertex):
+        group = self._group(self.ctx, shader, connector, data, None)
         if group is None:
             return
         self.proxy_area += proxy_area(data, connector)
@@ -129,9 +130,7 @@ class ImpostorDrawables(Drawables):
         `culled` (culling.SceneCulling) draws only the instances that can be seen.
         """
         gbuffer = frame.gbuffer
-        prepass = self.use_prepass if self.use_prepass is not None else prepass_pays(
-            gbuffer.size, sum(group.count for group in self.groups), self.overdraw(frame),
-            shadowed=bool(self.shadow_maps))
+        prepass = self.use_prepass if self.use_prepass is not None else self.prepass_pays(frame)
         if not prepass:
             self._draw_groups("single", values, blocks, culled)
             return
@@ -152,14 +151,26 @@ class ImpostorDrawables(Drawables):
             gbuffer.fbo.depth_mask = True
             self.ctx.depth_func = "<"
 
+    def prepass_pays(self, frame) -> bool:
+        """The pre-pass's choice for this frame (prepass_pays, over this scene's quads)."""
+        return prepass_pays(self.quad_pixels(frame), self.overdraw(frame), shadowed=bool(self.shadow_maps))
+
     def overdraw(self, frame) -> float:
         """About how many quads cover each pixel of the molecule's rectangle (all
         quads at the scale of the molecule's centre)."""
         width, height = frame.gbuffer.size
-        pixels_per_unit = height / max(frame.camera.viewport_height, 1e-9)
         region = frame.region
         area = width * height if region is None else max(region[2] * region[3], 1)
-        return self.proxy_area * pixels_per_unit ** 2 / area
+        return self.proxy_area * self._pixels_per_unit(frame) ** 2 / area
+
+    def quad_pixels(self, frame) -> float:
+        """The quads' mean area in pixels (at the scale of the molecule's centre)."""
+        quads = sum(group.count for group in self.groups)
+        return self.proxy_area * self._pixels_per_unit(frame) ** 2 / max(quads, 1)
+
+    @staticmethod
+    def _pixels_per_unit(frame) -> float:
+        return frame.gbuffer.size[1] / max(frame.camera.viewport_height, 1e-9)
 
     def _prepass_targets(self, gbuffer) -> "PrepassTargets":
         key = id(gbuffer)   # PrepassTargets holds the G-buffer: its id is not reused
@@ -179,28 +190,33 @@ class ImpostorDrawables(Drawables):
         self._release_targets()
 
 
-# Measured (bench/interactive.py, llvmpipe): the pre-pass costs a second vertex pass
-# and saves fill. 4HHB (15k quads) gains at every scale; 9BHH (280k quads) gains
-# 2.3x at 1024x768 and loses 1.7x at a quarter of it, where vertices dominate.
-PREPASS_PIXELS_PER_QUAD = 1.0
-# Measured (bench/fixed_cost.py, no-prepass against the frame): on water, whose quads
-# hardly overlap, the pre-pass and its depth copy cost 1.2x of the one-pass frame;
-# it pays where quads cover pixels several times over (hidden atoms behind the front).
-PREPASS_MIN_OVERDRAW = 1.45
-# Measured (/tmp A/B, pre-pass forced on and off, interleaved, 1024x768): a shader that
-# reads shadow maps costs so much per fragment (llvmpipe shades the discarded corners of
-# every quad too) that the pre-pass pays at any overdraw: C60 education 1.15x, advertisement
-# 1.27x faster with it; water and anthracene 0.98-1.07x. Unshadowed scenes keep the rule.
+# The pre-pass ray-casts every fragment once more and draws every quad twice; it
+# saves the shading of hidden fragments. Measured (bench/prepass.py: one pass and
+# pre-pass interleaved, llvmpipe 1024x768, pre-pass / one-pass frame time):
+# - unshadowed shading (default) loses at every size the reference set has: water
+#   1.43 (0.6 quads a pixel), C60 1.09 (1.2), NaCl 1.02-1.04 (1.9), 4HHB ball-and-stick
+#   1.16 (1.3), 9BHH 1.32 (1.4); 9BHH zoomed 2x 1.15 (5.7); it pays from about ten
+#   quads a pixel (9BHH zoomed 4x: 0.95 at 10.9)
+# - shading that reads shadow maps (education) gains wherever quads overlap and are
+#   not tiny: C60 0.85-0.89, NaCl 0.79-1.00, 4HHB 0.84-0.86, 9BHH zoomed 2x and 4x 0.76
+#   and 0.59; water (0.6 quads a pixel) 1.02-1.12; 9BHH's quads of 4-6 pixels break
+#   even (0.95-1.08 as one quad a bond, 0.83-1.17 as two: two runs), below which the
+#   second pass over the quads costs more than the shading it saves.
+PREPASS_MIN_QUAD_PIXELS = 5.0
+PREPASS_MIN_OVERDRAW = 8.0              # unshadowed
+PREPASS_MIN_OVERDRAW_SHADOWED = 1.0
 
 
-def prepass_pays(size, quads: int, overdraw: float = float("inf"), shadowed: bool = False) -> bool:
-    enough_pixels = size[0] * size[1] >= PREPASS_PIXELS_PER_QUAD * quads
-    return enough_pixels and (shadowed or overdraw >= PREPASS_MIN_OVERDRAW)
+def prepass_pays(quad_pixels: float, overdraw: float, shadowed: bool = False) -> bool:
+    """Draw the depth pre-pass? `quad_pixels`: the quads' mean area in pixels;
+    `overdraw`: how many quads cover a pixel of the molecule's rectangle."""
+    least = PREPASS_MIN_OVERDRAW_SHADOWED if shadowed else PREPASS_MIN_OVERDRAW
+    return quad_pixels >= PREPASS_MIN_QUAD_PIXELS and overdraw >= least
 
 
 def proxy_area(rows: np.ndarray, connector: bool) -> float:
-    """The area of the group's quads (instance rows, instances.INSTANCE_LAYOUTS): an
-    atom's square of side 2r; a half-bond's rectangle, 2r across its length plus r."""
+    """The area of the group's quads (instance rows, instances.instance_layout): an
+    atom's square of side 2r; a bond row's rectangle, 2r across its length plus r."""
     if connector:
         radii = rows[:, 6].astype(float)
         lengths = np.linalg.norm(rows[:, 3:6] - rows[:, 0:3], axis=1)
