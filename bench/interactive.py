@@ -4,8 +4,10 @@
 
 What the window does during a drag, without the window: the view turns a little
 every frame, AdaptiveResolution (molstyle/window/adaptive.py) picks the render
-scale from the measured frame times, and each frame is presented, upscaled, into
-a full-size target (as onto the screen) and finished. After the warm-up frames
+scale from the measured frame times, the renderer is told the view moves
+(Renderer.set_interacting: the effects' moving variants), and each frame is
+presented, upscaled, into a full-size target (as onto the screen) and finished.
+Every built-in stylesheet (stylesheets/*.json) unless --styles names some. After the warm-up frames
 let the scale settle, `--frames` frames are timed; then as many at full quality
 (scale 1, the frame the window draws when the view stops). Both in one run, per
 style, interleaved per round so machine drift hits both alike; with --culling
@@ -23,12 +25,17 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from molstyle.bench import cases  # noqa: E402
 
-BUILTIN_STYLES = ("default", "education", "education-dot", "education-hull", "scientific",
-                  "advertisement")
+
+
+def builtin_styles() -> list:
+    """Every stylesheet the package ships (stylesheets/*.json), by name."""
+    from molstyle.style.sources import builtin_names
+    return builtin_names()
 
 
 def timed(ctx, renderer, target, scale) -> float:
     renderer.set_render_scale(scale)
+    renderer.set_interacting(scale < 1.0)    # as the window does (window/app.py: draw)
     start = time.perf_counter()
     renderer.present(renderer.render_frame(), target)
     ctx.finish()
@@ -123,7 +130,7 @@ def run(args) -> dict:
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="bench/interactive.py", description=__doc__.splitlines()[0])
     parser.add_argument("molecules", nargs="*", default=["4hhb"], help="reference-set names or files")
-    parser.add_argument("--styles", default=",".join(BUILTIN_STYLES))
+    parser.add_argument("--styles", default=None, help="comma-separated; default: every built-in style")
     parser.add_argument("--geometry", choices=("auto", "mesh", "impostor"), default=None)
     parser.add_argument("--size", default="1024x768")
     parser.add_argument("--culling", default="on", help="on, off or on,off (both, in one run)")
@@ -133,6 +140,7 @@ def main(argv=None) -> int:
     parser.add_argument("--step", type=float, default=2.0)
     parser.add_argument("--json", type=Path, default=None)
     args = parser.parse_args(argv)
+    args.styles = args.styles or ",".join(builtin_styles())
     result = run(args)
     if args.json:
         args.json.write_text(json.dumps(result, indent=1) + "\n")

@@ -75,6 +75,9 @@ class Frame:
     frame_index: int = 0                  # the molecule's frame (model) drawn
     render_scale: float = 1.0             # the G-buffer's size over the target's (adaptive resolution)
     feature_radius: float = 0.5           # median radius of what is drawn (spheres, cartoon ribbons)
+    # the view is moving (a drag, a turn): the frame is seen for a moment, at a reduced
+    # render scale, and an effect may take a cheaper variant of itself (its look kept)
+    interacting: bool = False
 
     @property
     def size(self) -> Tuple[int, int]:

@@ -73,6 +73,7 @@ class Renderer:
         self.timer = PassTimer(ctx, enabled=profile)
         self.gbuffer = GBuffer(ctx, self.size)
         self.render_scale = 1.0                       # set_render_scale: fewer pixels while interacting
+        self.interacting = False                      # set_interacting: the view is moving
         self._spare_gbuffer: Optional[GBuffer] = None  # the other scale's, kept for the switch back
         self.presenter = Presenter(ctx, self.programs)
         self.last_frame: Optional[Frame] = None     # the frame render_frame drew last (present)
@@ -118,7 +119,7 @@ class Renderer:
                      selections=self._selections, pixel_scale=self.pixel_ratio * self.render_scale,
                      timer=self.timer, lights=self.lights, bounds=self._drawables_bounds,
                      frame_index=self.frame_index, render_scale=self.render_scale,
-                     feature_radius=self._feature_radius)
+                     feature_radius=self._feature_radius, interacting=self.interacting)
 
     def scene_pass(self, frame: Frame) -> None:
         self.gbuffer.use_id(self._chain.needs_id)
@@ -275,6 +276,12 @@ class Renderer:
         self._release_spare_gbuffer()
         self._spare_gbuffer, self.gbuffer = self.gbuffer, GBuffer(self.ctx, size)
         self._chain.scratch.release()   # the effects' targets of a size not used again
+
+    def set_interacting(self, moving: bool) -> None:
+        """The view is moving (the window's drag, bench/interactive.py): the frames'
+        Frame.interacting, so effects may draw a cheaper variant of themselves
+        until a still frame (False) draws them in full."""
+        self.interacting = bool(moving)
 
     def _release_spare_gbuffer(self) -> None:
         if self._spare_gbuffer is not None:

@@ -8,30 +8,34 @@ seconds it draws one frame at full quality. Pure Python, given a clock, so the
 policy is unit-tested without a window.
 
 The scale follows the measured frame time: cost ~ fixed + fill * scale^2, so the
-next scale is the last times sqrt(budget / time) (damped, in steps of 1/8 so the
+next scale is the last times sqrt(budget / time) (damped, in steps of 1/10 so the
 G-buffer is not reallocated every frame for a tiny change).
 """
 import math
 from typing import Optional
 
-BUDGET_S = 1.0 / 30.0        # interactive frame budget
+BUDGET_S = 1.0 / 30.0        # interactive frame budget (issue 15: 30 FPS while moving)
 SETTLE_S = 0.25              # still this long: the full-quality frame
-# Not below half: at a quarter the picture is a mosaic (issue 15), and there a
-# frame's fixed cost (vertex work, the full-size present) is most of it anyway:
-# 4HHB `default` drew in 44 ms at 0.25 and 45 ms at 0.05 (llvmpipe, one run).
-MIN_SCALE, MAX_SCALE = 0.5, 1.0
-FIRST_SCALE = 0.5            # the first moving frame, before anything is measured
-STEP = 1.0 / 8.0
+# Not below 0.6 (issue 15: the moving picture at a scale of at least 0.6 on 4HHB,
+# 0.5 on 9BHH; one floor for both): below it the picture turns to a mosaic, and a
+# frame's fixed cost (vertex work, shadow maps, the full-size present) is most of
+# it anyway: 4HHB `default` drew in 44 ms at 0.25 and 45 ms at 0.05 (llvmpipe, one
+# run). Where the machine cannot hold the budget at 0.6 the frames are slower,
+# not coarser.
+MIN_SCALE, MAX_SCALE = 0.6, 1.0
+FIRST_SCALE = MIN_SCALE      # the first moving frame, before anything is measured
+STEP = 0.1
 
 
 def quantize(scale: float) -> float:
-    return min(MAX_SCALE, max(MIN_SCALE, round(scale / STEP) * STEP))
+    return min(MAX_SCALE, max(MIN_SCALE, round(round(scale / STEP) * STEP, 6)))
 
 
 class AdaptiveResolution:
     def __init__(self, budget_s: float = BUDGET_S, settle_s: float = SETTLE_S, enabled: bool = True):
         self.budget_s, self.settle_s, self.enabled = budget_s, settle_s, enabled
         self.interactive_scale = FIRST_SCALE
+        self._estimate = FIRST_SCALE             # the scale the budget asks for, before quantizing
         self._moved_at: Optional[float] = None   # last view change not yet drawn at full quality
         self.last_scale = 1.0                    # what the last frame was drawn at
 
@@ -55,8 +59,11 @@ class AdaptiveResolution:
                 self._moved_at = None    # the full-quality frame is on screen
             return
         wanted = scale * math.sqrt(self.budget_s / max(seconds, 1e-4))
-        # damped: halfway in the log, so one slow frame (a hiccup) does not halve it
-        self.interactive_scale = quantize(math.sqrt(scale * wanted))
+        # damped: halfway in the log, so one slow frame (a hiccup) does not halve it;
+        # the estimate is kept unquantized, so a need smaller than a step still adds up
+        estimate = math.sqrt(self._estimate * wanted)
+        self._estimate = min(MAX_SCALE, max(MIN_SCALE, estimate))
+        self.interactive_scale = quantize(self._estimate)
 
     def full_frame_due(self, now: float) -> bool:
         """The view has come to rest after frames drawn at a reduced scale."""

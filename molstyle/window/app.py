@@ -159,6 +159,9 @@ class Window:
         start = self.clock()
         scale = 1.0 if capture else self.adaptive.scale_for_frame(start)
         self.renderer.set_render_scale(scale)
+        # a moving view (drawn reduced, so a full frame follows when it rests): the
+        # effects' cheaper variants (Frame.interacting)
+        self.renderer.set_interacting(scale < 1.0)
         if not refine:
             self.accumulation.reset()
         full = scale >= 1.0 and self.accumulate

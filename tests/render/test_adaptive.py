@@ -130,16 +130,16 @@ def test_the_scale_follows_the_frame_time_within_bounds():
 
 
 def test_the_scale_settles_where_the_budget_is_met():
-    # a renderer whose frame costs 10 ms + 160 ms x scale^2: the budget of 50 ms
-    # is met at scale 0.5; the policy should get there and stay
+    # a renderer whose frame costs 10 ms + 80 ms x scale^2: the budget of 50 ms
+    # is met at scale 0.71; the policy should get there and stay
     adaptive = AdaptiveResolution(budget_s=0.05, settle_s=10.0)
     adaptive.view_changed(0.0)
     for _ in range(30):
         scale = adaptive.scale_for_frame(0.0)
-        adaptive.frame_done(scale, 0.010 + 0.160 * scale ** 2, 0.0)
-    assert abs(adaptive.interactive_scale - 0.5) <= STEP
+        adaptive.frame_done(scale, 0.010 + 0.080 * scale ** 2, 0.0)
+    assert abs(adaptive.interactive_scale - 0.71) <= STEP
 
 
 def test_quantize():
     assert quantize(0.01) == MIN_SCALE and quantize(3.0) == MAX_SCALE
-    assert quantize(0.52) == 0.5 and quantize(0.57) == 0.625
+    assert quantize(0.52) == 0.6 and quantize(0.66) == 0.7 and quantize(0.84) == 0.8

@@ -1,14 +1,23 @@
-"""The moving picture keeps half the resolution at least (issue 15: no mosaic):
-however slow the frames, the adaptive scale stops at 0.5."""
+"""The moving picture keeps 0.6 of the resolution at least (issue 15: 4HHB moves
+at a render scale of at least 0.6, no mosaic): however slow the frames, the
+adaptive scale stops there, and the first moving frame starts there."""
 from molstyle.window.adaptive import AdaptiveResolution
 
 
-def test_slow_frames_stop_at_half_the_resolution():
+def test_slow_frames_stop_at_six_tenths_of_the_resolution():
     adaptive = AdaptiveResolution(budget_s=1.0 / 30.0)
-    now = 0.0
+    now, scales = 0.0, []
     for _ in range(20):
         adaptive.view_changed(now)
         scale = adaptive.scale_for_frame(now)
+        scales.append(scale)
         adaptive.frame_done(scale, 1.0, now)     # one second a frame: far over budget
         now += 0.01
-    assert adaptive.scale_for_frame(now) == 0.5
+    assert adaptive.scale_for_frame(now) == 0.6
+    assert min(scales) == 0.6
+
+
+def test_the_first_moving_frame_is_drawn_at_the_floor_or_above():
+    adaptive = AdaptiveResolution(budget_s=1.0 / 30.0)
+    adaptive.view_changed(0.0)
+    assert adaptive.scale_for_frame(0.0) >= 0.6

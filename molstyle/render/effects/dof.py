@@ -73,7 +73,8 @@ class DOFPass(EffectPass):
     glsl = ("post/dof_split.frag", "post/dof_blur.frag", "post/dof_compose.frag")
     glsl_variants = tuple((fragment, defines) for fragment in glsl for defines in (
         {"DOF_NO_NEAR": True}, {"DOF_NO_FAR": True}, {"DOF_ONE_RADIUS": True},
-        {"DOF_NO_NEAR": True, "DOF_ONE_RADIUS": True}, {"DOF_TAPS": 9}))   # layer_defines, blur_kernel
+        {"DOF_NO_NEAR": True, "DOF_ONE_RADIUS": True}, {"DOF_NO_FAR": True, "DOF_ONE_RADIUS": True},
+        {"DOF_TAPS": 9}))   # layer_defines, blur_kernel
     internal_uniforms = frozenset({"u_direction", "u_kernel", "u_atom_radius"})
 
     def __init__(self):
@@ -158,11 +159,14 @@ def kept_targets(defines: dict) -> list:
 
 def layer_defines(post, layers: dict) -> dict:
     """The shaders' variant: DOF_ONE_RADIUS where every visible atom has the same
-    radius (the median is each one's: none is measured, post/dof_layers.glsl);
+    radius (the median is each one's: none is measured, post/dof_layers.glsl), and
+    while the view moves (Frame.interacting: the radius measured from the normals
+    is most of the split pass; with the median an atom whose radius is far from it
+    may sit a little off its layer for the moment the view moves, the blur is the same);
     DOF_NO_NEAR, DOF_NO_FAR where no pixel of the molecule can fall in that layer
     (the background, far, blurs to itself): its half of the work is left out."""
     radii = post.frame.selections.radii[post.frame.selections.visible]
-    one = len(radii) == 0 or float(radii.max() - radii.min()) <= 1e-4 * float(radii.max())
+    one = post.frame.interacting or len(radii) == 0 or float(radii.max() - radii.min()) <= 1e-4 * float(radii.max())
     low, high = pixel_depth_range(post, layers, 0.0 if one else 4.0 * layers["u_atom_radius"])
     tr = layers["u_layers"]
     defines = {"DOF_ONE_RADIUS": one, "DOF_NO_NEAR": low >= tr[1], "DOF_NO_FAR": high < tr[2]}
