@@ -8,20 +8,49 @@ footprint by depth and keeps the silhouette one output pixel wide, the colours
 of both sides their own. The depth is the frame's own (the G-buffer it was drawn
 into), packed with the colour at the reduced size first (upscale_pack.frag), so
 the full-size pass reads four RGBA8 texels per pixel. At scale 1 (and for the
-overlays) the present pass is the plain copy.
+overlays) the present pass is the plain copy; outside the rectangle where the
+frame differs from the background the copy alone (the upscale of flat texels is
+the copy), inside it the upscale alone.
+
+On llvmpipe a branch runs both of its sides (a full-screen upscale behind an
+`if` that no pixel takes costs what the upscale costs) and a pass of 4x4 blocks
+that all discard costs more than a copy, so a cheaper path for the pixels whose
+2x2 texels are one surface, or a separate pass for the edges, saves nothing:
+the cost is the four fetches and the split, per pixel of the region.
 """
-from typing import Optional, Tuple
+from typing import List, Optional, Tuple
 
 import moderngl
 
 from molstyle.render.postchain import FULLSCREEN
 from molstyle.render.programs import set_uniforms
-from molstyle.render.region import scaled
+from molstyle.render.region import grown, scaled
 
 COPY_FRAGMENT = "post/copy.frag"
 UPSCALE_FRAGMENT = "post/upscale.frag"
 PACK_FRAGMENT = "post/upscale_pack.frag"
 SPLIT_ANGSTROM = 1.5     # a depth step this deep separates two surfaces
+
+
+def depth_map(camera, front: float, back: float) -> Tuple[float, float, float, float]:
+    """(a, b, c, e): (a d + b) / (c d + e) is the view distance at depth-buffer
+    value d across [front, back] (0 to 1) in 254 of 255 steps. Perspective: the
+    distance is n f / (f - d (f - n)); orthographic: n + d (f - n)."""
+    n, f = float(camera.near), float(camera.far)
+    span = max(back - front, 1e-3) * 255.0 / 254.0
+    if camera.orthographic:
+        return f - n, n - front, 0.0, span
+    return front * (f - n), n * f - front * f, -span * (f - n), span * f
+
+
+def around(area, inside) -> List[Tuple[int, int, int, int]]:
+    """`area` (x, y, w, h) less the rectangle `inside` it, as up to four
+    rectangles (below, above, left, right)."""
+    ax, ay, aw, ah = area
+    x, y, w, h = inside
+    bands = [(ax, ay, aw, y - ay), (ax, y + h, aw, ay + ah - y - h),
+             (ax, y, x - ax, h), (x + w, y, ax + aw - x - w, h)]
+    return [band for band in bands if band[2] > 0 and band[3] > 0]
 
 
 class Presenter:
@@ -40,13 +69,16 @@ class Presenter:
         full = target.viewport
         area = viewport or full
         depth = self._depth_for(texture, area, frame)
-        if depth is None or region is not None:
+        inside = None if depth is None or region is None else self._on_target(region, texture, area)
+        # the copy: all of it (nothing to upscale), around the region, or none (no region)
+        for band in [None] if depth is None else [] if inside is None else around(area, inside):
             texture.use(location=0)
-            self._pass(COPY_FRAGMENT, {"t_color": 0}, target, area)
+            self._pass(COPY_FRAGMENT, {"t_color": 0}, target, area, band)
         if depth is not None and region != (0, 0, 0, 0):
-            values = self._pack(texture, depth, frame, region)
+            # the packed texels one beyond the region too: the 2x2 reads at its border
+            values = self._pack(texture, depth, frame, grown(region, 1, texture.size))
             values["u_scale"] = (texture.width / area[2], texture.height / area[3])
-            self._pass(UPSCALE_FRAGMENT, values, target, area, region and self._on_target(region, texture, area))
+            self._pass(UPSCALE_FRAGMENT, values, target, area, inside)
         target.viewport = full
 
     def _pass(self, fragment, values, target, area, scissor=None) -> None:
@@ -78,12 +110,11 @@ class Presenter:
             packed = self.ctx.texture(texture.size, 4)
             self._packed = (packed, self.ctx.framebuffer(color_attachments=[packed]))
         packed, fbo = self._packed
-        camera, (front, back) = frame.camera, frame.depth_range
+        front, back = frame.depth_range
         pack = self.programs.get(FULLSCREEN, PACK_FRAGMENT)
         texture.use(location=0)
         depth.use(location=1)
-        set_uniforms(pack, {"t_color": 0, "t_depth": 1, "u_near": camera.near, "u_far": camera.far,
-                            "u_orthographic": camera.orthographic, "u_depth_range": (front, back)})
+        set_uniforms(pack, {"t_color": 0, "t_depth": 1, "u_depth_map": depth_map(frame.camera, front, back)})
         fbo.scissor = region       # the upscale reads no texel outside it
         fbo.use()
         self._vao(pack).render(moderngl.TRIANGLES, vertices=3)
