@@ -15,6 +15,7 @@ on,off the two renderers' frames interleave too (A B A B ...).
 """
 import argparse
 import datetime
+import itertools
 import json
 import os
 import sys
@@ -33,9 +34,12 @@ def builtin_styles() -> list:
     return builtin_names()
 
 
-def timed(ctx, renderer, target, scale) -> float:
+def timed(ctx, renderer, target, scale, antialias="off") -> float:
     renderer.set_render_scale(scale)
     renderer.set_interacting(scale < 1.0)    # as the window does (window/app.py: draw)
+    # FXAA: "window" as the window draws it (full frames; a reduced one is anti-aliased
+    # by the upscale), "always" on every frame (the window before issue 15), "off" none
+    renderer.antialias = antialias == "always" or (antialias == "window" and scale >= 1.0)
     start = time.perf_counter()
     renderer.present(renderer.render_frame(), target)
     ctx.finish()
@@ -45,9 +49,9 @@ def timed(ctx, renderer, target, scale) -> float:
 class Variant:
     """One renderer under its own adaptive resolution, with the times it measured."""
 
-    def __init__(self, ctx, renderer, args):
+    def __init__(self, ctx, renderer, args, antialias="off"):
         from molstyle.window.adaptive import AdaptiveResolution
-        self.renderer = renderer
+        self.renderer, self.antialias = renderer, antialias
         self.adaptive = AdaptiveResolution(budget_s=1.0 / args.target_fps, settle_s=1e9)
         self.texture = ctx.texture(renderer.size, 4)
         self.target = ctx.framebuffer(color_attachments=[self.texture])
@@ -58,12 +62,12 @@ class Variant:
         self.renderer.set_view(view)
         self.adaptive.view_changed(0.0)
         scale = self.adaptive.scale_for_frame(0.0)
-        seconds = timed(ctx, self.renderer, self.target, scale)
+        seconds = timed(ctx, self.renderer, self.target, scale, self.antialias)
         self.adaptive.frame_done(scale, seconds, 0.0)
         if measured:
             self.moving.append(seconds * 1000.0)
             self.scales.append(scale)
-            self.still.append(timed(ctx, self.renderer, self.target, 1.0) * 1000.0)
+            self.still.append(timed(ctx, self.renderer, self.target, 1.0, self.antialias) * 1000.0)
 
     def summary(self) -> dict:
         from molstyle.bench.stats import spread
@@ -106,19 +110,21 @@ def run(args) -> dict:
                 style = load_style(style_name)
                 variants = {}
                 try:
-                    for culling in args.culling.split(","):   # on, off: interleaved, same run
-                        variants[culling] = Variant(ctx, Renderer(ctx, molecule, style, size=size,
-                                                                  geometry=args.geometry,
-                                                                  culling=culling == "on"), args)
+                    for key in itertools.product(args.culling.split(","), args.antialias.split(",")):
+                        renderer = Renderer(ctx, molecule, style, size=size, geometry=args.geometry,
+                                            culling=key[0] == "on")   # variants interleaved, same run
+                        variants[key] = Variant(ctx, renderer, args, antialias=key[1])
                     measure(ctx, variants, args)
                     rows = {c: {**v.summary(), "geometry": v.renderer.geometry_mode()} for c, v in variants.items()}
                 finally:
                     for variant in variants.values():
                         variant.release()
-                for culling, row in rows.items():
-                    row.update(molecule=case.path.name, atoms=molecule.n_atoms, style=style_name, culling=culling)
+                for (culling, antialias), row in rows.items():
+                    row.update(molecule=case.path.name, atoms=molecule.n_atoms, style=style_name, culling=culling,
+                               antialias=antialias)
                     result["cases"].append(row)
-                    print(f"{case.path.name:14s} {style_name:15s} {row['geometry']:8s} culling {culling:3s} "
+                    print(f"{case.path.name:14s} {style_name:16s} {row['geometry']:8s} culling {culling:3s} "
+                          f"fxaa {antialias:6s} "
                           f"interactive {row['interactive_fps']:6.1f} fps (scale {row['scale_median']:.3f})   "
                           f"full {row['full_fps']:6.2f} fps", file=sys.stderr, flush=True)
     finally:
@@ -134,6 +140,8 @@ def main(argv=None) -> int:
     parser.add_argument("--geometry", choices=("auto", "mesh", "impostor"), default=None)
     parser.add_argument("--size", default="1024x768")
     parser.add_argument("--culling", default="on", help="on, off or on,off (both, in one run)")
+    parser.add_argument("--antialias", default="off",
+                        help="FXAA: off, window (full frames only, as the window), always; or a list, interleaved")
     parser.add_argument("--target-fps", type=float, default=30.0, help="the interactive frame budget")
     parser.add_argument("--frames", type=int, default=10)
     parser.add_argument("--warmup", type=int, default=6, help="frames for the scale to settle")

@@ -170,7 +170,9 @@ class Window:
             # (a finished mean is presented again as it is, under the FPS meter)
             first = self.accumulation.count == 0
             self.renderer.jitter = jitter(self.accumulation.count) if full else (0.0, 0.0)
-            self.renderer.antialias = first     # the jittered frames' mean needs no FXAA
+            # the jittered frames' mean needs no FXAA, nor does a reduced frame: the
+            # depth-aware upscale draws its silhouettes anti-aliased (render/upscale.py)
+            self.renderer.antialias = first and scale >= 1.0
             shown = self.renderer.render_frame()
             self.renderer.jitter, self.renderer.antialias = (0.0, 0.0), True
             self._texture = self.accumulation.add(self.renderer.unfiltered, shown) if full else shown
