@@ -47,31 +47,35 @@ def silhouette_length(image):
     return int((mask & ~erode(mask, 1)).sum())
 
 
-def test_silhouettes_stay_sharp_at_half_scale(gl_ctx, caffeine):
+@pytest.mark.parametrize("scale", [0.5, 0.6])   # 0.6: the adaptive floor (window/adaptive.py)
+def test_silhouettes_stay_sharp_at_reduced_scale(gl_ctx, caffeine, scale):
     full = presented(gl_ctx, caffeine, FLAT, 1.0)
     palette = np.unique(full.reshape(-1, 3), axis=0)
     assert 3 <= len(palette) <= 6, "the flat style gives one colour per element"
     edge = silhouette_length(full)
     # transition width: mixed pixels per silhouette pixel
-    width = {aware: mixed_pixels(presented(gl_ctx, caffeine, FLAT, 0.5, aware), palette).sum() / edge
+    width = {aware: mixed_pixels(presented(gl_ctx, caffeine, FLAT, scale, aware), palette).sum() / edge
              for aware in (True, False)}
     assert width[False] > 1.0             # bilinear: a ramp a low-resolution texel wide
     assert width[True] < 0.6 * width[False]
-    assert width[True] < 1.0              # within a pixel: an anti-aliased edge
+    # within a pixel: an anti-aliased edge (at 0.6 the bonds' colour splits, one
+    # surface, are bilinear over 1.7 pixels and add to the count: 1.09 measured)
+    assert width[True] < {0.5: 1.0, 0.6: 1.2}[scale]
 
 
-def test_the_upscale_keeps_shape_and_colours(gl_ctx, caffeine):
+@pytest.mark.parametrize("scale", [0.5, 0.6])
+def test_the_upscale_keeps_shape_and_colours(gl_ctx, caffeine, scale):
     full = presented(gl_ctx, caffeine, FLAT, 1.0)
     error = {}
     for aware in (True, False):
-        image = presented(gl_ctx, caffeine, FLAT, 0.5, aware)
+        image = presented(gl_ctx, caffeine, FLAT, scale, aware)
         mask, expected = foreground(image), foreground(full)
         # the shape: pixels on the wrong side of the silhouette, per silhouette pixel
         assert (mask ^ expected).sum() / silhouette_length(full) < 1.5
         error[aware] = np.abs(image.astype(int) - full.astype(int)).mean()
     assert error[True] < error[False]
     inside = erode(foreground(full), 3)
-    image = presented(gl_ctx, caffeine, FLAT, 0.5)
+    image = presented(gl_ctx, caffeine, FLAT, scale)
     assert np.abs(image[inside].astype(int) - full[inside].astype(int)).max(axis=1).mean() < 8
 
 
