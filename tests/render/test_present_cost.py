@@ -11,7 +11,6 @@ from molstyle.molecule import read_molecule
 from molstyle.providers.camera import View
 from molstyle.render.region import grown
 from molstyle.render.renderer import Renderer
-from molstyle.render.upscale import depth_map
 from molstyle.style.loader import load_style
 from tests.conftest import BUNDLED_MOLECULES
 from tests.scenes import light, style
@@ -53,6 +52,7 @@ def view_distance(camera, d):
 
 @pytest.mark.parametrize("orthographic", [False, True])
 def test_the_pack_maps_depth_to_the_molecule_range_by_view_distance(gl_ctx, orthographic):
+    from molstyle.render.upscale import depth_map
     from tests.scenes import molecule
     mol = molecule(["C", "O"], [[0.0, 0.0, -4.0], [0.0, 0.0, 4.0]])
     renderer = Renderer(gl_ctx, mol, style(lights=(light((0, 0, 10)),), orthographic=orthographic), size=SIZE)
