@@ -1,5 +1,5 @@
 """outlinePost searches only the rings of samples its width reaches (issue 15: at
-render scale 0.6 a 1.5-pixel line is 0.9 pixels, one ring of the two its window
+render scale 0.6 a 1.5-pixel line is 1.1 pixels, one ring of the two its window
 holds; llvmpipe pays for a masked-off sample as for any other), and loses none:
 every sample within the width + 0.5 lies on a ring it searches, and the lines
 drawn at a reduced scale are the ones the full search draws."""
@@ -23,7 +23,7 @@ def test_every_sample_within_the_width_is_on_a_searched_ring(width):
 
 
 def test_a_reduced_scale_line_searches_one_ring_where_its_window_holds_two():
-    width = width_pixels(1.5, 0.6)
+    width = width_pixels(1.5, 0.6, 0.6)
     assert math.ceil(width + 0.5) == 2 and rings(width) == 1
 
 

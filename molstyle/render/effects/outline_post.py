@@ -3,9 +3,10 @@ where the object ID (shaders/common/object_id.glsl) changes.
 
 One full-screen pass (shaders/post/outline.frag) over the ID target the scene
 pass writes because this effect needs "id" (render/targets.py: GBuffer.use_id).
-The width is in pixels times the frame's pixel scale; the search takes only the
-rings of samples the width reaches (at a reduced render scale a 1.5-pixel line
-is 0.9 pixels wide: one ring of the two its 2-pixel window holds).
+The width is in pixels times the frame's pixel scale (at a reduced render scale:
+`width_pixels`, the ink kept on screen); the search takes only the rings of
+samples the width reaches (at render scale 0.6 a 1.5-pixel line is 1.1 pixels
+wide: one ring of the two its 2-pixel window holds).
 """
 import math
 
@@ -15,8 +16,14 @@ OUTLINE_FRAGMENT = "post/outline.frag"
 MAX_REACH = 9          # pixels: outline.frag's search window radius limit
 
 
-def width_pixels(width: float, pixel_scale: float) -> float:
-    return min(float(width) * pixel_scale, MAX_REACH - 1.0)
+def width_pixels(width: float, pixel_scale: float, render_scale: float = 1.0) -> float:
+    """The line width on the render target. outline.frag inks the pixels 1, 2, ...
+    away by what the width + 0.5 has left past them, a line of width - 0.5 pixels'
+    ink; at a reduced render scale (presented larger) the width shrinks so that
+    this ink, not the width, keeps its size on screen: a 1.5-pixel line at 0.6 is
+    1.1 pixels (0.6 of ink, 1.0 on screen), not 0.9 (0.4 of ink, two thirds)."""
+    full = float(width) * pixel_scale / render_scale
+    return min(render_scale * (full - 0.5) + 0.5, MAX_REACH - 1.0)
 
 
 def rings(width: float) -> int:
@@ -31,10 +38,10 @@ class OutlinePass(EffectPass):
     internal_uniforms = frozenset({"u_width_px", "u_reach", "u_rings"})
 
     def reach(self, post, properties):
-        return math.ceil(width_pixels(properties["width"], post.pixel_scale)) + 1
+        return math.ceil(width_pixels(properties["width"], post.pixel_scale, post.frame.render_scale)) + 1
 
     def run(self, post, properties) -> None:
-        width = width_pixels(properties["width"], post.pixel_scale)
+        width = width_pixels(properties["width"], post.pixel_scale, post.frame.render_scale)
         uniforms = {**self.uniforms(properties), "u_width_px": width, "u_reach": math.ceil(width + 0.5),
                     "u_rings": rings(width)}
         post.draw(post.program(OUTLINE_FRAGMENT), post.output,
