@@ -102,33 +102,31 @@ def run(args) -> dict:
               "target_fps": args.target_fps, "geometry": args.geometry, "frames": args.frames,
               "created": datetime.datetime.now().astimezone().isoformat(timespec="seconds"),
               "cases": []}
-    try:
-        for name in args.molecules:
-            case = cases.find_molecule(name)
-            molecule = cases.read_molecule(case.path)
-            for style_name in args.styles.split(","):
-                style = load_style(style_name)
-                variants = {}
-                try:
-                    for key in itertools.product(args.culling.split(","), args.antialias.split(",")):
-                        renderer = Renderer(ctx, molecule, style, size=size, geometry=args.geometry,
-                                            culling=key[0] == "on")   # variants interleaved, same run
-                        variants[key] = Variant(ctx, renderer, args, antialias=key[1])
-                    measure(ctx, variants, args)
-                    rows = {c: {**v.summary(), "geometry": v.renderer.geometry_mode()} for c, v in variants.items()}
-                finally:
-                    for variant in variants.values():
-                        variant.release()
-                for (culling, antialias), row in rows.items():
-                    row.update(molecule=case.path.name, atoms=molecule.n_atoms, style=style_name, culling=culling,
-                               antialias=antialias)
-                    result["cases"].append(row)
-                    print(f"{case.path.name:14s} {style_name:16s} {row['geometry']:8s} culling {culling:3s} "
-                          f"fxaa {antialias:6s} "
-                          f"interactive {row['interactive_fps']:6.1f} fps (scale {row['scale_median']:.3f})   "
-                          f"full {row['full_fps']:6.2f} fps", file=sys.stderr, flush=True)
-    finally:
-        ctx.release()
+    # the process's shared context (render/context.py): never released by its users
+    for name in args.molecules:
+        case = cases.find_molecule(name)
+        molecule = cases.read_molecule(case.path)
+        for style_name in args.styles.split(","):
+            style = load_style(style_name)
+            variants = {}
+            try:
+                for key in itertools.product(args.culling.split(","), args.antialias.split(",")):
+                    renderer = Renderer(ctx, molecule, style, size=size, geometry=args.geometry,
+                                        culling=key[0] == "on")   # variants interleaved, same run
+                    variants[key] = Variant(ctx, renderer, args, antialias=key[1])
+                measure(ctx, variants, args)
+                rows = {c: {**v.summary(), "geometry": v.renderer.geometry_mode()} for c, v in variants.items()}
+            finally:
+                for variant in variants.values():
+                    variant.release()
+            for (culling, antialias), row in rows.items():
+                row.update(molecule=case.path.name, atoms=molecule.n_atoms, style=style_name, culling=culling,
+                           antialias=antialias)
+                result["cases"].append(row)
+                print(f"{case.path.name:14s} {style_name:16s} {row['geometry']:8s} culling {culling:3s} "
+                      f"fxaa {antialias:6s} "
+                      f"interactive {row['interactive_fps']:6.1f} fps (scale {row['scale_median']:.3f})   "
+                      f"full {row['full_fps']:6.2f} fps", file=sys.stderr, flush=True)
     result["load_average"] = [round(v, 2) for v in os.getloadavg()]
     return result
 

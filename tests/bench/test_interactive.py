@@ -33,3 +33,6 @@ def test_the_window_s_fxaa_policy_beside_fxaa_always(tmp_path):
     for case in cases:
         assert case["style"] == "default" and case["interactive_fps"] > 0 and case["full_fps"] > 0
         assert min(case["scales"]) >= MIN_SCALE
+    # the process's shared context lives on (render/context.py: never released by its users)
+    from molstyle.render.context import headless_context
+    headless_context().finish()
