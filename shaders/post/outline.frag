@@ -14,7 +14,7 @@ uniform sampler2D t_id;
 uniform sampler2D t_depth;
 uniform float u_width_px;
 uniform int u_reach;             // ceil(u_width_px + 0.5): the search window's radius
-uniform int u_rings;             // floor(u_width_px + 0.5): the rings with a sample within the width
+uniform int u_rings;             // ceil(u_width_px + 0.5) - 1: the rings with a sample that inks
 uniform vec3 u_line_color;       // linear RGB
 uniform int u_level;             // 0 atom, 1 selection (the declaration's order)
 uniform bool u_background;
@@ -61,9 +61,8 @@ void main() {
     float depth = here_empty ? 2.0 : texelFetch(t_depth, pixel, 0).r;
     // rings of 8 directions at 1, 2, ... pixels, nearest first: the first ring
     // that inks this pixel ends the search (a diagonal sample is sqrt 2 further).
-    // Only the rings the width reaches: llvmpipe runs a ring for a block of pixels
-    // until all of them are done, a sample out of reach masked off costs what one
-    // in reach costs (a 1.5-pixel line at render scale 0.6 is 0.9 pixels: 1 ring, not 2)
+    // Only the rings that can ink (one nearer than u_width_px + 0.5): llvmpipe
+    // pays for a sample masked off as for any other (a 1.5-pixel line: 1 ring, not 2)
     float nearest = 1e9;
     for (int r = 1; r <= u_rings; ++r) {
         for (int k = 0; k < 8; ++k) {

@@ -5,8 +5,8 @@ One full-screen pass (shaders/post/outline.frag) over the ID target the scene
 pass writes because this effect needs "id" (render/targets.py: GBuffer.use_id).
 The width is in pixels times the frame's pixel scale (at a reduced render scale:
 `width_pixels`, the ink kept on screen); the search takes only the rings of
-samples the width reaches (at render scale 0.6 a 1.5-pixel line is 1.1 pixels
-wide: one ring of the two its 2-pixel window holds).
+samples that ink (`rings`: one for a 1.5-pixel line, at any scale, of the two
+its 2-pixel window holds).
 """
 import math
 
@@ -28,8 +28,10 @@ def width_pixels(width: float, pixel_scale: float, render_scale: float = 1.0) ->
 
 def rings(width: float) -> int:
     """The rings of samples outline.frag searches: those with a sample (the axis
-    one, r pixels away) within the width and its half pixel of fade."""
-    return math.floor(width + 0.5)
+    one, r pixels away) nearer than the width and its half pixel of fade (one
+    that far inks nothing: clamp(width + 0.5 - r) is 0). A 1.5-pixel line: one
+    ring, not the two of its window."""
+    return math.ceil(width + 0.5) - 1
 
 
 @register_pass("outlinePost")
