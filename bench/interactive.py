@@ -25,6 +25,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from molstyle.bench import cases  # noqa: E402
+from molstyle.bench.sampler import framed  # noqa: E402
 
 
 
@@ -59,7 +60,10 @@ class Variant:
 
     def frame(self, ctx, view, measured: bool) -> None:
         """One dragged frame at the adaptive scale, then (measured) one at full quality."""
-        self.renderer.set_view(view)
+        # the turn on the framing of the first view, as the window keeps it (no refit a frame)
+        self.renderer.set_view(framed(self.renderer, view))
+        if not measured:   # warm-up: short drags and rests, each rest a full frame the policy learns from
+            self.adaptive.frame_done(1.0, timed(ctx, self.renderer, self.target, 1.0, self.antialias), 0.0)
         self.adaptive.view_changed(0.0)
         scale = self.adaptive.scale_for_frame(0.0)
         seconds = timed(ctx, self.renderer, self.target, scale, self.antialias)

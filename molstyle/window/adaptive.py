@@ -9,7 +9,10 @@ policy is unit-tested without a window.
 
 The scale follows the measured frame time: cost ~ fixed + fill * scale^2, so the
 next scale is the last times sqrt(budget / time) (damped, in steps of 1/10 so the
-G-buffer is not reallocated every frame for a tiny change).
+G-buffer is not reallocated every frame for a tiny change). A reduced frame is
+drawn only where it pays: where the last full-size frame met the budget, or was
+no dearer than a reduced one (a scene bound by vertex work, 4HHB's cartoon: the
+upscale costs more than the pixels save), the view moves at full size.
 """
 import math
 from typing import Optional
@@ -25,6 +28,9 @@ SETTLE_S = 0.25              # still this long: the full-quality frame
 MIN_SCALE, MAX_SCALE = 0.6, 1.0
 FIRST_SCALE = MIN_SCALE      # the first moving frame, before anything is measured
 STEP = 0.1
+# a full-size frame this close to a reduced one's time (or cheaper) is drawn
+# instead: the reduction does not pay for its upscale
+REDUCTION_PAYS = 0.95
 
 
 def quantize(scale: float) -> float:
@@ -38,6 +44,8 @@ class AdaptiveResolution:
         self._estimate = FIRST_SCALE             # the scale the budget asks for, before quantizing
         self._moved_at: Optional[float] = None   # last view change not yet drawn at full quality
         self.last_scale = 1.0                    # what the last frame was drawn at
+        self._full_s: Optional[float] = None     # the last full-size frame's time
+        self._reduced_s: Optional[float] = None  # the last reduced frame's time
 
     def view_changed(self, now: float) -> None:
         self._moved_at = now
@@ -47,17 +55,25 @@ class AdaptiveResolution:
 
     def scale_for_frame(self, now: float) -> float:
         """The render scale for a frame drawn now."""
-        if not self.enabled or not self.moving(now):
+        if not self.enabled or not self.moving(now) or self._full_size_pays():
             return 1.0
         return self.interactive_scale
+
+    def _full_size_pays(self) -> bool:
+        if self._full_s is None:
+            return False
+        return self._full_s <= self.budget_s or (
+            self._reduced_s is not None and self._full_s <= REDUCTION_PAYS * self._reduced_s)
 
     def frame_done(self, scale: float, seconds: float, now: float) -> None:
         """Learn from a frame: a moving frame sets the next moving frame's scale."""
         self.last_scale = scale
         if scale >= 1.0:
+            self._full_s = seconds
             if not self.moving(now):
                 self._moved_at = None    # the full-quality frame is on screen
             return
+        self._reduced_s = seconds
         wanted = scale * math.sqrt(self.budget_s / max(seconds, 1e-4))
         # damped: halfway in the log, so one slow frame (a hiccup) does not halve it;
         # the estimate is kept unquantized, so a need smaller than a step still adds up
