@@ -11,8 +11,8 @@ The scale follows the measured frame time: cost ~ fixed + fill * scale^2, so the
 next scale is the last times sqrt(budget / time) (damped, in steps of 1/10 so the
 G-buffer is not reallocated every frame for a tiny change). A reduced frame is
 drawn only where it pays: where the last full-size frame met the budget, or was
-no dearer than a reduced one (a scene bound by vertex work, 4HHB's cartoon: the
-upscale costs more than the pixels save), the view moves at full size.
+no dearer than a reduced one (a scene bound by vertex work, where the upscale
+costs more than the pixels save), the view moves at full size.
 """
 import math
 from typing import Optional

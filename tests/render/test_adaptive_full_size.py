@@ -1,8 +1,7 @@
 """A reduced moving frame only where it pays (issue 15, interaction): a scene whose
-full-size frame meets the budget, or costs no more than a reduced one (4HHB's
-cartoon is vertex-bound: at 0.6 it drew in 37.6 ms with its upscale against 31.7 ms
-at full size), moves at full size; one that is over budget and cheaper reduced
-stays reduced."""
+full-size frame meets the budget, or costs no more than a reduced one (a scene
+bound by vertex work pays the upscale and saves little fill), moves at full size;
+one that is over budget and cheaper reduced stays reduced."""
 from molstyle.window.adaptive import FIRST_SCALE, AdaptiveResolution
 
 BUDGET = 1.0 / 30.0
