@@ -40,7 +40,6 @@ import argparse
 import dataclasses
 import shutil
 import statistics
-import subprocess
 import sys
 import tempfile
 import time
@@ -50,19 +49,16 @@ REPO = Path(__file__).resolve().parent.parent
 if str(REPO) not in sys.path:
     sys.path.insert(0, str(REPO))
 
+from bench.effect_cost import RootedPrograms, effect_post, interleaved, old_pass, report, timed  # noqa: E402
 from molstyle.cli.options import parse_size  # noqa: E402
 from molstyle.molecule import read_molecule  # noqa: E402
 from molstyle.render import effects  # noqa: E402
-from molstyle.render.glsl import preprocess  # noqa: E402
-from molstyle.render.postchain import PostChain, PostFrame  # noqa: E402
-from molstyle.render.programs import ProgramCache  # noqa: E402
 from molstyle.render.region import grown  # noqa: E402
 from molstyle.render.renderer import Renderer  # noqa: E402
 from molstyle.resources import shaders_dir  # noqa: E402
 from molstyle.style.loader import load_style  # noqa: E402
 
-PASS_MODULE = "molstyle/render/effects/edge.py"
-EFFECT = "edgePost"
+EFFECT, PASS_MODULE, PASS_CLASS, SHADERS = "edgePost", "molstyle/render/effects/edge.py", "EdgePass", ("edge",)
 
 # The floors' fragment shaders (bench only: what the pass's reads cost, no result).
 _CROSS = """
@@ -115,19 +111,6 @@ def discard_seed(seed: str) -> str:
     return text.replace("void main() {", "uniform vec4 u_background;\n\nvoid main() {")
 
 
-class RootedPrograms(ProgramCache):
-    """A program cache that reads the shaders from another folder."""
-
-    def __init__(self, ctx, root: Path):
-        super().__init__(ctx)
-        self.root = root
-
-    def _build(self, vertex, fragment, defines):
-        vs = preprocess(self.root, vertex, {**defines, "VERTEX_SHADER": True})
-        fs = preprocess(self.root, fragment, {**defines, "FRAGMENT_SHADER": True})
-        return self.ctx.program(vertex_shader=vs.text, fragment_shader=fs.text)
-
-
 class FloorPass:
     """A floor: one pass over the pass's region reading `textures` (PostFrame names);
     no fragment: the chain's fill outside the region only."""
@@ -153,22 +136,6 @@ def tiled_floor(fragment: str):
     return type(f"Tiled{Path(fragment).stem}", (cls,), {"seed": (fragment, {})})()
 
 
-def _source(against: str, path: str) -> str:
-    """A file of a commit (git) or of another checkout (a folder)."""
-    if Path(against).is_dir():
-        return (Path(against) / path).read_text()
-    return subprocess.run(["git", "-C", str(REPO), "show", f"{against}:{path}"], check=True,
-                          capture_output=True, text=True).stdout
-
-
-def _edge_shaders(against: str):
-    if Path(against).is_dir():
-        return [f"shaders/post/{p.name}" for p in (Path(against) / "shaders/post").glob("edge*")]
-    names = subprocess.run(["git", "-C", str(REPO), "ls-tree", "--name-only", against, "shaders/post/"],
-                           check=True, capture_output=True, text=True).stdout.split()
-    return [n for n in names if Path(n).name.startswith("edge")]
-
-
 def floor_programs(ctx, scratch: Path):
     """The shaders of this checkout plus the floors' (post/floor_<name>.frag)."""
     root = scratch / "floors"
@@ -179,98 +146,11 @@ def floor_programs(ctx, scratch: Path):
     return RootedPrograms(ctx, root)
 
 
-def old_pass(ctx, against: str, scratch: Path):
-    """The edgePost pass object of `against`, and its programs (its edge shaders)."""
-    root = scratch / f"old-{abs(hash(against))}"
-    shutil.copytree(shaders_dir(), root)
-    for stale in (root / "post").glob("edge*"):
-        stale.unlink()
-    for name in _edge_shaders(against):
-        (root / "post" / Path(name).name).write_text(_source(against, name))
-    namespace = {"__name__": "edge_old"}
-    declaration = effects.effect_pass(EFFECT).declaration   # imports every pass module first
-    saved = effects.register_pass
-    effects.register_pass = lambda name: (lambda cls: setattr(cls, "declaration", declaration) or cls)
-    try:
-        exec(compile(_source(against, PASS_MODULE), f"{against}:{PASS_MODULE}", "exec"), namespace)
-    finally:
-        effects.register_pass = saved
-    cls = next(v for v in namespace.values() if isinstance(v, type) and v.__name__ == "EdgePass")
-    return cls(), RootedPrograms(ctx, root)
-
-
-def edge_post(renderer):
-    """The chain's PostFrame, properties, input region and pass of the first edgePost effect."""
-    chain, frame = renderer._chain, renderer.last_frame
-    gbuffer, region = frame.gbuffer, frame.region
-    current = gbuffer.color
-    for resolved, effect in zip(chain.resolved, chain.effects):
-        post = PostFrame(frame, chain.ctx, chain.programs, chain.scratch, current,
-                         gbuffer.target_for(gbuffer.other(current)), chain.vaos)
-        if resolved.shader.name == EFFECT:
-            return post, resolved.properties, region, effect
-        region = grown(region, effect.reach(post, resolved.properties), post.size)
-        current = gbuffer.other(current)
-    raise SystemExit(f"the style has no {EFFECT} effect")
-
-
-class DrawWall:
-    """Wall time of every draw of a pass (a glFinish after each), by fragment shader:
-    PostFrame.draw, and the pass's own `points` draws where it has them."""
-
-    def __init__(self, ctx, effect):
-        self.ctx, self.ms, self.effect = ctx, {}, effect
-
-    def _timed(self, draw, name_of):
-        ctx, ms = self.ctx, self.ms
-
-        def timed_draw(*args, **kwargs):
-            ctx.finish()
-            start = time.perf_counter()
-            draw(*args, **kwargs)
-            ctx.finish()
-            name = name_of(*args)
-            ms[name] = ms.get(name, 0.0) + (time.perf_counter() - start) * 1e3
-        return timed_draw
-
-    def __enter__(self):
-        self._draw = PostFrame.draw
-        PostFrame.draw = self._timed(self._draw, lambda post, program, *rest: next(
-            (Path(key[1]).stem for key, p in post.programs._programs.items() if p is program), "?"))
-        self._points = getattr(self.effect, "points", None)
-        if self._points is not None:
-            self.effect.points = self._timed(self._points, lambda post, fragment, *rest: Path(fragment).stem + " points")
-        return self
-
-    def __exit__(self, *exc):
-        PostFrame.draw = self._draw
-        if self._points is not None:
-            del self.effect.points
-
-
-def timed(ctx, post, properties, region, effect, repeat: int) -> dict:
-    """{"total": ms a run, <fragment>: ms per draw kind} of `effect`: `repeat` runs
-    back to back between two glFinish, then one run a draw at a time."""
-    post.region = grown(region, effect.reach(post, properties), post.size)
-    ctx.finish()
-    start = time.perf_counter()
-    for _ in range(repeat):
-        if post.region is not None:
-            PostChain._background(post.output, post.frame)   # as the chain does first
-        effect.run(post, properties)
-    ctx.finish()
-    result = {"total": (time.perf_counter() - start) * 1e3 / repeat}
-    with DrawWall(ctx, effect) as draws:
-        effect.run(post, properties)
-    result.update(draws.ms)
-    return result
-
-
 def measure(ctx, path: Path, style, size, rounds: int, repeat: int, variants, floors) -> dict:
     renderer = Renderer(ctx, read_molecule(path), style, size=size)
     try:
         renderer.render_frame()
-        post, properties, region, new = edge_post(renderer)
+        post, properties, region, new = effect_post(renderer, EFFECT)
         passes = {"new": (new, post.programs), **variants,
                   "clear": (FloorPass(), floors),
                   "copy": (FloorPass("post/copy.frag", ("color",)), floors),
@@ -281,19 +161,9 @@ def measure(ctx, path: Path, style, size, rounds: int, repeat: int, variants, fl
         if hasattr(new, "seed"):
             passes["tiles-copy"] = (tiled_floor("post/edge_keep.frag"), floors)
             passes["tiles-depth"] = (tiled_floor("post/floor_depth.frag"), floors)
-        times = {name: [] for name in passes}
-        for index in range(rounds + 1):
-            for name, (effect, programs) in passes.items():
-                ms = timed(ctx, dataclasses.replace(post, programs=programs), properties, region, effect, repeat)
-                if index:   # round 0: compiles, first allocations
-                    times[name].append(ms)
-        result = {name: {k: statistics.median(run.get(k, 0.0) for run in runs) for k in runs[-1]}
-                  for name, runs in times.items()}
-        for name, runs in times.items():   # the ratio within each round: the machine's drift cancels
-            result[name]["per-round ratio to new"] = statistics.median(
-                run["total"] / new_run["total"] for run, new_run in zip(runs, times["new"]))
-        result["region"] = grown(region, new.reach(post, properties), post.size)
-        return result
+        result = interleaved(passes, lambda name, variant: timed(
+            ctx, dataclasses.replace(post, programs=variant[1]), properties, region, variant[0], repeat), rounds)
+        return result, grown(region, new.reach(post, properties), post.size)
     finally:
         renderer.release()
 
@@ -344,7 +214,8 @@ def main(argv=None):
     with tempfile.TemporaryDirectory() as scratch:
         variants = {}
         for index, against in enumerate(args.against):
-            variants["old" if index == 0 else f"old{index + 1}"] = old_pass(ctx, against, Path(scratch))
+            variants["old" if index == 0 else f"old{index + 1}"] = old_pass(
+                ctx, against, Path(scratch), EFFECT, PASS_MODULE, PASS_CLASS, SHADERS)
         floors = floor_programs(ctx, Path(scratch))
         for path in args.molecules:
             if args.frames:
@@ -353,16 +224,9 @@ def main(argv=None):
                     f"{name} " + ", ".join(f"{k} {v:.2f}" for k, v in parts.items()) for name, parts in ms.items()),
                     flush=True)
                 continue
-            ms = measure(ctx, path, style, size, args.rounds, args.repeat, variants, floors)
-            region = ms.pop("region")
-            total = {k: v["total"] for k, v in ms.items()}
-            print(f"{path.name} {args.style} {args.size} {EFFECT} wall ms a run (median of {args.rounds}, "
-                  f"region {region or 'whole screen'}): " +
-                  ", ".join(f"{k} {v:.2f}" for k, v in total.items()) + " | " +
-                  ", ".join(f"{k}/new {v / total['new']:.2f}" for k, v in total.items() if k != "new"),
-                  flush=True)
-            for name, parts in ms.items():
-                print(f"  {name}: " + ", ".join(f"{k} {v:.2f}" for k, v in parts.items() if k != "total"))
+            ms, region = measure(ctx, path, style, size, args.rounds, args.repeat, variants, floors)
+            report(f"{path.name} {args.style} {args.size} {EFFECT} wall ms a run (median of {args.rounds}, "
+                   f"region {region or 'whole screen'})", ms)
 
 
 if __name__ == "__main__":

@@ -17,18 +17,6 @@ PAIR = molecule(["C", "C"], [[-1.2, 1.2, 1.2], [0.6, -0.6, -0.5]])
 FROM = (-10, 10, 10)
 
 
-class Moving:
-    """A frame as the renderer makes it while the view moves (Frame.interacting)."""
-
-    interacting = True
-
-    def __init__(self, frame):
-        self._frame = frame
-
-    def __getattr__(self, name):
-        return getattr(self._frame, name)
-
-
 @pytest.fixture
 def map_draws(monkeypatch):
     """Counts the clears of shadow-map framebuffers: one per map drawn."""
@@ -76,12 +64,11 @@ def test_the_maps_are_drawn_again_only_when_something_moved(gl_ctx, map_draws):
 
 
 def moving_render(renderer):
-    still_frame = renderer.frame
-    renderer.frame = lambda: Moving(still_frame())
+    renderer.set_interacting(True)
     try:
         return image_of(renderer)
     finally:
-        del renderer.frame
+        renderer.set_interacting(False)
 
 
 def sizes_and_taps(shadow_pass):

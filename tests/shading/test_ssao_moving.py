@@ -5,7 +5,6 @@ object that has it until then) runs the occlusion with fewer kernel taps
 (moving_samples) and the same passes; the picture still darkens the crevice
 between two touching spheres and leaves their open faces alone.
 """
-import dataclasses
 
 import numpy as np
 import pytest
@@ -18,23 +17,6 @@ from tests.scenes import foreground, light, molecule, style
 SIZE = (192, 144)
 PAIR = molecule(["C", "C"], [[-1, 0, 0], [1, 0, 0]])   # touching at the image centre
 SSAO = [("ssaoPost", {"radius": 0.08, "ssao_factor": 2.0, "samples": 12})]
-
-
-class _Moving:
-    """The frame with `interacting` set, for a Frame that has no such field yet."""
-    interacting = True
-
-    def __init__(self, frame):
-        self._frame = frame
-
-    def __getattr__(self, name):
-        return getattr(self._frame, name)
-
-
-def moving(frame):
-    if "interacting" in {f.name for f in dataclasses.fields(frame)}:
-        return dataclasses.replace(frame, interacting=True)
-    return _Moving(frame)
 
 
 def render(gl_ctx, post, interacting, monkeypatch):
@@ -53,9 +35,7 @@ def render(gl_ctx, post, interacting, monkeypatch):
     monkeypatch.setattr(PostFrame, "program", named_program)
     monkeypatch.setattr(PostFrame, "draw", recorded_draw)
     renderer = Renderer(gl_ctx, PAIR, style(post=post, lights=[light((0, 0, 10))], atom_scale=1 / 1.7), size=SIZE)
-    if interacting:
-        frame = renderer.frame
-        monkeypatch.setattr(renderer, "frame", lambda: moving(frame()))
+    renderer.set_interacting(interacting)
     try:
         image = renderer.render_image().astype(int)
     finally:
