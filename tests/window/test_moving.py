@@ -6,7 +6,8 @@ import time
 from tests.window.test_window import drag, sheets, window  # noqa: F401 (fixtures)
 
 
-def test_a_drag_draws_interacting_frames_then_a_still_full_one(window):  # noqa: F811
+def recorded(window):
+    """(interacting, FXAA, render scale) of every frame the window draws from now on."""
     drawn = []
     render_frame = window.renderer.render_frame
 
@@ -16,6 +17,12 @@ def test_a_drag_draws_interacting_frames_then_a_still_full_one(window):  # noqa:
         drawn.append((frame.interacting, window.renderer.antialias, frame.render_scale))
         return color
     window.renderer.render_frame = recording
+    return drawn
+
+
+def test_a_drag_draws_interacting_frames_then_a_still_full_one(window):  # noqa: F811
+    drawn = recorded(window)
+    window.adaptive.budget_s = 1e-9   # no full-size frame meets it: the drag draws reduced
     window.step()
     drag(window, (60, 60), (90, 60))
     window.step()
@@ -26,3 +33,14 @@ def test_a_drag_draws_interacting_frames_then_a_still_full_one(window):  # noqa:
     window.step()
     # at rest: full quality, still, FXAA (the refinement's jittered frames follow)
     assert drawn[moving + 1] == (False, True, 1.0), drawn
+
+
+def test_a_scene_drawn_within_the_budget_moves_at_full_size(window):  # noqa: F811
+    # a budget every full frame meets (a fast machine's 1/30 s): reducing would only add the upscale
+    drawn = recorded(window)
+    window.adaptive.budget_s = 10.0
+    window.step()
+    assert drawn and drawn[-1][2] == 1.0
+    drag(window, (60, 60), (90, 60))
+    window.step()
+    assert drawn[-1] == (False, True, 1.0), drawn
