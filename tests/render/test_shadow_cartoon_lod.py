@@ -9,7 +9,6 @@ from molstyle.molecule import read_molecule
 from molstyle.render.renderer import Renderer
 from molstyle.style.loader import load_style_data
 from tests.conftest import REPO
-from tests.render.test_shadow_reuse import Moving
 
 SIZE = (320, 240)
 
@@ -23,7 +22,8 @@ def cartoon_only_education():
 
 def shadow_primitives(gl_ctx, renderer, moving=False) -> int:
     """Primitives the shadow pass draws for the renderer's current frame."""
-    frame = Moving(renderer.frame()) if moving else renderer.frame()
+    renderer.set_interacting(moving)
+    frame = renderer.frame()
     renderer.shadows._drawn = None   # as after a move
     query = gl_ctx.query(primitives=True)
     with query:
