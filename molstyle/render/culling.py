@@ -24,6 +24,7 @@ from typing import List, Tuple
 import moderngl
 import numpy as np
 
+from molstyle.render.impostors import PointDraw, point_vertex_array
 from molstyle.render.scene import vertex_array
 
 PIXEL_MARGIN = 0.05        # pixels: float rounding and llvmpipe's 1/256 px vertex snapping
@@ -199,7 +200,10 @@ class CulledGroup:
         self.impostor = drawables.geometry == "impostor"
         mesh = drawables.cylinder if group.connector else drawables.sphere
         self.buffer = ctx.buffer(reserve=4)
-        self.vaos = {kind: vertex_array(ctx, draw.program, mesh, self.buffer, group.connector, draw.colour)
+        # point sprites (impostors.PointDraw) draw the same rows one vertex each
+        self.vaos = {kind: point_vertex_array(ctx, draw.program, self.buffer, draw.colour)
+                     if isinstance(draw, PointDraw)
+                     else vertex_array(ctx, draw.program, mesh, self.buffer, group.connector, draw.colour)
                      for kind, draw in group.draws.items()}
         self.count = 0
         self.kept = np.zeros(0, np.int64)           # indices into data of the drawn instances
@@ -284,7 +288,7 @@ class SceneCulling:
 
     def draw(self, i: int, kind: str):
         group = self.groups[i]
-        if kind != "shade":            # the shading pass follows the pre-pass's choice
+        if not kind.endswith("shade"):   # the shading pass follows the pre-pass's choice
             self._skipped = not self._pays()
             if self._skipped and self._culled_key is not None:
                 # culling stopped paying: the compacted copies (1M atoms: about 100

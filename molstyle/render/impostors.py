@@ -13,15 +13,16 @@ instance arrays (instances.SceneGeometry), so the scene pass, the hull and the
 shadow pass draw either (scene.Drawables); the proxies stand where the meshes do
 (`sphere`, `cylinder`), with the same `a_position` attribute.
 """
+from dataclasses import dataclass
 from typing import Dict, Optional, Sequence
 
 import moderngl
 import numpy as np
 
 from molstyle.providers.shaders import ResolvedShader
-from molstyle.render.instances import SceneGeometry
-from molstyle.render.programs import ProgramCache
-from molstyle.render.scene import Drawables, Mesh, scene_defines
+from molstyle.render.instances import SceneGeometry, instance_layout
+from molstyle.render.programs import ProgramCache, set_uniforms
+from molstyle.render.scene import Draw, Drawables, Mesh, object_group, scene_defines, write_block
 
 SPHERE_IMPOSTOR_VERTEX = "geometry/sphere_impostor.vert"
 CYLINDER_IMPOSTOR_VERTEX = "geometry/cylinder_impostor.vert"
@@ -68,9 +69,28 @@ def impostor_program_variants(shader_glsl: str):
         yield vertex, IMPOSTOR_FRAGMENT, {"SHADING": f'"{shader_glsl}"', **connector, **TESTED}
     yield SPHERE_IMPOSTOR_VERTEX, IMPOSTOR_DEPTH_FRAGMENT, {}
     yield CYLINDER_IMPOSTOR_VERTEX, IMPOSTOR_DEPTH_FRAGMENT, {"CONNECTOR": True}
+    # atoms as point sprites (POINTS_OF): the same three
+    yield SPHERE_IMPOSTOR_VERTEX, IMPOSTOR_FRAGMENT, {"SHADING": f'"{shader_glsl}"', **SPRITE}
+    yield SPHERE_IMPOSTOR_VERTEX, IMPOSTOR_FRAGMENT, {"SHADING": f'"{shader_glsl}"', **SPRITE, **TESTED}
+    yield SPHERE_IMPOSTOR_VERTEX, IMPOSTOR_DEPTH_FRAGMENT, SPRITE
 
 
 TESTED = {"FRONT_PLANE": True, "DEPTH_TESTED": True}
+SPRITE = {"POINT_SPRITE": True}
+# an atom group's point-sprite draw of each scene kind (impostors' points_pay)
+POINTS_OF = {"single": "points", "depth": "points depth", "shade": "points shade"}
+
+
+@dataclass
+class PointDraw(Draw):
+    """A draw of an atom group's rows as points, one vertex a row (not instanced)."""
+
+
+def point_vertex_array(ctx: moderngl.Context, program, rows: moderngl.Buffer,
+                       colour: bool = True) -> moderngl.VertexArray:
+    """The atom rows (instances.instance_layout) as per-vertex attributes."""
+    fmt, *names = instance_layout(False, colour, program)
+    return ctx.vertex_array(program, [(rows, fmt[:-len("/i")], *names)])
 
 
 def quad():
@@ -99,6 +119,11 @@ class ImpostorDrawables(Drawables):
         self.use_prepass = None                    # None: by prepass_pays(); True / False: forced
         self._targets: Dict[int, "PrepassTargets"] = {}
         self.proxy_area = 0.0                      # the quads' area, square angstrom (overdraw)
+        self.atom_area, self.atom_count, self.max_radius = 0.0, 0, 0.0   # the atoms' quads (points_pay)
+        self.use_points = None                     # None: by points_pay(); True / False: forced
+        self.points = False                        # the last scene pass drew atoms as points
+        # moderngl reports GL_POINT_SIZE_RANGE (not the aliased range; llvmpipe: 1 to 255 both)
+        self.max_point_size = float(ctx.info.get("GL_POINT_SIZE_RANGE", (1.0, 1.0))[1])
         for name, atoms in geometry.atoms.items():
             self._add(programs, shaders[name], False, atoms.interleaved(), SPHERE_IMPOSTOR_VERTEX)
         for name, bonds in geometry.bonds.items():
@@ -117,6 +142,36 @@ class ImpostorDrawables(Drawables):
                                                     {"CONNECTOR": True} if connector else {}),
                        colour=False)
         self._add_draw(group, "shade", programs.get(vertex, IMPOSTOR_FRAGMENT, {**defines, **TESTED}))
+        if connector:
+            return
+        self.atom_area += proxy_area(data, False)
+        self.atom_count += len(data)
+        self.max_radius = max(self.max_radius, float(data[:, 3].max()))
+        for kind, fragment, extra, colour in (("single", IMPOSTOR_FRAGMENT, defines, True),
+                                              ("depth", IMPOSTOR_DEPTH_FRAGMENT, {}, False),
+                                              ("shade", IMPOSTOR_FRAGMENT, {**defines, **TESTED}, True)):
+            program = programs.get(vertex, fragment, {**extra, **SPRITE})
+            group.draws[POINTS_OF[kind]] = PointDraw(
+                program, point_vertex_array(self.ctx, program, group.instances, colour), colour)
+
+    def _draw_groups(self, kind: str, values, blocks, culled, shaded: bool = True) -> None:
+        """As Drawables', with the atom groups as points where self.points says."""
+        for i, group in enumerate(self.groups):
+            points = self.points and POINTS_OF[kind] in group.draws
+            own_kind = POINTS_OF[kind] if points else kind
+            draw = group.draws[own_kind]
+            vao, count = culled.draw(i, own_kind) if culled else (draw.vao, group.count)
+            if count == 0:
+                continue
+            own = {**group.shader.uniforms, "u_object_group": object_group(group.shader.instance)}
+            set_uniforms(draw.program, {**values, **own} if shaded else values)
+            for name, data in blocks.items():
+                if name in draw.program:
+                    write_block(draw.program[name], data)
+            if points:
+                vao.render(moderngl.POINTS, vertices=count)
+            else:
+                vao.render(moderngl.TRIANGLES, instances=count)
 
     def draw_scene(self, frame, values: Dict[str, object], blocks: Dict[str, bytes],
                    culled=None) -> None:
@@ -131,6 +186,17 @@ class ImpostorDrawables(Drawables):
         """
         gbuffer = frame.gbuffer
         prepass = self.use_prepass if self.use_prepass is not None else self.prepass_pays(frame)
+        self.points = self.use_points if self.use_points is not None else self.points_pay(frame)
+        if self.points:
+            values = {**values, **sprite_uniforms(frame)}
+            self.ctx.enable(moderngl.PROGRAM_POINT_SIZE)
+        try:
+            self._draw_scene(frame, gbuffer, prepass, values, blocks, culled)
+        finally:
+            if self.points:
+                self.ctx.disable(moderngl.PROGRAM_POINT_SIZE)
+
+    def _draw_scene(self, frame, gbuffer, prepass, values, blocks, culled) -> None:
         if not prepass:
             self._draw_groups("single", values, blocks, culled)
             return
@@ -154,6 +220,19 @@ class ImpostorDrawables(Drawables):
     def prepass_pays(self, frame) -> bool:
         """The pre-pass's choice for this frame (prepass_pays, over this scene's quads)."""
         return prepass_pays(self.quad_pixels(frame), self.overdraw(frame), shadowed=bool(self.shadow_maps))
+
+    def points_pay(self, frame) -> bool:
+        """Draw the atoms as points this frame (see points_pay below)?"""
+        if not self.atom_count:
+            return False
+        scale = self._pixels_per_unit(frame)
+        camera = frame.camera
+        if not camera.orthographic:
+            # the nearest atom is the largest: pixels per unit grow as 1 / distance
+            nearest = max(frame.depth_range[0], camera.near, 1e-6)
+            scale *= camera.distance / nearest
+        return points_pay(self.atom_area * self._pixels_per_unit(frame) ** 2 / self.atom_count,
+                          2.0 * self.max_radius * scale, self.max_point_size)
 
     def overdraw(self, frame) -> float:
         """About how many quads cover each pixel of the molecule's rectangle (all
@@ -212,6 +291,29 @@ def prepass_pays(quad_pixels: float, overdraw: float, shadowed: bool = False) ->
     `overdraw`: how many quads cover a pixel of the molecule's rectangle."""
     least = PREPASS_MIN_OVERDRAW_SHADOWED if shadowed else PREPASS_MIN_OVERDRAW
     return quad_pixels >= PREPASS_MIN_QUAD_PIXELS and overdraw >= least
+
+
+# Atoms as point sprites (one vertex each) against quads (four vertices, two
+# triangles each, instanced): llvmpipe's cost per primitive dominates where the
+# spheres are a few pixels. Measured (bench/quad_floor.py and bench/points.py,
+# llvmpipe 1024x768): see POINTS_MAX_QUAD_PIXELS.
+POINTS_MAX_QUAD_PIXELS = 64.0
+# the largest sphere's square (its nearest, widest atom: the tangent cone widens it
+# and the margins add two pixels) must stay well inside the context's largest point
+POINT_SIZE_SHARE = 0.5
+
+
+def points_pay(quad_pixels: float, largest_pixels: float, max_point_size: float) -> bool:
+    """Draw atoms as points? `quad_pixels`: the atoms' mean quad area in pixels;
+    `largest_pixels`: the largest sphere's diameter in pixels at its nearest."""
+    return quad_pixels <= POINTS_MAX_QUAD_PIXELS and largest_pixels <= POINT_SIZE_SHARE * max_point_size
+
+
+def sprite_uniforms(frame) -> Dict[str, object]:
+    """What a point sprite's fragment needs to cast its ray from gl_FragCoord."""
+    inverse = np.linalg.inv(np.asarray(frame.camera.projection, np.float64)).astype("f4")
+    return {"u_viewport": tuple(float(v) for v in frame.gbuffer.size),
+            "u_inverse_projection": tuple(inverse.T.flatten())}
 
 
 def proxy_area(rows: np.ndarray, connector: bool) -> float:

@@ -7,10 +7,34 @@
 // works too). The ray starts at the fragment's point q on the proxy and the
 // object is given relative to q (v_offset), so the arithmetic stays on lengths
 // of an atom's size however far the molecule is: exact hits at any distance.
+// POINT_SPRITE (an atom's point, geometry/sphere_impostor.vert): q is where the ray
+// through gl_FragCoord's pixel centre meets the plane z = v_center.w in front of the
+// sphere, by the inverse projection: the ray the quad's interpolated q gives.
 uniform mat4 u_projection;
 
+#ifdef POINT_SPRITE
+uniform mat4 u_inverse_projection;
+uniform vec2 u_viewport;         // the target's size, pixels
+flat in vec4 v_center;           // the sphere's centre, view space; w: the plane's z
+vec3 v_position;
+vec3 v_offset;
+
+void sprite_ray() {
+    vec2 ndc = gl_FragCoord.xy / u_viewport * 2.0 - 1.0;
+    if (u_projection[2][3] == 0.0) {
+        vec4 p = u_inverse_projection * vec4(ndc, 0.0, 1.0);
+        v_position = vec3(p.xy / p.w, v_center.w);
+    } else {
+        vec4 p = u_inverse_projection * vec4(ndc, -1.0, 1.0);
+        vec3 through = p.xyz / p.w;                      // on the near plane: eye to pixel
+        v_position = through * (v_center.w / through.z);
+    }
+    v_offset = v_position - v_center.xyz;
+}
+#else
 in vec3 v_position;              // q: the proxy's point, view space
 in vec3 v_offset;                // q minus the sphere's centre / the bond row's start
+#endif
 flat in vec4 v_axis_radius;      // bond row's axis (start to end), and the radius
 flat in vec3 v_color;
 
@@ -29,6 +53,9 @@ bool orthographic_projection() {
 // The nearer (far_side false) or farther intersection of the ray with the sphere,
 // or with the open cylinder's side between its two ends (no caps, as the mesh).
 Hit cast_ray(bool far_side) {
+#ifdef POINT_SPRITE
+    sprite_ray();
+#endif
     vec3 d = orthographic_projection() ? vec3(0.0, 0.0, -1.0) : normalize(v_position);
     vec3 oc = v_offset;
     float r = v_axis_radius.w;

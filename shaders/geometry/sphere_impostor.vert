@@ -10,6 +10,14 @@
 // DEPTH_TESTED) where a ray-cast depth cannot. It stands FRONT_GAP radii in front
 // of that point: touching it, the rasterised plane depth and the ray-cast depth
 // tie at the sphere's centre and rounding failed the test there (pinholes).
+//
+// POINT_SPRITE: one vertex an atom, drawn as a point (impostors.py, where spheres are
+// a few pixels: llvmpipe's cost per primitive dominates there). The point is the
+// screen square round the projected quad, so it holds the silhouette, jitter
+// included (u_projection carries it); its constant depth is the view plane
+// FRONT_GAP radii in front of the sphere's nearest point, in front of every point
+// of the sphere as FRONT_PLANE's quad is. The fragment casts its ray through
+// gl_FragCoord (geometry/impostor_raycast.glsl).
 precision highp float;
 #include "common/camera.glsl"
 #ifdef HULL
@@ -20,11 +28,18 @@ precision highp float;
 // depth-tested shading) draws the front-plane quad: the same interpolated rays,
 // so the shading's hit meets the pre-pass depth exactly and no pixel whose hit
 // grazes an edge is lost between the two (pinholes, tests/render/test_pinholes.py).
-#if !defined(FAR_SIDE) && !defined(HULL) && !defined(FRONT_PLANE)
+#if !defined(FAR_SIDE) && !defined(HULL) && !defined(FRONT_PLANE) && !defined(POINT_SPRITE)
 #define FRONT_PLANE
 #endif
 
+#ifdef POINT_SPRITE
+uniform vec2 u_viewport;      // the target's size, pixels
+const float SPRITE_MARGIN = 1.0;   // pixels round the square: rounding of its edges
+const float SPRITE_GAP = 0.02;     // radii in front of the sphere (FRONT_GAP)
+flat out vec4 v_center;       // view space centre and front plane's z (the ray's start)
+#else
 in vec3 a_position;      // quad corner (+-1, +-1, 0)
+#endif
 in vec3 a_center;        // per atom
 in float a_radius;
 in vec3 a_color;         // linear RGB
@@ -43,11 +58,35 @@ uniform float u_hull_extra;      // the ring beyond the line (render/hull_gaps.p
 const float FRONT_GAP = 0.02;
 #endif
 
+#ifndef POINT_SPRITE
 out vec3 v_position;
 out vec3 v_offset;
+#endif
 flat out vec4 v_axis_radius;
 flat out vec3 v_color;
 flat out vec3 v_object_key;   // the atom's position: its object ID (common/object_id.glsl)
+
+#ifdef POINT_SPRITE
+// The point: centred on the projected quad's bounding box (corners center +- right
+// +- up), as wide as its larger side; at the depth of the plane z = front.
+void sprite(vec3 center, vec3 right, vec3 up, float radius, bool orthographic) {
+    vec2 low = vec2(1e30), high = vec2(-1e30);
+    for (int i = 0; i < 4; i++) {
+        vec3 corner = center + right * (i % 2 == 0 ? -1.0 : 1.0) + up * (i < 2 ? -1.0 : 1.0);
+        vec4 clip = u_projection * vec4(corner, 1.0);
+        vec2 ndc = clip.xy / clip.w;
+        low = min(low, ndc);
+        high = max(high, ndc);
+    }
+    float front = center.z + radius * (1.0 + SPRITE_GAP);
+    vec4 plane = u_projection * vec4(center.xy, front, 1.0);
+    vec2 pixels = (high - low) * 0.5 * u_viewport;
+    gl_PointSize = max(pixels.x, pixels.y) + 2.0 * SPRITE_MARGIN;
+    // held on the near plane like FRONT_PLANE's quad (depth only moves toward the viewer)
+    gl_Position = vec4((low + high) * 0.5, max(plane.z / plane.w, -1.0), 1.0);
+    v_center = vec4(center, front);
+}
+#endif
 
 void main() {
     vec3 center = (u_view * vec4(a_center, 1.0)).xyz;
@@ -75,6 +114,13 @@ void main() {
     vec3 helper = abs(to_eye.y) < 0.99 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0);
     vec3 right = normalize(cross(helper, to_eye));
     vec3 up = cross(to_eye, right);
+#ifdef POINT_SPRITE
+    sprite(center, right * half_side, up * half_side, radius, orthographic);
+    v_axis_radius = vec4(0.0, 0.0, 0.0, radius);
+    v_color = a_color;
+    v_object_key = a_center;
+}
+#else
     vec2 corner = a_position.xy;
 #ifdef FAR_SIDE
     corner.x = -corner.x;
@@ -105,3 +151,4 @@ void main() {
     gl_Position.z = HULL_GAPS_NDC * gl_Position.w;
 #endif
 }
+#endif
