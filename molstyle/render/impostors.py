@@ -297,7 +297,7 @@ def prepass_pays(quad_pixels: float, overdraw: float, shadowed: bool = False) ->
 # triangles each, instanced): llvmpipe's cost per primitive dominates where the
 # spheres are a few pixels. Measured (bench/quad_floor.py and bench/points.py,
 # llvmpipe 1024x768): see POINTS_MAX_QUAD_PIXELS.
-POINTS_MAX_QUAD_PIXELS = 64.0
+POINTS_MAX_QUAD_PIXELS = 32.0
 # the largest sphere's square (its nearest, widest atom: the tangent cone widens it
 # and the margins add two pixels) must stay well inside the context's largest point
 POINT_SIZE_SHARE = 0.5
