@@ -3,11 +3,13 @@
     python bench/quad_floor.py [--atoms 1000000] [--style ball-and-stick] [--frames 3]
 
 In one run, alternating: the renderer's frame of 1CRN tiled to --atoms (impostors:
-one quad per atom and per bond, render_frame() + ctx.finish()), and the same
+one quad per bond; atoms as the renderer chooses, point sprites where spheres are
+tiny, and again forced to quads; render_frame() + ctx.finish()), and the same
 number of quads, each a few pixels big, drawn instanced by a program that only
-places them and writes a constant (no ray cast, no shading, no G-buffer). What
-the second costs is llvmpipe's vertex and primitive work per quad: no renderer
-drawing that many quads can be faster on this machine.
+places them and writes a constant (no ray cast, no shading, no G-buffer), and
+that floor with the atoms' quads as bare points. What the bare draws cost is
+llvmpipe's vertex and primitive work: no renderer drawing that many primitives
+can be faster on this machine.
 """
 import argparse
 import statistics
@@ -37,12 +39,17 @@ in float a_radius;
 void main() { gl_Position = vec4(a_center.xy + a_corner * a_radius, a_center.z, 1.0); }
 """
 BARE_FRAGMENT = "#version 330\nout vec4 o_color;\nvoid main() { o_color = vec4(1.0); }\n"
+BARE_POINT_VERTEX = """#version 330
+in vec3 a_center;
+in float a_radius;
+void main() { gl_Position = vec4(a_center, 1.0); gl_PointSize = a_radius * 768.0; }
+"""
 
 
 class BareQuads:
     """`count` instanced quads of about 2 pixels, spread over a 1024x768 target."""
 
-    def __init__(self, ctx, count: int, size=(1024, 768)):
+    def __init__(self, ctx, count: int, size=(1024, 768), points: int = 0):
         self.ctx = ctx
         self.fbo = ctx.simple_framebuffer(size)
         self.program = ctx.program(vertex_shader=BARE_VERTEX, fragment_shader=BARE_FRAGMENT)
@@ -56,14 +63,27 @@ class BareQuads:
                                                    (instances, "3f 1f/i", "a_center", "a_radius")],
                                     index_buffer=indices, index_element_size=4)
         self.count = count
+        # the first `points` rows again as one vertex each (gl_PointSize: the quad's side)
+        self.points = points
+        self.point_program = ctx.program(vertex_shader=BARE_POINT_VERTEX, fragment_shader=BARE_FRAGMENT)
+        self.point_vao = ctx.vertex_array(self.point_program, [(instances, "3f 1f", "a_center", "a_radius")])
 
     def frame(self) -> None:
         self.fbo.use()
         self.fbo.clear()
         self.vao.render(moderngl.TRIANGLES, instances=self.count)
 
+    def point_frame(self) -> None:
+        """The atoms' `points` rows as points, the rest as quads."""
+        self.fbo.use()
+        self.fbo.clear()
+        self.ctx.enable(moderngl.PROGRAM_POINT_SIZE)
+        self.point_vao.render(moderngl.POINTS, vertices=self.points)
+        self.ctx.disable(moderngl.PROGRAM_POINT_SIZE)
+        self.vao.render(moderngl.TRIANGLES, instances=self.count - self.points, first=self.points)
+
     def release(self) -> None:
-        for obj in (self.vao, self.program, self.fbo, *self.buffers):
+        for obj in (self.vao, self.point_vao, self.program, self.point_program, self.fbo, *self.buffers):
             obj.release()
 
 
@@ -85,25 +105,41 @@ def main(argv=None):
     base = cases.read_molecule(cases.find_molecule("1crn.pdb").path)
     molecule = tiled(base, copies_for(args.atoms, base))
     renderer = Renderer(ctx, molecule, cases.load_case_style(args.style, load_style), geometry="impostor")
-    quads = sum(group.count for group in renderer._drawables.groups)
-    bare = BareQuads(ctx, quads)
-    times = {"renderer": [], "bare quads": []}
+    drawables = renderer._drawables
+    quads = sum(group.count for group in drawables.groups)
+    atoms = sum(group.count for group in drawables.groups if not group.connector)
+    bare = BareQuads(ctx, quads, points=atoms)
+    times = {"renderer": [], "renderer, quads": [], "bare quads": [], "bare points": []}
+    points = []
+
+    def forced(value):
+        def frame():
+            drawables.use_points = value
+            renderer.render_frame()
+            points.append(drawables.points)
+        return frame
+
+    draws = {"renderer": forced(None), "renderer, quads": forced(False),
+             "bare quads": bare.frame, "bare points": bare.point_frame}
     try:
         for i in range(args.frames + 1):
             renderer.set_view(framed(renderer, View(rotation=rotation_matrix(0, 2.0 * i, 0))))
-            ours, floor = timed(ctx, renderer.render_frame), timed(ctx, bare.frame)
-            if i:
-                times["renderer"].append(ours)
-                times["bare quads"].append(floor)
+            for name, draw in draws.items():
+                took = timed(ctx, draw)
+                if i:
+                    times[name].append(took)
     finally:
         bare.release()
         renderer.release()
-    print(f"renderer: {renderer_name(ctx)}; {molecule.n_atoms} atoms, {args.style}, {quads} quads, 1024x768")
+    print(f"renderer: {renderer_name(ctx)}; {molecule.n_atoms} atoms, {args.style}, {quads} quads "
+          f"({atoms} atoms: points chosen {points[0]}), 1024x768")
     for name, values in times.items():
         median = statistics.median(values)
-        print(f"  {name:11s} {median:8.0f} ms/frame  {1000.0 / median:5.2f} FPS")
-    ratio = statistics.median([a / b for a, b in zip(times["renderer"], times["bare quads"])])
-    print(f"  renderer / bare quads, same rounds: {ratio:.2f}")
+        print(f"  {name:15s} {median:8.0f} ms/frame  {1000.0 / median:5.2f} FPS")
+    for ours, floor in (("renderer", "bare points"), ("renderer, quads", "bare quads"),
+                        ("renderer", "renderer, quads")):
+        ratio = statistics.median([a / b for a, b in zip(times[ours], times[floor])])
+        print(f"  {ours} / {floor}, same rounds: {ratio:.2f}")
 
 
 if __name__ == "__main__":

@@ -223,7 +223,7 @@ class ImpostorDrawables(Drawables):
 
     def points_pay(self, frame) -> bool:
         """Draw the atoms as points this frame (see points_pay below)?"""
-        if not self.atom_count:
+        if self.atom_count < POINTS_MIN_ATOMS:
             return False
         scale = self._pixels_per_unit(frame)
         camera = frame.camera
@@ -295,11 +295,19 @@ def prepass_pays(quad_pixels: float, overdraw: float, shadowed: bool = False) ->
 
 # Atoms as point sprites (one vertex each) against quads (four vertices, two
 # triangles each, instanced): llvmpipe's cost per primitive dominates where the
-# spheres are a few pixels. Measured (bench/quad_floor.py and bench/points.py,
-# llvmpipe 1024x768): see POINTS_MAX_QUAD_PIXELS.
+# spheres are a few pixels. Measured (points / quads frame time, interleaved,
+# llvmpipe 1024x768, ball-and-stick 9BHH zoomed to atom quads of a mean area in
+# pixels): 0.92 at 6.8, 0.98 at 27, 1.04 at 61, 1.05 at 109; 1CRN tiled to 1M atoms
+# (1.7 pixels): bench/quad_floor.py. The square round a sphere is larger than its
+# quad's pixels (the bounding box of a turned square, a margin), so points lose
+# from about 30 pixels.
 POINTS_MAX_QUAD_PIXELS = 32.0
+# below this many atoms the primitives saved are worth little (1M quads 426 ms, as
+# points 189: about 2 ms for 10k) and the picture may move a colour level in a pixel
+# (the ray's last bits): small molecules keep their quads
+POINTS_MIN_ATOMS = 10_000
 # the largest sphere's square (its nearest, widest atom: the tangent cone widens it
-# and the margins add two pixels) must stay well inside the context's largest point
+# and the margins add half a pixel) must stay well inside the context's largest point
 POINT_SIZE_SHARE = 0.5
 
 
