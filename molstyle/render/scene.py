@@ -26,7 +26,9 @@ CYLINDER_VERTEX = "geometry/cylinder.vert"
 # Uniforms the renderer sets on every scene program, beside the shader's own properties.
 SCENE_UNIFORMS = frozenset({"u_view", "u_projection", "u_orthographic", "u_light_count",
                             "u_light_vector", "u_light_color", "u_background", "u_depth_range",
-                            "u_object_group", "u_pixel_scale"})
+                            "u_object_group", "u_pixel_scale",
+                            # atoms as point sprites (impostors.sprite_uniforms)
+                            "u_viewport", "u_inverse_projection"})
 # the mesh hull and shadow programs: atoms, then bonds (impostors bring their own)
 HULL_FRAGMENT = "hull.frag"
 HULL_PROGRAMS = (("geometry/hull_sphere.vert", HULL_FRAGMENT, {}),

@@ -8,7 +8,6 @@ import pytest
 
 from molstyle.bench import cases
 from molstyle.providers.camera import View, rotation_matrix
-from molstyle.render.impostors import points_pay
 from molstyle.render.renderer import Renderer
 from molstyle.style.loader import load_style
 from tests.render.test_pinholes import BACKGROUND
@@ -179,6 +178,7 @@ def test_a_zoomed_in_view_and_small_molecules_keep_quads(gl_ctx):
 
 
 def test_points_stay_well_under_the_largest_point_size():
+    from molstyle.render.impostors import points_pay
     assert points_pay(4.0, 100.0, 255.0)
     assert not points_pay(4.0, 200.0, 255.0)    # the largest sphere would near the limit
     assert not points_pay(200.0, 20.0, 255.0)   # spheres too big for points to pay
