@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from molstyle.bench import cases
+from molstyle.molecule import read_molecule
 from molstyle.providers.camera import View, rotation_matrix
 from molstyle.render.renderer import Renderer
 from molstyle.style.loader import load_style
@@ -113,9 +114,25 @@ def sphere_pixels(camera, size, spheres, margin=0.25):
     return inside
 
 
+def scattered(path, count=12000, seed=3):
+    """Carbon atoms apart on a jittered grid (no bonds: 3.5 angstrom or more apart),
+    so every sphere stands alone against the background."""
+    rng = np.random.default_rng(seed)
+    side = int(np.ceil(np.sqrt(count)))
+    grid = np.stack(np.meshgrid(np.arange(side), np.arange(side)), -1).reshape(-1, 2)[:count] * 4.0
+    xyz = np.column_stack([grid + rng.uniform(-0.25, 0.25, grid.shape), rng.uniform(-20, 20, count)])
+    lines = [str(count), "scattered"] + [f"C {x:.4f} {y:.4f} {z:.4f}" for x, y, z in xyz]
+    path.write_text("\n".join(lines) + "\n")
+    return read_molecule(path)
+
+
 @pytest.mark.parametrize("orthographic", [False, True])
-def test_no_background_inside_a_point_sprite(gl_ctx, orthographic):
-    renderer = protein(gl_ctx, plain(orthographic))
+def test_no_background_inside_a_point_sprite(gl_ctx, tmp_path, orthographic):
+    style = plain(orthographic)
+    # spheres of 1.7 angstrom (vdW carbon, space-filling), about 4 pixels across
+    style = dataclasses.replace(style, representation=dataclasses.replace(style.representation, atom_scale=1.0))
+    renderer = Renderer(gl_ctx, scattered(tmp_path / "scattered.xyz"), style, size=(640, 480),
+                        geometry="impostor")
     try:
         renderer._drawables.use_points = None
         image = renderer.render_image()
