@@ -74,13 +74,14 @@ class BareQuads:
         self.vao.render(moderngl.TRIANGLES, instances=self.count)
 
     def point_frame(self) -> None:
-        """The atoms' `points` rows as points, the rest as quads."""
+        """`points` rows as points, as many rows as remain as quads (rows are random:
+        which ones does not matter)."""
         self.fbo.use()
         self.fbo.clear()
         self.ctx.enable(moderngl.PROGRAM_POINT_SIZE)
         self.point_vao.render(moderngl.POINTS, vertices=self.points)
         self.ctx.disable(moderngl.PROGRAM_POINT_SIZE)
-        self.vao.render(moderngl.TRIANGLES, instances=self.count - self.points, first=self.points)
+        self.vao.render(moderngl.TRIANGLES, instances=self.count - self.points)
 
     def release(self) -> None:
         for obj in (self.vao, self.point_vao, self.program, self.point_program, self.fbo, *self.buffers):
