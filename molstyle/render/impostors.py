@@ -6,7 +6,10 @@ ray against the exact sphere or cylinder and writes its depth through
 gl_FragDepth and its exact normal into the G-buffer (shaders/scene_impostor.frag).
 On a CPU renderer the cost of a mesh is its vertices (80+ triangles an atom, on
 one thread); an impostor has 4 vertices (two triangles) an atom or bond and
-costs fill rate, which the adaptive resolution and culling can cut.
+costs fill rate, which the adaptive resolution and culling can cut. Where the
+spheres are a few pixels (a large molecule), the scene pass draws each atom as
+one point sprite instead of its quad (points_pay; geometry/sphere_impostor.vert,
+POINT_SPRITE): the same rays, one primitive instead of two.
 
 The groups have the same shape as the mesh's (scene.Group), over the same
 instance arrays (instances.SceneGeometry), so the scene pass, the hull and the
