@@ -34,7 +34,7 @@ precision highp float;
 
 #ifdef POINT_SPRITE
 uniform vec2 u_viewport;      // the target's size, pixels
-const float SPRITE_MARGIN = 0.25;  // pixels round the square: rounding at its edges
+const float SPRITE_MARGIN = 0.05;  // pixels round the square: rounding at its edges
 const float SPRITE_GAP = 0.02;     // radii in front of the sphere (FRONT_GAP)
 flat out vec4 v_center;       // view space centre and front plane's z (the ray's start)
 #else
