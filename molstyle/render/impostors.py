@@ -298,19 +298,19 @@ def prepass_pays(quad_pixels: float, overdraw: float, shadowed: bool = False) ->
 
 # Atoms as point sprites (one vertex each) against quads (four vertices, two
 # triangles each, instanced): llvmpipe's cost per primitive dominates where the
-# spheres are a few pixels. Measured (points / quads frame time, interleaved,
-# llvmpipe 1024x768, ball-and-stick 9BHH zoomed to atom quads of a mean area in
-# pixels): 0.92 at 6.8, 0.98 at 27, 1.04 at 61, 1.05 at 109; 1CRN tiled to 1M atoms
-# (1.7 pixels): bench/quad_floor.py. The square round a sphere is larger than its
-# quad's pixels (the bounding box of a turned square, a margin), so points lose
-# from about 30 pixels.
+# spheres are a few pixels. Measured (points / quads frame time, same rounds,
+# llvmpipe 1024x768, ball-and-stick; bench/points.py 9BHH zoomed to atom quads of a
+# mean area in pixels): 0.89-0.94 at 6.8, 0.98-1.00 at 27, 1.01-1.04 at 61, 0.98-1.07
+# at 109; 1CRN tiled to 1M atoms (1.7 pixels, bench/quad_floor.py): 0.95-0.96 (0.99
+# and 1.11 with a quarter-pixel margin round the square). The square round a sphere holds more pixels than its quad
+# (the box of the projected square), so points stop paying from about 30 pixels.
 POINTS_MAX_QUAD_PIXELS = 32.0
 # below this many atoms the primitives saved are worth little (1M quads 426 ms, as
 # points 189: about 2 ms for 10k) and the picture may move a colour level in a pixel
 # (the ray's last bits): small molecules keep their quads
 POINTS_MIN_ATOMS = 10_000
 # the largest sphere's square (its nearest, widest atom: the tangent cone widens it
-# and the margins add half a pixel) must stay well inside the context's largest point
+# and the margins add a tenth of a pixel) must stay well inside the context's largest point
 POINT_SIZE_SHARE = 0.5
 
 
