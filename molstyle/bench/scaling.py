@@ -145,7 +145,12 @@ def main(argv=None) -> int:
     parser.add_argument("--json", type=Path, default=None)
     parser.add_argument("--plot", type=Path, default=None)
     args = parser.parse_args(argv)
-    result = run(args)
+    from molstyle.errors import MolstyleError
+    try:
+        result = run(args)
+    except MolstyleError as error:   # a style or molecule that does not load: one line, no traceback
+        print(f"bench/scaling.py: error: {error}", file=sys.stderr)
+        return 2
     if args.json:
         args.json.write_text(json.dumps(result, indent=1) + "\n")
     if args.plot and result["cases"]:
