@@ -24,8 +24,8 @@ import numpy as np
 
 from molstyle.providers.shaders import ResolvedShader
 from molstyle.render.instances import SceneGeometry, instance_layout
-from molstyle.render.programs import ProgramCache, set_uniforms
-from molstyle.render.scene import Draw, Drawables, Mesh, object_group, scene_defines, write_block
+from molstyle.render.programs import ProgramCache
+from molstyle.render.scene import Draw, Drawables, Mesh, scene_defines
 
 SPHERE_IMPOSTOR_VERTEX = "geometry/sphere_impostor.vert"
 CYLINDER_IMPOSTOR_VERTEX = "geometry/cylinder_impostor.vert"
@@ -87,6 +87,9 @@ POINTS_OF = {"single": "points", "depth": "points depth", "shade": "points shade
 @dataclass
 class PointDraw(Draw):
     """A draw of an atom group's rows as points, one vertex a row (not instanced)."""
+
+    def render(self, vao, count: int) -> None:
+        vao.render(moderngl.POINTS, vertices=count)
 
 
 def point_vertex_array(ctx: moderngl.Context, program, rows: moderngl.Buffer,
@@ -157,24 +160,10 @@ class ImpostorDrawables(Drawables):
             group.draws[POINTS_OF[kind]] = PointDraw(
                 program, point_vertex_array(self.ctx, program, group.instances, colour), colour)
 
-    def _draw_groups(self, kind: str, values, blocks, culled, shaded: bool = True) -> None:
-        """As Drawables', with the atom groups as points where self.points says."""
-        for i, group in enumerate(self.groups):
-            points = self.points and POINTS_OF[kind] in group.draws
-            own_kind = POINTS_OF[kind] if points else kind
-            draw = group.draws[own_kind]
-            vao, count = culled.draw(i, own_kind) if culled else (draw.vao, group.count)
-            if count == 0:
-                continue
-            own = {**group.shader.uniforms, "u_object_group": object_group(group.shader.instance)}
-            set_uniforms(draw.program, {**values, **own} if shaded else values)
-            for name, data in blocks.items():
-                if name in draw.program:
-                    write_block(draw.program[name], data)
-            if points:
-                vao.render(moderngl.POINTS, vertices=count)
-            else:
-                vao.render(moderngl.TRIANGLES, instances=count)
+    def _kind(self, group, kind: str) -> str:
+        """An atom group's point-sprite draw where self.points says, else `kind`."""
+        points = POINTS_OF.get(kind)
+        return points if self.points and points in group.draws else kind
 
     def draw_scene(self, frame, values: Dict[str, object], blocks: Dict[str, bytes],
                    culled=None) -> None:

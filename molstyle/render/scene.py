@@ -88,6 +88,10 @@ class Draw:
     vao: moderngl.VertexArray
     colour: bool = True                    # reads a_color (the depth pre-pass does not)
 
+    def render(self, vao, count: int) -> None:
+        """`count` rows of `vao` (this draw's, or culling's compacted one): instanced."""
+        vao.render(moderngl.TRIANGLES, instances=count)
+
 
 @dataclass
 class Group:
@@ -109,15 +113,15 @@ def object_group(instance: str) -> int:
     return zlib.crc32(instance.encode("utf-8")) % 255 + 1
 
 
-def draw_instances(vao, program, count: int, values, blocks) -> None:
-    """Set plain uniforms and raw-bytes blocks, then draw `count` instances."""
+def draw_instances(draw: "Draw", vao, count: int, values, blocks) -> None:
+    """Set plain uniforms and raw-bytes blocks of the draw's program, then draw `count` rows."""
     if count == 0:
         return
-    set_uniforms(program, values)
+    set_uniforms(draw.program, values)
     for name, data in blocks.items():
-        if name in program:
-            write_block(program[name], data)
-    vao.render(moderngl.TRIANGLES, instances=count)
+        if name in draw.program:
+            write_block(draw.program[name], data)
+    draw.render(vao, count)
 
 
 def write_block(uniform, data: bytes) -> None:
@@ -154,10 +158,15 @@ class Drawables:
     def _draw_groups(self, kind: str, values, blocks, culled, shaded: bool = True) -> None:
         """Every group's `kind` draw; `culled` (culling.SceneCulling) cuts the instances."""
         for i, group in enumerate(self.groups):
-            draw = group.draws[kind]
-            vao, count = culled.draw(i, kind) if culled else (draw.vao, group.count)
+            own_kind = self._kind(group, kind)
+            draw = group.draws[own_kind]
+            vao, count = culled.draw(i, own_kind) if culled else (draw.vao, group.count)
             own = {**group.shader.uniforms, "u_object_group": object_group(group.shader.instance)}
-            draw_instances(vao, draw.program, count, {**values, **own} if shaded else values, blocks)
+            draw_instances(draw, vao, count, {**values, **own} if shaded else values, blocks)
+
+    def _kind(self, group, kind: str) -> str:
+        """The draw of `group` that draws `kind` this frame (impostors: atoms as points)."""
+        return kind
 
     def draw_scene(self, frame, values, blocks, culled=None) -> None:
         """The scene pass into frame.gbuffer (cleared, bound, depth test on)."""
