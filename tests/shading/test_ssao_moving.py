@@ -75,3 +75,16 @@ def test_a_moving_frame_takes_fewer_taps_and_still_darkens_the_crevice(gl_ctx, m
     still_crevice, _ = crevice_and_faces((plain - still).mean(axis=2), plain)
     assert crevice > 8 and crevice > 0.6 * still_crevice, (crevice, still_crevice)
     assert faces < 1.5, faces
+
+
+def test_the_steps_of_a_drag_do_not_pile_up_depth_targets(gl_ctx):
+    # each render scale is another G-buffer size; the pass keeps the objects of one
+    renderer = Renderer(gl_ctx, PAIR, style(post=SSAO, lights=[light((0, 0, 10))], atom_scale=1 / 1.7), size=SIZE)
+    try:
+        for scale in (0.6, 0.7, 0.8, 0.9, 1.0):
+            renderer.set_render_scale(scale)
+            renderer.render_frame()
+        mask = renderer._chain.effects[0]._mask
+        assert len(mask._copies) == 1 and len(mask._depth) <= 1
+    finally:
+        renderer.release()

@@ -100,6 +100,15 @@ class SurfaceMask:
         self._depth = {}          # size -> renderbuffer
         self._fbos = {}           # (texture glo, own mask) -> (texture, depth, framebuffer)
         self._copies = {}         # size -> framebuffer of a copy of the scene's depth
+        self._frame_size = None   # the G-buffer size the objects above were made for
+
+    def fit(self, size) -> None:
+        """The G-buffer's size this frame: objects made for another (the other render
+        scale of a drag) go, so that the steps of the adaptive scale do not pile up
+        depth targets; they are made again on first use (a few per scale change)."""
+        if size != self._frame_size:
+            self.release()
+            self._frame_size = size
 
     def target(self, ctx, texture, depth=None) -> moderngl.Framebuffer:
         """`texture` behind the mask (or behind `depth`: the scene's copy, for the blend).
@@ -195,6 +204,7 @@ class SSAOPass(EffectPass):
         at every contact (neighbouring pixels' samples coincide, `intensity`
         saturates them)."""
         ao = post.color  # unused by the blend when ssao_factor is 0
+        self._mask.fit(post.gbuffer.size)
         if properties["ssao_factor"] > 0.0:
             moving = bool(getattr(post.frame, "interacting", False))
             blur = round(properties["blur_size"] * post.pixel_scale)
