@@ -23,7 +23,7 @@ class Basic(RimLight, HullOutline, ObjectShader):
     ambient = Float(0.25, min=0.0, max=1.0, help="ambient light, a fraction of the base colour")
 
     derived_uniforms = frozenset({"u_basic_terms"})
-    LIGHT_SIZE = np.float32(0.07)    # basic.glsl: the softbox's size, in GGX alpha
+    LIGHT_SIZE = np.float32(0.07)    # the softboxes' size, in GGX alpha (basic.glsl's header)
 
     @classmethod
     def derive(cls, values):

@@ -4,14 +4,14 @@
 //
 // Two terms make it read as a studio render rather than a lit ball in the void:
 // - the lights are softboxes, not points: their angular size widens the GGX lobe
-//   (alpha + LIGHT_SIZE, as for Karis' sphere lights without the energy factor),
+//   (alpha + LIGHT_SIZE, as for Karis' sphere lights without the energy factor;
+//   basic.py adds it in Basic.derive),
 //   so smoothness 0.9 and 1 give a small bright highlight, not a sub-pixel one;
 // - the ambient light comes from a studio environment, bright above and dark
 //   below: diffuse surfaces take its irradiance, and every surface reflects it
 //   by its base reflectance f0 (metals their colour, dielectrics 4 %), blurred by
 //   roughness. No Fresnel rise toward the silhouette, which would hug every atom
 //   with a rim; a metal reads as metal (a reflection of the studio) not black.
-uniform float u_smoothness;
 uniform float u_metallic;
 uniform float u_ambient;
 // Per draw, from smoothness and metallic (molstyle/shading/basic.py: Basic.derive):
@@ -19,7 +19,6 @@ uniform float u_ambient;
 uniform vec4 u_basic_terms;
 
 const float PI = 3.14159265;
-const float LIGHT_SIZE = 0.07;        // the softbox's size, in GGX alpha (basic.py: LIGHT_SIZE)
 const float ENVIRONMENT_GAIN = 3.2;   // reflected environment per unit ambient
 
 // Radiance of the studio seen along a view-space direction (mean about 1),
