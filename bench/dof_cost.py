@@ -16,7 +16,6 @@ Prints the median milliseconds of each, the ratios of the medians to `new` and
 the median of the ratios within a round, and each variant's draws (timed in a
 second run of the same pass, a glFinish after each).
 """
-import dataclasses
 import sys
 from pathlib import Path
 
@@ -25,27 +24,17 @@ if str(REPO) not in sys.path:
     sys.path.insert(0, str(REPO))
 
 from bench import effect_cost  # noqa: E402
-from bench.effect_cost import CopyPass, effect_post, interleaved, timed  # noqa: E402
-from molstyle.molecule import read_molecule  # noqa: E402
-from molstyle.render.renderer import Renderer  # noqa: E402
+from bench.effect_cost import CopyPass  # noqa: E402
 
 EFFECT, PASS_MODULE, PASS_CLASS, SHADERS = "dofPost", "molstyle/render/effects/dof.py", "DOFPass", ("dof",)
 
 
-def measure(ctx, path: Path, style, size, rounds: int, variants) -> dict:
-    renderer = Renderer(ctx, read_molecule(path), style, size=size)
-    try:
-        renderer.render_frame()
-        post, properties, region, new = effect_post(renderer, EFFECT)
-        passes = {"new": (new, post.programs), **variants, "copy": (CopyPass(), post.programs)}
-        return interleaved(passes, lambda name, variant: timed(
-            ctx, dataclasses.replace(post, programs=variant[1]), properties, region, variant[0]), rounds)
-    finally:
-        renderer.release()
+def floors(post, properties, new) -> dict:
+    return {"copy": (CopyPass(), post.programs)}
 
 
 def main(argv=None):
-    effect_cost.main(__doc__.splitlines()[0], EFFECT, PASS_MODULE, PASS_CLASS, SHADERS, measure, argv)
+    effect_cost.main(__doc__.splitlines()[0], EFFECT, PASS_MODULE, PASS_CLASS, SHADERS, floors, argv)
 
 
 if __name__ == "__main__":

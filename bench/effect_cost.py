@@ -191,10 +191,27 @@ def report(heading: str, ms: dict) -> None:
         print(f"  {name}: " + ", ".join(f"{k} {v:.2f}" for k, v in parts.items() if k != "total"))
 
 
+def measure(ctx, path: Path, style, size, rounds: int, variants, effect: str, floors: Callable) -> dict:
+    """report()'s dict for `effect` in `style` on the molecule at `path`: this checkout's
+    pass ("new"), `variants` and `floors(post, properties, new)`'s {name: (pass, programs)}."""
+    import dataclasses
+    from molstyle.molecule import read_molecule
+    from molstyle.render.renderer import Renderer
+    renderer = Renderer(ctx, read_molecule(path), style, size=size)
+    try:
+        renderer.render_frame()
+        post, properties, region, new = effect_post(renderer, effect)
+        passes = {"new": (new, post.programs), **variants, **floors(post, properties, new)}
+        return interleaved(passes, lambda name, variant: timed(
+            ctx, dataclasses.replace(post, programs=variant[1]), properties, region, variant[0]), rounds)
+    finally:
+        renderer.release()
+
+
 def main(description: str, effect: str, module: str, class_name: str, prefixes: Sequence[str],
-         measure: Callable, argv=None) -> None:
-    """The command line of a bench that times one effect: molecules, style, size, rounds,
-    --against; `measure(ctx, path, style, size, rounds, variants)` gives report()'s dict."""
+         floors: Callable, argv=None) -> None:
+    """The command line of a bench that times one effect beside its floors (measure()):
+    molecules, style, size, rounds, --against."""
     from molstyle.cli.options import parse_size
     from molstyle.render.context import headless_context
     from molstyle.style.loader import load_style
@@ -213,4 +230,4 @@ def main(description: str, effect: str, module: str, class_name: str, prefixes: 
             variants["old"] = old_pass(ctx, args.against, Path(scratch), effect, module, class_name, prefixes)
         for path in args.molecules:
             report(f"{path.name} {args.style} {args.size} {effect} wall ms (median of {args.rounds})",
-                   measure(ctx, path, style, size, args.rounds, variants))
+                   measure(ctx, path, style, size, args.rounds, variants, effect, floors))

@@ -30,9 +30,7 @@ if str(REPO) not in sys.path:
     sys.path.insert(0, str(REPO))
 
 from bench import effect_cost  # noqa: E402
-from bench.effect_cost import CopyPass, effect_post, interleaved, timed  # noqa: E402
-from molstyle.molecule import read_molecule  # noqa: E402
-from molstyle.render.renderer import Renderer  # noqa: E402
+from bench.effect_cost import CopyPass  # noqa: E402
 from molstyle.render.targets import half_size  # noqa: E402
 
 EFFECT, PASS_MODULE, PASS_CLASS = "ssaoPost", "molstyle/render/effects/ssao.py", "SSAOPass"
@@ -68,22 +66,14 @@ class Moving:
         self.effect.run(dataclasses.replace(post, frame=dataclasses.replace(post.frame, interacting=True)), properties)
 
 
-def measure(ctx, path: Path, style, size, rounds: int, variants) -> dict:
-    renderer = Renderer(ctx, read_molecule(path), style, size=size)
-    try:
-        renderer.render_frame()
-        post, properties, region, new = effect_post(renderer, EFFECT)
-        reach = float(properties["radius"]) * post.size[1] + 4
-        passes = {"new": (new, post.programs), **variants, "moving": (Moving(new), post.programs),
-                  "half": (HalfDepthPass(reach + 24), post.programs), "copy": (CopyPass(), post.programs)}
-        return interleaved(passes, lambda name, variant: timed(
-            ctx, dataclasses.replace(post, programs=variant[1]), properties, region, variant[0]), rounds)
-    finally:
-        renderer.release()
+def floors(post, properties, new) -> dict:
+    reach = float(properties["radius"]) * post.size[1] + 4
+    return {"moving": (Moving(new), post.programs), "half": (HalfDepthPass(reach + 24), post.programs),
+            "copy": (CopyPass(), post.programs)}
 
 
 def main(argv=None):
-    effect_cost.main(__doc__.splitlines()[0], EFFECT, PASS_MODULE, PASS_CLASS, SHADERS, measure, argv)
+    effect_cost.main(__doc__.splitlines()[0], EFFECT, PASS_MODULE, PASS_CLASS, SHADERS, floors, argv)
 
 
 if __name__ == "__main__":
