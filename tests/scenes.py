@@ -79,3 +79,21 @@ def sphere_view(mol, sty, aspect, zoom=1.0):
         half_angle = math.atan(min(1.0, aspect) * tan)
         extent *= tan * min(1.0, aspect) / math.sin(half_angle)
     return View(zoom=zoom, center=tuple(float(v) for v in center), extent=extent)
+
+
+def watch_post_draws(monkeypatch, on_draw) -> None:
+    """Every post-effect draw from now on calls on_draw(fragment, uniforms, run): its
+    fragment shader's path, its uniforms, and run() drawing it."""
+    from molstyle.render.postchain import PostFrame
+    names = {}
+    program, draw = PostFrame.program, PostFrame.draw
+
+    def named_program(self, fragment, defines=None):
+        made = program(self, fragment, defines)
+        names[made.glo] = fragment
+        return made
+
+    def watched_draw(self, shader, target, textures, uniforms=None, grow=None):
+        on_draw(names[shader.glo], uniforms, lambda: draw(self, shader, target, textures, uniforms, grow))
+    monkeypatch.setattr(PostFrame, "program", named_program)
+    monkeypatch.setattr(PostFrame, "draw", watched_draw)

@@ -12,9 +12,8 @@ import numpy as np
 import pytest
 
 from molstyle.providers.camera import View
-from molstyle.render.postchain import PostFrame
 from molstyle.render.renderer import Renderer
-from tests.scenes import foreground, light, molecule, style
+from tests.scenes import foreground, light, molecule, style, watch_post_draws
 
 SIZE = (160, 120)
 # three spheres a little apart: much of their rectangle is background
@@ -26,22 +25,15 @@ VIGNETTE = ("vignettePost", {})
 def render(gl_ctx, post, monkeypatch, zoom=1.0):
     """The image, the depth buffer (rows from the bottom) and [(fragment, samples passed,
     scissor area)] of every post draw."""
-    draws, names = [], {}
-    program, draw = PostFrame.program, PostFrame.draw
+    draws = []
 
-    def named_program(self, fragment, defines=None):
-        made = program(self, fragment, defines)
-        names[made.glo] = fragment
-        return made
-
-    def counted_draw(self, shader, target, textures, uniforms=None, grow=None):
+    def counted(fragment, uniforms, run):
         query = gl_ctx.query(samples=True)
         with query:
-            draw(self, shader, target, textures, uniforms, grow)
+            run()
         gl_ctx.finish()
-        draws.append((names[shader.glo], query.samples))
-    monkeypatch.setattr(PostFrame, "program", named_program)
-    monkeypatch.setattr(PostFrame, "draw", counted_draw)
+        draws.append((fragment, query.samples))
+    watch_post_draws(monkeypatch, counted)
     renderer = Renderer(gl_ctx, TRIO, style(post=post, lights=[light((0, 0, 10))], atom_scale=0.5), size=SIZE)
     renderer.set_view(View(zoom=zoom))
     try:

@@ -10,9 +10,8 @@ import numpy as np
 import pytest
 
 from molstyle.render.effects.ssao import moving_samples
-from molstyle.render.postchain import PostFrame
 from molstyle.render.renderer import Renderer
-from tests.scenes import foreground, light, molecule, style
+from tests.scenes import foreground, light, molecule, style, watch_post_draws
 
 SIZE = (192, 144)
 PAIR = molecule(["C", "C"], [[-1, 0, 0], [1, 0, 0]])   # touching at the image centre
@@ -21,19 +20,12 @@ SSAO = [("ssaoPost", {"radius": 0.08, "ssao_factor": 2.0, "samples": 12})]
 
 def render(gl_ctx, post, interacting, monkeypatch):
     """The image, and (fragment shader, u_samples) of every post draw it took."""
-    draws, names = [], {}
-    program, draw = PostFrame.program, PostFrame.draw
+    draws = []
 
-    def named_program(self, fragment, defines=None):
-        made = program(self, fragment, defines)
-        names[made.glo] = fragment
-        return made
-
-    def recorded_draw(self, shader, target, textures, uniforms=None, grow=None):
-        draws.append((names[shader.glo], dict(uniforms or {}).get("u_samples")))
-        draw(self, shader, target, textures, uniforms, grow)
-    monkeypatch.setattr(PostFrame, "program", named_program)
-    monkeypatch.setattr(PostFrame, "draw", recorded_draw)
+    def recorded(fragment, uniforms, run):
+        draws.append((fragment, dict(uniforms or {}).get("u_samples")))
+        run()
+    watch_post_draws(monkeypatch, recorded)
     renderer = Renderer(gl_ctx, PAIR, style(post=post, lights=[light((0, 0, 10))], atom_scale=1 / 1.7), size=SIZE)
     renderer.set_interacting(interacting)
     try:
